@@ -1,0 +1,3 @@
+//! The node library: the project's embedded stdlib and definitions loaded from files.
+
+pub mod nodedef;
