@@ -224,8 +224,12 @@ pub enum ValueError {
     NoSyntax(Type),
 }
 
+/// MaterialX splits value strings on any of ", " (`ARRAY_VALID_SEPARATORS`) and drops empty
+/// pieces, so "1,2", "1, 2" and "1 2" are the same vector2.
 fn split_components(text: &str) -> Vec<&str> {
-    text.split(',').map(|s| s.trim()).collect()
+    text.split(|c: char| c == ',' || c.is_whitespace())
+        .filter(|s| !s.is_empty())
+        .collect()
 }
 
 /// Parse one float as MaterialX does (C++ stream extraction: leading number, `inf`/`nan` too).
@@ -292,14 +296,11 @@ impl Value {
             }
             Type::StringArray | Type::GeomnameArray => Ok(Value::StringArray(
                 ty.clone(),
-                if text.trim().is_empty() {
-                    vec![]
-                } else {
-                    split_components(text)
-                        .into_iter()
-                        .map(String::from)
-                        .collect()
-                },
+                text.split(',')
+                    .map(|s| s.trim())
+                    .filter(|s| !s.is_empty())
+                    .map(String::from)
+                    .collect(),
             )),
             Type::FloatArray
             | Type::Color3Array
@@ -485,6 +486,10 @@ mod tests {
         assert!(Value::parse(&Type::Float, "abc").is_err());
         assert!(Value::parse(&Type::Boolean, "yes").is_err());
         assert!(Value::parse(&Type::Integer, "1.5").is_err());
+        assert_eq!(
+            Value::parse(&Type::Vector2, "0.5 0.5").unwrap(),
+            Value::Floats(Type::Vector2, vec![0.5, 0.5])
+        );
     }
 
     #[test]
