@@ -99,6 +99,8 @@ pub struct Document {
     pub file: std::sync::Arc<str>,
     /// The `version` the document declared before the upgrade.
     pub source_version: String,
+    /// (parent, name) -> child, built by [`Document::reindex`]; empty means "scan".
+    pub(crate) names: std::collections::HashMap<(ElemId, String), ElemId>,
 }
 
 impl Document {
@@ -127,7 +129,26 @@ impl Document {
 
     /// The child of `id` named `name`.
     pub fn child(&self, id: ElemId, name: &str) -> Option<ElemId> {
+        if !self.names.is_empty() {
+            // Avoid allocating a key String for the lookup in the common case.
+            return self.names.get(&(id, name.to_string())).copied();
+        }
         self.children(id).find(|c| self.get(*c).name == name)
+    }
+
+    /// Rebuilds the name index that makes [`Document::child`] constant time; call after
+    /// editing names or children.
+    pub fn reindex(&mut self) {
+        let mut names = std::collections::HashMap::with_capacity(self.elements.len());
+        for id in self.descendants(Self::ROOT) {
+            for c in &self.get(id).children {
+                let n = &self.get(*c).name;
+                if !n.is_empty() {
+                    names.entry((id, n.clone())).or_insert(*c);
+                }
+            }
+        }
+        self.names = names;
     }
 
     /// The children of `id` of one category.
@@ -143,6 +164,9 @@ impl Document {
     /// Adds an element as the last child of `parent`.
     pub fn add_child(&mut self, parent: ElemId, mut elem: Element) -> ElemId {
         let id = ElemId(self.elements.len() as u32);
+        if !self.names.is_empty() && !elem.name.is_empty() {
+            self.names.entry((parent, elem.name.clone())).or_insert(id);
+        }
         elem.parent = Some(parent);
         self.elements.push(elem);
         self.get_mut(parent).children.push(id);
@@ -153,6 +177,10 @@ impl Document {
     pub fn detach(&mut self, id: ElemId) {
         if let Some(p) = self.get(id).parent {
             self.get_mut(p).children.retain(|c| *c != id);
+            let key = (p, self.get(id).name.clone());
+            if self.names.get(&key) == Some(&id) {
+                self.names.remove(&key);
+            }
         }
     }
 

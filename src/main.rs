@@ -10,7 +10,11 @@ use mxjit::ir::{BuildOptions, Request};
 use mxjit::library::Library;
 
 #[derive(Parser)]
-#[command(name = "mxjit", version, about = "MaterialX stdlib graphs compiled to native code")]
+#[command(
+    name = "mxjit",
+    version,
+    about = "MaterialX stdlib graphs compiled to native code"
+)]
 struct Cli {
     #[command(subcommand)]
     cmd: Cmd,

@@ -552,15 +552,15 @@ entries! {
         }
     }
     fixed {
-        /// [`hash1`](crate::hash::hash1) (result bits as `u32`).
+        /// [`hash1`] (result bits as `u32`).
         safe fn mxr_hash1(x: i32) -> u32 { hash1(x) }
-        /// [`hash2`](crate::hash::hash2).
+        /// [`hash2`].
         safe fn mxr_hash2(x: i32, y: i32) -> u32 { hash2(x, y) }
-        /// [`hash3`](crate::hash::hash3).
+        /// [`hash3`].
         safe fn mxr_hash3(x: i32, y: i32, z: i32) -> u32 { hash3(x, y, z) }
-        /// [`hash4`](crate::hash::hash4).
+        /// [`hash4`].
         safe fn mxr_hash4(x: i32, y: i32, z: i32, w: i32) -> u32 { hash4(x, y, z, w) }
-        /// [`hash5`](crate::hash::hash5).
+        /// [`hash5`].
         safe fn mxr_hash5(x: i32, y: i32, z: i32, w: i32, v: i32) -> u32 {
             hash5(x, y, z, w, v)
         }

@@ -1,13 +1,15 @@
 //! Flake noise (`lib/mx_flake.glsl`, nodes `flake2d` / `flake3d`).
 
-use crate::noise::{cell_float3, cell_float4, cell_vec3_3, cell_vec3_4};
+use crate::hash::bits_to_01;
+use crate::noise::{cell_float3, cell_float4, cell_hash3_4, cell_vec3_3};
 use crate::real::{glsl_clamp, Real};
 
 /// The outputs of the `flake2d` / `flake3d` nodes.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Flake<T> {
     /// Pseudo-random label of the selected flake, `int(rand * 16777215)`
-    /// (0 when there is no flake).
+    /// evaluated in `f32` (as the reference) in every precision, so it is the
+    /// same in `f32` and `f64` modes (0 when there is no flake).
     pub id: i32,
     /// Random value of the flake in `[0, 1]` (0 when there is no flake).
     pub rand: T,
@@ -129,11 +131,11 @@ pub fn flake3d<T: Real>(
         };
     }
 
-    let noise = cell_vec3_4([flake_cell[0], flake_cell[1], flake_cell[2], T::TWO]);
-    let xi0 = noise[0];
-    let xi1 = noise[1];
-    let rand = noise[2];
-    let id = (rand * T::lit(16_777_215.0)).to_i32_sat();
+    let bits = cell_hash3_4([flake_cell[0], flake_cell[1], flake_cell[2], T::TWO]);
+    let [xi0, xi1, rand] = bits.map(bits_to_01::<T>);
+    // The id is an integer label: it is computed with the reference's f32
+    // formula in every precision, so f32 and f64 modes give the same id.
+    let id = (bits_to_01::<f32>(bits[2]) * 16_777_215.0f32) as i32;
 
     let phi = T::PI * T::TWO * xi0;
     let tan_theta = roughness * roughness * xi1.sqrt() / (T::ONE - xi1).sqrt();
@@ -141,8 +143,9 @@ pub fn flake3d<T: Real>(
     let cos_theta = (T::ONE - sin_theta * sin_theta).sqrt();
 
     let (cp, sp) = (phi.cos(), phi.sin());
-    let n = [0, 1, 2]
-        .map(|c| tangent[c] * cp * sin_theta + bitangent[c] * sp * sin_theta + normal[c] * cos_theta);
+    let n = [0, 1, 2].map(|c| {
+        tangent[c] * cp * sin_theta + bitangent[c] * sp * sin_theta + normal[c] * cos_theta
+    });
     let len = dot3(n, n).sqrt();
     Flake {
         id,

@@ -106,7 +106,10 @@ pub fn fractal2d_vector2<T: Real>(
     diminish: T,
     texcoord: [T; 2],
 ) -> [T; 2] {
-    scale(fbm2_vec2(texcoord, octaves, lacunarity, diminish), amplitude)
+    scale(
+        fbm2_vec2(texcoord, octaves, lacunarity, diminish),
+        amplitude,
+    )
 }
 
 /// `fractal2d` vector3: `fbm2_vec3(texcoord) * amplitude`.
@@ -117,7 +120,10 @@ pub fn fractal2d_vector3<T: Real>(
     diminish: T,
     texcoord: [T; 2],
 ) -> [T; 3] {
-    scale(fbm2_vec3(texcoord, octaves, lacunarity, diminish), amplitude)
+    scale(
+        fbm2_vec3(texcoord, octaves, lacunarity, diminish),
+        amplitude,
+    )
 }
 
 /// `fractal2d` vector4: `(fbm2_vec3(p), fbm2(p + (19, 193))) * amplitude`.
@@ -128,7 +134,10 @@ pub fn fractal2d_vector4<T: Real>(
     diminish: T,
     texcoord: [T; 2],
 ) -> [T; 4] {
-    scale(fbm2_vec4(texcoord, octaves, lacunarity, diminish), amplitude)
+    scale(
+        fbm2_vec4(texcoord, octaves, lacunarity, diminish),
+        amplitude,
+    )
 }
 
 /// `fractal3d` float: `fbm3(position) * amplitude`.
@@ -150,7 +159,10 @@ pub fn fractal3d_vector2<T: Real>(
     diminish: T,
     position: [T; 3],
 ) -> [T; 2] {
-    scale(fbm3_vec2(position, octaves, lacunarity, diminish), amplitude)
+    scale(
+        fbm3_vec2(position, octaves, lacunarity, diminish),
+        amplitude,
+    )
 }
 
 /// `fractal3d` vector3: `fbm3_vec3(position) * amplitude`.
@@ -161,7 +173,10 @@ pub fn fractal3d_vector3<T: Real>(
     diminish: T,
     position: [T; 3],
 ) -> [T; 3] {
-    scale(fbm3_vec3(position, octaves, lacunarity, diminish), amplitude)
+    scale(
+        fbm3_vec3(position, octaves, lacunarity, diminish),
+        amplitude,
+    )
 }
 
 /// `fractal3d` vector4: `(fbm3_vec3(p), fbm3(p + (19, 193, 17))) * amplitude`.
@@ -172,7 +187,10 @@ pub fn fractal3d_vector4<T: Real>(
     diminish: T,
     position: [T; 3],
 ) -> [T; 4] {
-    scale(fbm3_vec4(position, octaves, lacunarity, diminish), amplitude)
+    scale(
+        fbm3_vec4(position, octaves, lacunarity, diminish),
+        amplitude,
+    )
 }
 
 // --- cellnoise / worleynoise -------------------------------------------------
@@ -422,7 +440,12 @@ pub fn randomcolor_float<T: Real>(
     let s = T::from_i32(seed);
     let channel = |k: f64, low: T, high: T| {
         let sk = (s + T::lit(k)).ceil().to_i32_sat();
-        range_unit(randomfloat_float(input, T::ZERO, T::ONE, sk), low, high, false)
+        range_unit(
+            randomfloat_float(input, T::ZERO, T::ONE, sk),
+            low,
+            high,
+            false,
+        )
     };
     let h = channel(413.3, huelow, huehigh);
     let sat = channel(1522.4, saturationlow, saturationhigh);

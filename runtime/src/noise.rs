@@ -180,9 +180,8 @@ pub fn perlin3_vec3<T: Real>(p: [T; 3]) -> [T; 3] {
     let u = fade(f[0]);
     let v = fade(f[1]);
     let w = fade(f[2]);
-    let g = corners3(c, f).map(|(k, o)| {
-        hash_vec3_3(k[0], k[1], k[2]).map(|h| gradient3(h, o[0], o[1], o[2]))
-    });
+    let g = corners3(c, f)
+        .map(|(k, o)| hash_vec3_3(k[0], k[1], k[2]).map(|h| gradient3(h, o[0], o[1], o[2])));
     [0, 1, 2].map(|i| scale3d(trilerp(g.map(|corner| corner[i]), u, v, w)))
 }
 
@@ -241,13 +240,18 @@ pub fn cell_vec3_3<T: Real>(p: [T; 3]) -> [T; 3] {
 /// `mx_cell_noise_vec3(vec4)`: 5-key seed, one `bjmix`, `a += iw`, then
 /// `bits01(bjfinal(a, b + k, c))` for `k = 0, 1, 2` (equal to `hash5(.., k)`).
 pub fn cell_vec3_4<T: Real>(p: [T; 4]) -> [T; 3] {
+    cell_hash3_4(p).map(bits_to_01)
+}
+
+/// The three raw hashes behind [`cell_vec3_4`] (before `bits_to_01`).
+pub fn cell_hash3_4<T: Real>(p: [T; 4]) -> [u32; 3] {
     let s = hash_seed(5);
     let mut a = s.wrapping_add(floor_i32(p[0]) as u32);
     let mut b = s.wrapping_add(floor_i32(p[1]) as u32);
     let mut c = s.wrapping_add(floor_i32(p[2]) as u32);
     bjmix(&mut a, &mut b, &mut c);
     a = a.wrapping_add(floor_i32(p[3]) as u32);
-    [0u32, 1, 2].map(|k| bits_to_01(bjfinal(a, b.wrapping_add(k), c)))
+    [0u32, 1, 2].map(|k| bjfinal(a, b.wrapping_add(k), c))
 }
 
 // ---------------------------------------------------------------------------
@@ -415,7 +419,10 @@ pub fn worley2<T: Real, const N: usize>(p: [T; 2], jitter: T, style: i32, metric
     let mut minpos = [T::ZERO; 2];
     for x in -1i32..=1 {
         for y in -1i32..=1 {
-            let cell = [T::from_i32(x.wrapping_add(cx)), T::from_i32(y.wrapping_add(cy))];
+            let cell = [
+                T::from_i32(x.wrapping_add(cx)),
+                T::from_i32(y.wrapping_add(cy)),
+            ];
             let tmp = cell_vec3_2(cell);
             let off = jittered([tmp[0], tmp[1]], jitter);
             let cellpos = [T::from_i32(x) + off[0], T::from_i32(y) + off[1]];

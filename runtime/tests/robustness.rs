@@ -51,11 +51,19 @@ fn check_all<T: Real>() {
             finite("fbm2", &p, &[fbm2(p, 3, T::TWO, half)]);
             finite("fbm2_vec4", &p, &fbm2_vec4(p, 3, T::TWO, half));
             finite("noise2d_vector4", &p, &noise2d_vector4([one; 4], half, p));
-            finite("fractal2d_vector4", &p, &fractal2d_vector4([one; 4], 3, T::TWO, half, p));
+            finite(
+                "fractal2d_vector4",
+                &p,
+                &fractal2d_vector4([one; 4], 3, T::TWO, half, p),
+            );
             for style in [0, 1] {
                 finite("worley2", &p, &worleynoise2d_vector3(p, one, style));
                 finite("worley2 f", &p, &[worleynoise2d_float(p, half, style)]);
-                finite("worley2 v2", &p, &worleynoise2d_vector2(p, T::lit(0.8), style));
+                finite(
+                    "worley2 v2",
+                    &p,
+                    &worleynoise2d_vector2(p, T::lit(0.8), style),
+                );
             }
             for m in 0..4 {
                 finite("worley2 metric", &p, &worley2::<T, 3>(p, one, 0, m));
@@ -95,7 +103,11 @@ fn check_all<T: Real>() {
                 finite("noise3d_vector4", &q, &noise3d_vector4([one; 4], half, q));
                 for style in [0, 1] {
                     finite("worley3", &q, &worleynoise3d_vector3(q, one, style));
-                    finite("worley3 f", &q, &[worleynoise3d_float(q, T::lit(0.6), style)]);
+                    finite(
+                        "worley3 f",
+                        &q,
+                        &[worleynoise3d_float(q, T::lit(0.6), style)],
+                    );
                 }
                 let f = flake3d(T::lit(0.01), T::lit(0.1), half, q, n, t, b);
                 finite("flake3d", &q, &[f.rand, f.presence]);
@@ -143,9 +155,13 @@ fn many_octaves() {
     // No underflow: all 1000 octaves run (coordinates overflow to inf, where
     // the noise is 0).
     assert!(fbm3(p3, 1000, 2.0, 1.0).is_finite());
-    assert!(fbm2_vec3(p2, 1000, 1.0, 0.999).iter().all(|x| x.is_finite()));
+    assert!(fbm2_vec3(p2, 1000, 1.0, 0.999)
+        .iter()
+        .all(|x| x.is_finite()));
     assert!(fbm3(p3.map(f64::from), 1000, 2.0, 1.0).is_finite());
-    assert!(fractal3d_vector4([1.0f32; 4], 1000, 1.5, 0.9, p3).iter().all(|x| x.is_finite()));
+    assert!(fractal3d_vector4([1.0f32; 4], 1000, 1.5, 0.9, p3)
+        .iter()
+        .all(|x| x.is_finite()));
     let u = UnifiedNoiseParams::<f32, 3> {
         noise_type: 3,
         octaves: 1000,

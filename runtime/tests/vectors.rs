@@ -32,7 +32,13 @@ fn hash_vectors() {
 
 #[test]
 fn hash_seeds() {
-    let want = [0xdead_bf00u32, 0xdead_bf04, 0xdead_bf08, 0xdead_bf0c, 0xdead_bf10];
+    let want = [
+        0xdead_bf00u32,
+        0xdead_bf04,
+        0xdead_bf08,
+        0xdead_bf0c,
+        0xdead_bf10,
+    ];
     for (n, w) in (1..=5).zip(want) {
         assert_eq!(hash_seed(n), w);
     }
@@ -47,8 +53,14 @@ fn cellnoise_vectors() {
     assert_exact(cellnoise2d_float([-0.5f32, 2.5]), "0.712282538");
     assert_exact(cellnoise3d_float([0.5f32, 0.5, 0.5]), "0.611067653");
     // The same values from the hashes: bits01(h) = f32(h) * 2^-32.
-    assert_eq!(cell_float2([0.5f32, 0.5]), hash2(0, 0) as f32 / 4294967296.0);
-    assert_eq!(cell_float2([-0.5f32, 2.5]), hash2(-1, 2) as f32 / 4294967296.0);
+    assert_eq!(
+        cell_float2([0.5f32, 0.5]),
+        hash2(0, 0) as f32 / 4294967296.0
+    );
+    assert_eq!(
+        cell_float2([-0.5f32, 2.5]),
+        hash2(-1, 2) as f32 / 4294967296.0
+    );
 }
 
 #[test]
@@ -81,7 +93,9 @@ fn floorfrac_in_and_out_of_range() {
     assert_eq!(floorfrac(1e30f32), (i32::MAX, 0.0));
     assert_eq!(floorfrac(-2147483648.0f32), (i32::MIN, 0.0));
     assert_eq!(floorfrac(2147483648.0f32), (i32::MAX, 0.0));
-    assert_eq!(floorfrac(1e7f32 + 0.5), (10_000_000, 0.5));
+    assert_eq!(floorfrac(5e6f32 + 0.5), (5_000_000, 0.5));
+    // Above 2^24 every f32 is an integer.
+    assert_eq!(floorfrac(1e7f32 + 0.5), (10_000_000, 0.0));
     assert_eq!(floorfrac(-2147483000.5f64), (-2147483001, 0.5));
     assert_eq!(floor_i32(f32::NAN), 0);
     assert_eq!(floor_i32(-1e30f32), i32::MIN);
@@ -142,8 +156,15 @@ fn constants_round_once() {
         (std::f64::consts::PI / 180.0) as f32,
         std::f32::consts::PI / 180.0
     );
-    // The flake size constant 1.5/sqrt(3) is the same whether folded in f32 or f64.
-    assert_eq!(1.5f32 / 3f32.sqrt(), (1.5f64 / 3f64.sqrt()) as f32);
+    // The flake half-size `const float flake_diameter = 1.5 / sqrt(3.0)` is
+    // 1 ulp larger when evaluated in f32 (as the runtime does, and as Mesa's
+    // GLSL constant folder does for float operations) than when folded in f64
+    // and rounded once.
+    let fd32 = 1.5f32 / 3f32.sqrt();
+    assert_eq!(
+        fd32.to_bits(),
+        ((1.5f64 / 3f64.sqrt()) as f32).to_bits() + 1
+    );
 }
 
 #[test]
@@ -161,7 +182,10 @@ fn fbm_structure() {
     let q = [0.37f32, -4.2, 1.9];
     let v4 = fbm3_vec4(q, 3, 2.0, 0.5);
     assert_eq!(&v4[..3], &fbm3_vec3(q, 3, 2.0, 0.5)[..]);
-    assert_eq!(v4[3], fbm3([q[0] + 19.0, q[1] + 193.0, q[2] + 17.0], 3, 2.0, 0.5));
+    assert_eq!(
+        v4[3],
+        fbm3([q[0] + 19.0, q[1] + 193.0, q[2] + 17.0], 3, 2.0, 0.5)
+    );
     // The early exit at amplitude 0 gives the same bits as the full loop.
     assert_eq!(fbm3(q, 1000, 2.0, 0.0), perlin3(q));
 }
@@ -171,14 +195,20 @@ fn noise_node_structure() {
     let p = [1.3f32, 2.9];
     let v = perlin2_vec3(p);
     assert_eq!(noise2d_float(4.0, 0.5, p), perlin2(p) * 4.0 + 0.5);
-    assert_eq!(noise2d_vector2([2.0, 3.0], 0.0, p), [v[0] * 2.0, v[1] * 3.0]);
+    assert_eq!(
+        noise2d_vector2([2.0, 3.0], 0.0, p),
+        [v[0] * 2.0, v[1] * 3.0]
+    );
     let n4 = noise2d_vector4([1.0; 4], 0.0, p);
     assert_eq!(n4[3], perlin2([p[0] + 19.0, p[1] + 73.0]));
     let q = [1.3f32, 2.9, -0.4];
     let n4 = noise3d_vector4([1.0; 4], 0.0, q);
     assert_eq!(&n4[..3], &perlin3_vec3(q)[..]);
     assert_eq!(n4[3], perlin3([q[0] + 19.0, q[1] + 73.0, q[2] + 29.0]));
-    assert_eq!(fractal3d_float(2.0, 3, 2.0, 0.5, q), fbm3(q, 3, 2.0, 0.5) * 2.0);
+    assert_eq!(
+        fractal3d_float(2.0, 3, 2.0, 0.5, q),
+        fbm3(q, 3, 2.0, 0.5) * 2.0
+    );
 }
 
 /// Brute-force Worley over the 3x3 neighbourhood, written independently of
@@ -203,7 +233,11 @@ fn worley2_bruteforce(p: [f32; 2], jitter: f32) -> [f32; 3] {
 
 #[test]
 fn worley_structure() {
-    for &(p, j) in &[([0.3f32, 0.8], 1.0f32), ([-7.7, 3.1], 0.8), ([100.5, -0.01], 0.0)] {
+    for &(p, j) in &[
+        ([0.3f32, 0.8], 1.0f32),
+        ([-7.7, 3.1], 0.8),
+        ([100.5, -0.01], 0.0),
+    ] {
         let v3 = worleynoise2d_vector3(p, j, 0);
         assert_eq!(v3, worley2_bruteforce(p, j));
         assert_eq!(worleynoise2d_vector2(p, j, 0), [v3[0], v3[1]]);
@@ -226,6 +260,14 @@ fn worley_structure() {
     );
 }
 
+/// The reference bake `adjustment/hsvtorgb.mtlx` (rgbtohsv then hsvtorgb of
+/// (0.2, 0.2, 0.8)) returns the input exactly.
+#[test]
+fn hsv_reference_bake() {
+    let c = [0.2f32, 0.2, 0.8];
+    assert_eq!(hsvtorgb(rgbtohsv(c)), c);
+}
+
 #[test]
 fn hsv_roundtrip_and_cases() {
     assert_eq!(hsvtorgb([0.3f32, 0.00005, 0.7]), [0.7, 0.7, 0.7]);
@@ -241,7 +283,9 @@ fn hsv_roundtrip_and_cases() {
     let mut seed = 7u64;
     for _ in 0..500 {
         let c = [0, 1, 2].map(|_| {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             (seed >> 40) as f32 / (1u64 << 24) as f32
         });
         let back = hsvtorgb(rgbtohsv(c));
@@ -256,7 +300,10 @@ fn unifiednoise_matches_node_composition() {
     let p2 = [0.3f32, 0.7];
     let mut u = UnifiedNoiseParams::<f32, 2>::default();
     // Defaults: Perlin, freq 1, offset 0, jitter 1 (no rotation), range [0, 1] clamped.
-    assert_eq!(unifiednoise2d(p2, &u), (perlin2(p2) * 0.5 + 0.5).clamp(0.0, 1.0));
+    assert_eq!(
+        unifiednoise2d(p2, &u),
+        (perlin2(p2) * 0.5 + 0.5).clamp(0.0, 1.0)
+    );
     u.noise_type = 1;
     assert_eq!(unifiednoise2d(p2, &u), cell_float2(p2));
     u.noise_type = 2;
@@ -269,7 +316,10 @@ fn unifiednoise_matches_node_composition() {
     u.noise_type = -3;
     u.outmin = 2.0;
     u.outmax = 4.0;
-    assert_eq!(unifiednoise2d(p2, &u), 2.0 + (perlin2(p2) * 0.5 + 0.5) * 2.0);
+    assert_eq!(
+        unifiednoise2d(p2, &u),
+        2.0 + (perlin2(p2) * 0.5 + 0.5) * 2.0
+    );
 
     // Jitter != 1 rotates the coordinates by (jitter - 1) * 90000 degrees.
     let mut u = UnifiedNoiseParams::<f32, 2> {
@@ -283,7 +333,10 @@ fn unifiednoise_matches_node_composition() {
     assert_eq!(unifiednoise2d(p2, &u), cell_float2(rotate2d(o, -45000.0)));
     u.noise_type = 3;
     u.clampoutput = false;
-    assert_eq!(unifiednoise2d(p2, &u), fbm3([o[0], o[1], -45000.0], 3, 2.0, 0.5));
+    assert_eq!(
+        unifiednoise2d(p2, &u),
+        fbm3([o[0], o[1], -45000.0], 3, 2.0, 0.5)
+    );
 
     let p3 = [0.3f32, 0.7, 1.1];
     let u = UnifiedNoiseParams::<f32, 3>::default();
@@ -302,9 +355,15 @@ fn rotations() {
     assert_eq!(rotate2d([1.0f32, 2.0], 0.0), [1.0, 2.0]);
     let r = rotate2d([1.0f32, 0.0], 90.0);
     assert!(r[0].abs() < 1e-7 && (r[1] + 1.0).abs() < 1e-7, "{r:?}");
-    assert_eq!(rotate3d([1.0f32, 2.0, 3.0], 0.0, [0.1, 1.0, 0.0]), [1.0, 2.0, 3.0]);
+    assert_eq!(
+        rotate3d([1.0f32, 2.0, 3.0], 0.0, [0.1, 1.0, 0.0]),
+        [1.0, 2.0, 3.0]
+    );
     let r = rotate3d([1.0f64, 0.0, 0.0], 90.0, [0.0, 1.0, 0.0]);
-    assert!(r[0].abs() < 1e-12 && r[1].abs() < 1e-12 && (r[2] - 1.0).abs() < 1e-12, "{r:?}");
+    assert!(
+        r[0].abs() < 1e-12 && r[1].abs() < 1e-12 && (r[2] - 1.0).abs() < 1e-12,
+        "{r:?}"
+    );
 }
 
 #[test]

@@ -51,14 +51,23 @@ pub fn load_str(text: &str, name: &str, opts: &LoadOptions) -> Result<Document> 
     load_text(text, Arc::from(name), None, opts, &mut chain)
 }
 
-fn read_text(path: &Path, file: &Arc<str>, at: Option<&Span>, opts: &LoadOptions) -> Result<String> {
+fn read_text(
+    path: &Path,
+    file: &Arc<str>,
+    at: Option<&Span>,
+    opts: &LoadOptions,
+) -> Result<String> {
     let span = at.cloned().unwrap_or(Span {
         file: file.clone(),
         line: 1,
         col: 1,
     });
     let meta = std::fs::metadata(path).map_err(|e| {
-        Diagnostic::new(span.clone(), "", format!("cannot read {}: {e}", path.display()))
+        Diagnostic::new(
+            span.clone(),
+            "",
+            format!("cannot read {}: {e}", path.display()),
+        )
     })?;
     if meta.len() > opts.max_file_bytes {
         return Err(Diagnostic::new(
@@ -74,7 +83,11 @@ fn read_text(path: &Path, file: &Arc<str>, at: Option<&Span>, opts: &LoadOptions
         .into());
     }
     let bytes = std::fs::read(path).map_err(|e| {
-        Diagnostic::new(span.clone(), "", format!("cannot read {}: {e}", path.display()))
+        Diagnostic::new(
+            span.clone(),
+            "",
+            format!("cannot read {}: {e}", path.display()),
+        )
     })?;
     String::from_utf8(bytes).map_err(|e| {
         Diagnostic::new(
@@ -98,16 +111,14 @@ fn load_text(
         elements,
         file: file.clone(),
         source_version: String::new(),
+        names: Default::default(),
     };
     let root = doc.root();
     if root.category != "materialx" {
         return Err(Diagnostic::new(
             root.span.clone(),
             "",
-            format!(
-                "the root element is <{}>, not <materialx>",
-                root.category
-            ),
+            format!("the root element is <{}>, not <materialx>", root.category),
         )
         .into());
     }
@@ -121,6 +132,7 @@ fn load_text(
         chain.pop();
     }
     upgrade::upgrade(&mut doc)?;
+    doc.reindex();
     Ok(doc)
 }
 
@@ -140,7 +152,10 @@ fn check_names(doc: &Document) -> Result<()> {
                     Diagnostic::new(
                         e.span.clone(),
                         doc.path(c),
-                        format!("duplicate name '{}': a sibling <{}> has it too", e.name, p.category),
+                        format!(
+                            "duplicate name '{}': a sibling <{}> has it too",
+                            e.name, p.category
+                        ),
                     )
                     .note(format!("first defined at {}", p.span)),
                 );

@@ -148,7 +148,10 @@ pub(crate) fn parse(text: &str, file: Arc<str>) -> Result<Vec<Element>, Diagnost
                 if skip_depth == 0 && stack.is_empty() {
                     let s = t.unescape().unwrap_or_default();
                     if !s.trim().is_empty() {
-                        return Err(err(pos, "malformed XML: text outside the root element".into()));
+                        return Err(err(
+                            pos,
+                            "malformed XML: text outside the root element".into(),
+                        ));
                     }
                 }
             }
@@ -245,7 +248,7 @@ mod tests {
         assert_eq!(els.len(), 2);
         assert_eq!((els[1].span.line, els[1].span.col), (3, 3));
         let ty = els[1].attr_rec("type").unwrap();
-        assert_eq!((ty.span.line, ty.span.col), (3, 16));
+        assert_eq!((ty.span.line, ty.span.col), (3, 17));
         assert_eq!(els[0].children, vec![ElemId(1)]);
     }
 

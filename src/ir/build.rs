@@ -100,6 +100,8 @@ struct Builder<'a> {
     done: HashMap<Want, Handle>,
     visiting: HashSet<Want>,
     defs: HashMap<(usize, ElemId), DefId>,
+    /// Data-typed opaque nodes and the error to give if anything but a closure uses them.
+    opaque_data: HashMap<Handle, Diagnostic>,
 }
 
 /// Builds the IR of the requested outputs of `doc`.
@@ -128,6 +130,7 @@ pub fn build(
         done: HashMap::new(),
         visiting: HashSet::new(),
         defs: HashMap::new(),
+        opaque_data: HashMap::new(),
     };
     let targets: Vec<(String, ElemId)> = match req {
         Request::All => resolve::renderables(doc)
@@ -176,11 +179,7 @@ pub fn build(
         match b.run(want) {
             Ok(h) => {
                 let ty = b.graph.node(h).ty.clone();
-                b.graph.outputs.push(Output {
-                    name,
-                    ty,
-                    value: h,
-                })
+                b.graph.outputs.push(Output { name, ty, value: h })
             }
             Err(d) => errors.push(d),
         }
@@ -190,6 +189,7 @@ pub fn build(
             diagnostics: errors,
         });
     }
+    b.check_opaque_data()?;
     let mut g = b.graph;
     g.eliminate_dead();
     debug_assert_eq!(g.validate(), Ok(()));
@@ -206,6 +206,44 @@ pub(crate) fn find_path(doc: &Document, path: &str) -> Option<ElemId> {
 }
 
 impl<'a> Builder<'a> {
+    /// A data-typed opaque node may only feed closure-typed opaque nodes (never an output
+    /// or an evaluated node).
+    fn check_opaque_data(&self) -> Result<()> {
+        if self.opaque_data.is_empty() {
+            return Ok(());
+        }
+        let g = &self.graph;
+        let mut bad: Vec<Handle> = vec![];
+        for o in &g.outputs {
+            if self.opaque_data.contains_key(&o.value) {
+                bad.push(o.value);
+            }
+        }
+        // Only live users count: walk from the outputs.
+        let mut live = vec![false; g.nodes.len()];
+        for o in &g.outputs {
+            live[o.value.0 as usize] = true;
+        }
+        for i in (0..g.nodes.len()).rev() {
+            if !live[i] {
+                continue;
+            }
+            let n = &g.nodes[i];
+            let closure_user =
+                matches!(n.expr, Expr::Opaque { .. }) && crate::library::is_closure(&n.ty);
+            for a in n.expr.args() {
+                live[a.0 as usize] = true;
+                if !closure_user && self.opaque_data.contains_key(a) {
+                    bad.push(*a);
+                }
+            }
+        }
+        match bad.first() {
+            Some(h) => Err(self.opaque_data[h].clone().into()),
+            None => Ok(()),
+        }
+    }
+
     fn compound_scope(&mut self, graph: ElemId) -> ScopeId {
         if let Some(s) = self.compound.get(&graph) {
             return *s;
@@ -238,7 +276,10 @@ impl<'a> Builder<'a> {
         while let Some(c) = cur {
             let sc = &self.scopes[c as usize];
             if let ScopeKind::Instance { .. } = sc.kind {
-                d = d.note(format!("inside the nodegraph instance {}", sc.prefix.trim_end_matches('/')));
+                d = d.note(format!(
+                    "inside the nodegraph instance {}",
+                    sc.prefix.trim_end_matches('/')
+                ));
             }
             cur = sc.parent;
         }
@@ -264,7 +305,12 @@ impl<'a> Builder<'a> {
         self.add_raw(expr, ty, name)
     }
 
-    fn add_raw(&mut self, expr: Expr, ty: Type, name: &str) -> std::result::Result<Handle, Diagnostic> {
+    fn add_raw(
+        &mut self,
+        expr: Expr,
+        ty: Type,
+        name: &str,
+    ) -> std::result::Result<Handle, Diagnostic> {
         let key = (expr, ty);
         if let Some(h) = self.cse.get(&key) {
             return Ok(*h);
@@ -273,7 +319,10 @@ impl<'a> Builder<'a> {
             return Err(Diagnostic::new(
                 crate::diag::Span::builtin(),
                 name,
-                format!("the graph has more than {} nodes (the limit)", self.opts.max_nodes),
+                format!(
+                    "the graph has more than {} nodes (the limit)",
+                    self.opts.max_nodes
+                ),
             ));
         }
         let h = Handle(self.graph.nodes.len() as u32);
@@ -310,7 +359,10 @@ impl<'a> Builder<'a> {
                     self.visiting.remove(&w);
                     stack.pop();
                 }
-                Err(needs) => {
+                Err(mut needs) => {
+                    // The same source may feed several inputs (x * x): want it once.
+                    let mut seen = HashSet::new();
+                    needs.retain(|n| seen.insert(n.clone()));
                     for n in needs {
                         if self.done.contains_key(&n) {
                             continue;
@@ -324,10 +376,9 @@ impl<'a> Builder<'a> {
                 }
             }
         }
-        self.done
-            .get(&root)
-            .copied()
-            .ok_or_else(|| Diagnostic::new(crate::diag::Span::builtin(), "", "internal: unbuilt output"))
+        self.done.get(&root).copied().ok_or_else(|| {
+            Diagnostic::new(crate::diag::Span::builtin(), "", "internal: unbuilt output")
+        })
     }
 
     fn want_label(&self, w: &Want) -> String {
@@ -353,14 +404,21 @@ impl<'a> Builder<'a> {
         let (s, e) = match again {
             Want::Node(s, e, _) | Want::Port(s, e) => (*s, *e),
         };
-        let mut d = self.diag(s, e, format!("cycle: {} depends on itself", self.want_label(again)));
+        let mut d = self.diag(
+            s,
+            e,
+            format!("cycle: {} depends on itself", self.want_label(again)),
+        );
         d = d.note(format!("through {}", chain.join(" -> ")));
         d
     }
 
     /// One step: the handle of `w`, or the wants it still needs.
     #[allow(clippy::type_complexity)]
-    fn step(&mut self, w: &Want) -> std::result::Result<std::result::Result<Handle, Vec<Want>>, Diagnostic> {
+    fn step(
+        &mut self,
+        w: &Want,
+    ) -> std::result::Result<std::result::Result<Handle, Vec<Want>>, Diagnostic> {
         match w {
             Want::Port(scope, elem) => {
                 let scope = *scope;
@@ -374,7 +432,11 @@ impl<'a> Builder<'a> {
                         let ty = Type::from_name(e.attr("type").unwrap_or(""));
                         match Value::zero(&ty) {
                             Some(v) => Ok(Ok(self.constant(v, &self.name_of(scope, elem))?)),
-                            None => Ok(Ok(self.add_raw(Expr::Null, ty, &self.name_of(scope, elem))?)),
+                            None => Ok(Ok(self.add_raw(
+                                Expr::Null,
+                                ty,
+                                &self.name_of(scope, elem),
+                            )?)),
                         }
                     }
                 }
@@ -395,23 +457,42 @@ impl<'a> Builder<'a> {
         let owner = e.parent.unwrap_or(Document::ROOT);
         let is_interface_input = e.category == "input"
             && (owner == graph)
-            && matches!(self.scopes[scope as usize].kind, ScopeKind::Compound | ScopeKind::Document);
+            && matches!(
+                self.scopes[scope as usize].kind,
+                ScopeKind::Compound | ScopeKind::Document
+            );
         // `nodename` naming a nodegraph (with `output`) is accepted as a nodegraph connection.
         let graph_by_nodename = e
             .attr_nonempty("nodename")
             .filter(|_| graph == Document::ROOT && (e.category == "output" || owner != graph))
-            .filter(|n| doc.child(Document::ROOT, n).is_some_and(|g| doc.get(g).category == "nodegraph"));
-        if let Some(n) = e.attr_nonempty("nodename").filter(|_| graph_by_nodename.is_none()) {
+            .filter(|n| {
+                doc.child(Document::ROOT, n)
+                    .is_some_and(|g| doc.get(g).category == "nodegraph")
+            });
+        if let Some(n) = e
+            .attr_nonempty("nodename")
+            .filter(|_| graph_by_nodename.is_none())
+        {
             let (look_in, look_scope) = if e.category == "output" {
                 (graph, scope)
             } else if is_interface_input {
-                (doc.get(graph).parent.unwrap_or(Document::ROOT), self.scopes[scope as usize].parent.unwrap_or(0))
+                (
+                    doc.get(graph).parent.unwrap_or(Document::ROOT),
+                    self.scopes[scope as usize].parent.unwrap_or(0),
+                )
             } else {
                 // An input of a node: siblings of the node.
                 (doc.get(owner).parent.unwrap_or(graph), scope)
             };
-            let Some(target) = doc.child(look_in, n).filter(|t| resolve::is_node_category(&doc.get(*t).category)) else {
-                return Err(self.diag(scope, elem, format!("'{}' connects to node '{n}', which does not exist", e.name)));
+            let Some(target) = doc
+                .child(look_in, n)
+                .filter(|t| resolve::is_node_category(&doc.get(*t).category))
+            else {
+                return Err(self.diag(
+                    scope,
+                    elem,
+                    format!("'{}' connects to node '{n}', which does not exist", e.name),
+                ));
             };
             let out = e.attr("output").unwrap_or("").to_string();
             let w = Want::Node(look_scope, target, out);
@@ -421,8 +502,18 @@ impl<'a> Builder<'a> {
             });
         }
         if let Some(gname) = e.attr_nonempty("nodegraph").or(graph_by_nodename) {
-            let Some(g) = doc.child(Document::ROOT, gname).filter(|g| doc.get(*g).category == "nodegraph") else {
-                return Err(self.diag(scope, elem, format!("'{}' connects to nodegraph '{gname}', which does not exist", e.name)));
+            let Some(g) = doc
+                .child(Document::ROOT, gname)
+                .filter(|g| doc.get(*g).category == "nodegraph")
+            else {
+                return Err(self.diag(
+                    scope,
+                    elem,
+                    format!(
+                        "'{}' connects to nodegraph '{gname}', which does not exist",
+                        e.name
+                    ),
+                ));
             };
             let outs: Vec<ElemId> = doc.children_of(g, "output").collect();
             let o = match e.attr_nonempty("output") {
@@ -454,22 +545,34 @@ impl<'a> Builder<'a> {
                 ScopeKind::Instance { bindings, def } => {
                     let Some(h) = bindings.get(iname).copied() else {
                         let nd = self.lib.get(*def).name.clone();
-                        return Err(self.diag(scope, elem, format!("interfacename '{iname}' names no input of {nd}")));
+                        return Err(self.diag(
+                            scope,
+                            elem,
+                            format!("interfacename '{iname}' names no input of {nd}"),
+                        ));
                     };
                     return Ok(Src::Ready(self.check_type(scope, elem, &ty, h)?));
                 }
                 ScopeKind::Compound | ScopeKind::Document => {
                     let g = sc.graph;
-                    let iface = doc.children_of(g, "input").find(|i| doc.get(*i).name == iname);
+                    let iface = doc
+                        .children_of(g, "input")
+                        .find(|i| doc.get(*i).name == iname);
                     // A functional nodegraph built on its own: its interface is its nodedef's.
                     if iface.is_none() {
-                        if let Some(def) = doc.get(g).attr_nonempty("nodedef").and_then(|n| self.lib.by_name(n)) {
+                        if let Some(def) = doc
+                            .get(g)
+                            .attr_nonempty("nodedef")
+                            .and_then(|n| self.lib.by_name(n))
+                        {
                             let nd = self.lib.get(def).clone();
                             if let Some(p) = nd.input(iname) {
                                 let name = self.name_of(scope, elem);
                                 let h = if let Some(gp) = &p.defaultgeomprop {
                                     self.geomprop(scope, elem, gp, &p.ty, &name)?
-                                } else if let Some(v) = p.value.clone().or_else(|| Value::zero(&p.ty)) {
+                                } else if let Some(v) =
+                                    p.value.clone().or_else(|| Value::zero(&p.ty))
+                                {
                                     self.constant(v, &name)?
                                 } else {
                                     self.add_raw(Expr::Null, p.ty.clone(), &name)?
@@ -479,11 +582,23 @@ impl<'a> Builder<'a> {
                         }
                     }
                     let Some(iface) = iface else {
-                        let gname = if g == Document::ROOT { "the document".to_string() } else { format!("nodegraph '{}'", doc.get(g).name) };
-                        return Err(self.diag(scope, elem, format!("interfacename '{iname}' names no input of {gname}")));
+                        let gname = if g == Document::ROOT {
+                            "the document".to_string()
+                        } else {
+                            format!("nodegraph '{}'", doc.get(g).name)
+                        };
+                        return Err(self.diag(
+                            scope,
+                            elem,
+                            format!("interfacename '{iname}' names no input of {gname}"),
+                        ));
                     };
                     if iface == elem {
-                        return Err(self.diag(scope, elem, format!("input '{iname}' is its own interface")));
+                        return Err(self.diag(
+                            scope,
+                            elem,
+                            format!("input '{iname}' is its own interface"),
+                        ));
                     }
                     let w = Want::Port(scope, iface);
                     return Ok(match self.done.get(&w) {
@@ -501,7 +616,11 @@ impl<'a> Builder<'a> {
                 return Ok(Src::None);
             }
             if ty.is_shader() || matches!(ty, Type::Custom(_) | Type::Multioutput) {
-                return Err(self.diag(scope, elem, format!("input '{}' of type {ty} cannot have a value", e.name)));
+                return Err(self.diag(
+                    scope,
+                    elem,
+                    format!("input '{}' of type {ty} cannot have a value", e.name),
+                ));
             }
             let v = Value::parse(&ty, text).map_err(|err| {
                 let mut d = self.diag(scope, elem, err.to_string());
@@ -515,18 +634,32 @@ impl<'a> Builder<'a> {
                 let idx = match self.graph.params.iter().position(|p| p.name == path) {
                     Some(i) => i,
                     None => {
-                        self.graph.params.push(Param { name: path.clone(), ty: ty.clone(), default: v });
+                        self.graph.params.push(Param {
+                            name: path.clone(),
+                            ty: ty.clone(),
+                            default: v,
+                        });
                         self.graph.params.len() - 1
                     }
                 };
-                return Ok(Src::Ready(self.add_raw(Expr::Param(idx as u32), ty, &name)?));
+                return Ok(Src::Ready(self.add_raw(
+                    Expr::Param(idx as u32),
+                    ty,
+                    &name,
+                )?));
             }
             return Ok(Src::Ready(self.constant(v, &name)?));
         }
         Ok(Src::None)
     }
 
-    fn check_type(&self, scope: ScopeId, elem: ElemId, want: &Type, h: Handle) -> std::result::Result<Handle, Diagnostic> {
+    fn check_type(
+        &self,
+        scope: ScopeId,
+        elem: ElemId,
+        want: &Type,
+        h: Handle,
+    ) -> std::result::Result<Handle, Diagnostic> {
         let got = &self.graph.node(h).ty;
         if want == got || want.name().is_empty() {
             return Ok(h);
@@ -535,7 +668,10 @@ impl<'a> Builder<'a> {
         Err(self.diag(
             scope,
             elem,
-            format!("type mismatch: '{}' is {want} but what it connects to is {got}", e.name),
+            format!(
+                "type mismatch: '{}' is {want} but what it connects to is {got}",
+                e.name
+            ),
         ))
     }
 
@@ -551,7 +687,12 @@ impl<'a> Builder<'a> {
     }
 
     #[allow(clippy::type_complexity)]
-    fn node(&mut self, scope: ScopeId, elem: ElemId, out: &str) -> std::result::Result<std::result::Result<Handle, Vec<Want>>, Diagnostic> {
+    fn node(
+        &mut self,
+        scope: ScopeId,
+        elem: ElemId,
+        out: &str,
+    ) -> std::result::Result<std::result::Result<Handle, Vec<Want>>, Diagnostic> {
         let doc = self.scopes[scope as usize].doc.clone();
         let e = doc.get(elem);
         let def_id = self.nodedef(scope, elem)?;
@@ -565,7 +706,13 @@ impl<'a> Builder<'a> {
         } else {
             match nd.outputs.iter().position(|o| o.name == out) {
                 Some(i) => i,
-                None => return Err(self.diag(scope, elem, format!("node '{}' ({}) has no output '{out}'", e.name, nd.name))),
+                None => {
+                    return Err(self.diag(
+                        scope,
+                        elem,
+                        format!("node '{}' ({}) has no output '{out}'", e.name, nd.name),
+                    ))
+                }
             }
         };
         // Inputs the instance sets that its nodedef lacks.
@@ -579,13 +726,22 @@ impl<'a> Builder<'a> {
         let mut args = Vec::with_capacity(nd.inputs.len());
         let mut needs = vec![];
         for p in &nd.inputs {
-            let inst = doc.children_of(elem, "input").find(|c| doc.get(*c).name == p.name);
+            let inst = doc
+                .children_of(elem, "input")
+                .find(|c| doc.get(*c).name == p.name);
             let src = match inst {
                 Some(c) => {
                     let ce = doc.get(c);
                     if let Some(t) = ce.attr_nonempty("type") {
                         if t != p.ty.name() {
-                            return Err(self.diag(scope, c, format!("type mismatch: input '{}' is declared {t} but {} wants {}", p.name, nd.name, p.ty)));
+                            return Err(self.diag(
+                                scope,
+                                c,
+                                format!(
+                                    "type mismatch: input '{}' is declared {t} but {} wants {}",
+                                    p.name, nd.name, p.ty
+                                ),
+                            ));
                         }
                     }
                     self.source(scope, c)?
@@ -641,42 +797,106 @@ impl<'a> Builder<'a> {
                     None => Ok(Err(vec![w])),
                 }
             }
+            None if nd.origin != crate::library::nodedef::DefOrigin::Builtin => {
+                // A library data node with only target-specific code (for example pbrlib's
+                // roughness_anisotropy): usable only inside a closure network that the host
+                // receives whole; checked once the graph is complete.
+                let d = self.diag(scope, elem, format!("{} has no implementation that mxjit can use (only target-specific source code)", nd.name));
+                let names: Arc<[String]> = nd.inputs.iter().map(|p| p.name.clone()).collect();
+                let expr = Expr::Opaque { nodedef: Arc::from(nd.name.as_str()), names, args };
+                let h = self.add_raw(expr, out_ty, &name)?;
+                self.opaque_data.entry(h).or_insert(d);
+                Ok(Ok(h))
+            }
             None => Err(self.diag(scope, elem, format!("{} has no implementation that mxjit can use (only target-specific source code)", nd.name))),
         }
     }
 
     #[allow(clippy::too_many_arguments)]
-    fn instance_scope(&mut self, scope: ScopeId, elem: ElemId, def_id: DefId, nd: &crate::library::nodedef::NodeDef, args: &[Handle], gdoc: Arc<Document>, gelem: ElemId) -> std::result::Result<ScopeId, Diagnostic> {
+    fn instance_scope(
+        &mut self,
+        scope: ScopeId,
+        elem: ElemId,
+        def_id: DefId,
+        nd: &crate::library::nodedef::NodeDef,
+        args: &[Handle],
+        gdoc: Arc<Document>,
+        gelem: ElemId,
+    ) -> std::result::Result<ScopeId, Diagnostic> {
         if let Some(s) = self.instances.get(&(scope, elem)) {
             return Ok(*s);
         }
         let depth = self.scopes[scope as usize].depth + 1;
         if depth > self.opts.max_nesting {
-            return Err(self.diag(scope, elem, format!("nodegraph instances nest deeper than {} (the limit)", self.opts.max_nesting)));
+            return Err(self.diag(
+                scope,
+                elem,
+                format!(
+                    "nodegraph instances nest deeper than {} (the limit)",
+                    self.opts.max_nesting
+                ),
+            ));
         }
         // A definition that instantiates itself (directly or through others) never ends.
         let mut cur = Some(scope);
         while let Some(c) = cur {
             if let ScopeKind::Instance { def, .. } = self.scopes[c as usize].kind {
                 if def == def_id {
-                    return Err(self.diag(scope, elem, format!("nodegraph definition {} instantiates itself", gdoc.get(gelem).name)));
+                    return Err(self.diag(
+                        scope,
+                        elem,
+                        format!(
+                            "nodegraph definition {} instantiates itself",
+                            gdoc.get(gelem).name
+                        ),
+                    ));
                 }
             }
             cur = self.scopes[c as usize].parent;
         }
-        let bindings = nd.inputs.iter().map(|p| p.name.clone()).zip(args.iter().copied()).collect();
+        let bindings = nd
+            .inputs
+            .iter()
+            .map(|p| p.name.clone())
+            .zip(args.iter().copied())
+            .collect();
         let id = self.scopes.len() as ScopeId;
         let prefix = format!("{}/", self.name_of(scope, elem));
-        self.scopes.push(Scope { doc: gdoc, graph: gelem, parent: Some(scope), kind: ScopeKind::Instance { bindings, def: def_id }, prefix, depth });
+        self.scopes.push(Scope {
+            doc: gdoc,
+            graph: gelem,
+            parent: Some(scope),
+            kind: ScopeKind::Instance {
+                bindings,
+                def: def_id,
+            },
+            prefix,
+            depth,
+        });
         self.instances.insert((scope, elem), id);
         Ok(id)
     }
 
-    fn geomprop(&mut self, scope: ScopeId, elem: ElemId, name: &str, ty: &Type, node_name: &str) -> std::result::Result<Handle, Diagnostic> {
+    fn geomprop(
+        &mut self,
+        scope: ScopeId,
+        elem: ElemId,
+        name: &str,
+        ty: &Type,
+        node_name: &str,
+    ) -> std::result::Result<Handle, Diagnostic> {
         let Some(g) = self.lib.geompropdefs.get(name).cloned() else {
-            return Err(self.diag(scope, elem, format!("defaultgeomprop '{name}' is not a defined geompropdef")));
+            return Err(self.diag(
+                scope,
+                elem,
+                format!("defaultgeomprop '{name}' is not a defined geompropdef"),
+            ));
         };
-        let space = g.space.as_deref().and_then(Space::parse).unwrap_or(Space::Object);
+        let space = g
+            .space
+            .as_deref()
+            .and_then(Space::parse)
+            .unwrap_or(Space::Object);
         let index = g.index.unwrap_or(0);
         let geom = match g.geomprop.as_str() {
             "position" => Geom::Position(space),
@@ -685,19 +905,36 @@ impl<'a> Builder<'a> {
             "bitangent" => Geom::Bitangent(space, index),
             "texcoord" => Geom::Texcoord(index),
             "geomcolor" => Geom::GeomColor(index),
-            other => return Err(self.diag(scope, elem, format!("geompropdef '{name}' reads '{other}', which mxjit does not provide"))),
+            other => {
+                return Err(self.diag(
+                    scope,
+                    elem,
+                    format!("geompropdef '{name}' reads '{other}', which mxjit does not provide"),
+                ))
+            }
         };
         let gty = g.ty.clone();
         let h = self.add_raw(Expr::Geom(geom), gty.clone(), node_name)?;
         if &gty != ty {
-            return Err(self.diag(scope, elem, format!("defaultgeomprop '{name}' is {gty} but the input is {ty}")));
+            return Err(self.diag(
+                scope,
+                elem,
+                format!("defaultgeomprop '{name}' is {gty} but the input is {ty}"),
+            ));
         }
         Ok(h)
     }
 
     /// Geometric and application nodes with constant space/index inputs read the shading
     /// context directly.
-    fn lower_geometric(&mut self, op: Op, nd: &crate::library::nodedef::NodeDef, args: &[Handle], ty: &Type, name: &str) -> std::result::Result<Option<Handle>, Diagnostic> {
+    fn lower_geometric(
+        &mut self,
+        op: Op,
+        nd: &crate::library::nodedef::NodeDef,
+        args: &[Handle],
+        ty: &Type,
+        name: &str,
+    ) -> std::result::Result<Option<Handle>, Diagnostic> {
         let konst = |n: &str| -> Option<Value> {
             let i = nd.inputs.iter().position(|p| p.name == n)?;
             match &self.graph.node(args[i]).expr {
@@ -731,4 +968,3 @@ impl<'a> Builder<'a> {
         }
     }
 }
-

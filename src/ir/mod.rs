@@ -313,7 +313,10 @@ impl Graph {
             }
             if let Expr::Param(p) = n.expr {
                 if p as usize >= self.params.len() {
-                    return Err(format!("node %{i} reads parameter {p} of {}", self.params.len()));
+                    return Err(format!(
+                        "node %{i} reads parameter {p} of {}",
+                        self.params.len()
+                    ));
                 }
             }
         }

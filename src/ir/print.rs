@@ -52,7 +52,11 @@ pub fn print(g: &Graph) -> String {
                 };
                 format!("{} {} {nodedef}{out}({})", op.name(), n.ty, a.join(", "))
             }
-            Expr::Opaque { nodedef, names, args } => {
+            Expr::Opaque {
+                nodedef,
+                names,
+                args,
+            } => {
                 let a: Vec<String> = names
                     .iter()
                     .zip(args)

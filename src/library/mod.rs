@@ -70,7 +70,10 @@ impl Library {
         }
         let id = DefId(self.defs.len() as u32);
         self.by_name.insert(nd.name.clone(), id);
-        self.by_category.entry(nd.node.clone()).or_default().push(id);
+        self.by_category
+            .entry(nd.node.clone())
+            .or_default()
+            .push(id);
         self.defs.push(Arc::new(nd));
         true
     }
@@ -193,7 +196,11 @@ impl Library {
             let mut changed = false;
             while let Some(pos) = nd.meta.iter().position(|(k, _)| k == "inherit") {
                 let base_name = nd.meta[pos].1.clone();
-                let Some(base) = self.by_name.get(&base_name).map(|d| self.defs[d.0 as usize].clone()) else {
+                let Some(base) = self
+                    .by_name
+                    .get(&base_name)
+                    .map(|d| self.defs[d.0 as usize].clone())
+                else {
                     break; // the base may come with a later file
                 };
                 nd.meta.remove(pos);
@@ -241,10 +248,14 @@ impl Library {
             lib.graphs.entry(k.clone()).or_insert_with(|| v.clone());
         }
         for (k, v) in &self.geompropdefs {
-            lib.geompropdefs.entry(k.clone()).or_insert_with(|| v.clone());
+            lib.geompropdefs
+                .entry(k.clone())
+                .or_insert_with(|| v.clone());
         }
         for (k, v) in &self.custom_types {
-            lib.custom_types.entry(k.clone()).or_insert_with(|| v.clone());
+            lib.custom_types
+                .entry(k.clone())
+                .or_insert_with(|| v.clone());
         }
         lib.resolve_inherits();
         Ok(lib)
@@ -291,15 +302,26 @@ pub fn is_closure(ty: &Type) -> bool {
     ty.is_shader() || matches!(ty, Type::Custom(n) if matches!(n.as_str(), "BSDF" | "EDF" | "VDF"))
 }
 
-fn port_from_element(doc: &Document, id: ElemId, is_output: bool) -> std::result::Result<PortDef, Diagnostic> {
+fn port_from_element(
+    doc: &Document,
+    id: ElemId,
+    is_output: bool,
+) -> std::result::Result<PortDef, Diagnostic> {
     let e = doc.get(id);
     let ty = Type::from_name(e.attr("type").unwrap_or(""));
     let mut p = PortDef::new(&e.name, ty.clone());
     let value_attr = if is_output { "default" } else { "value" };
     if let Some(text) = e.attr(value_attr) {
-        if !(text.is_empty() && !ty.is_string() && !ty.is_array()) && !matches!(ty, Type::Custom(_)) && !ty.is_shader() {
+        if !(text.is_empty() && !ty.is_string() && !ty.is_array())
+            && !matches!(ty, Type::Custom(_))
+            && !ty.is_shader()
+        {
             p.value = Some(Value::parse(&ty, text).map_err(|err| {
-                Diagnostic::new(e.attr_span(value_attr).clone(), doc.path(id), err.to_string())
+                Diagnostic::new(
+                    e.attr_span(value_attr).clone(),
+                    doc.path(id),
+                    err.to_string(),
+                )
             })?);
         }
     }
@@ -322,7 +344,10 @@ fn port_from_element(doc: &Document, id: ElemId, is_output: bool) -> std::result
 }
 
 /// Reads a `<nodedef>` element.
-pub fn nodedef_from_element(doc: &Document, id: ElemId) -> std::result::Result<NodeDef, Diagnostic> {
+pub fn nodedef_from_element(
+    doc: &Document,
+    id: ElemId,
+) -> std::result::Result<NodeDef, Diagnostic> {
     let e = doc.get(id);
     // A nodedef without `node` matches no instance (MaterialX accepts it the same way).
     let node = e.attr("node").unwrap_or("");
@@ -376,5 +401,11 @@ pub fn library_line(nd: &NodeDef) -> String {
             format!("{}:{}={}", p.name, p.ty, v)
         })
         .collect();
-    format!("{}\t{}\t{}\t{}", nd.name, nd.node, nd.ty(), inputs.join(" "))
+    format!(
+        "{}\t{}\t{}\t{}",
+        nd.name,
+        nd.node,
+        nd.ty(),
+        inputs.join(" ")
+    )
 }

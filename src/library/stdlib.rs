@@ -2,20 +2,24 @@
 //! interfaces: ports, types, defaults and UI metadata), geompropdefs and units.
 //!
 //! The nodedefs are not listed one by one. Each node family is declared once in
-//! [`families`] as the list of its type variants and a function from a variant to its ports;
-//! this module provides the small vocabulary those tables are written in:
+//! `stdlib/families.rs` as the list of its type variants and a function from a variant to
+//! its ports; this module provides the small vocabulary those tables are written in:
 //!
-//! * type shorthands (`F`, `C3`, `V2`, `M4`, ...) and variant lists ([`each`], [`fa`],
-//!   [`tagged`], [`from`]); a variant has a main type `t` (usually the output type) and a
+//! * type shorthands (`F`, `C3`, `V2`, `M4`, ...) and variant lists (`each`, `fa`,
+//!   `tagged`, `from`); a variant has a main type `t` (usually the output type) and a
 //!   second type `u` (the float of an `FA` variant, the input type of a conversion, ...);
-//! * default specs ([`D`]) that become a `Value` of the port's own type (zero, one, identity,
+//! * default specs (`D`) that become a `Value` of the port's own type (zero, one, identity,
 //!   a splat, an axis, ...);
-//! * port builders ([`inp`], [`out`], [`pass`], [`geom`]) and the [`Tweak`] modifiers for the
+//! * port builders (`inp`, `out`, `pass`, `geom`) and the `Tweak` modifiers for the
 //!   interface attributes (`uniform`, `enum`, units) and the UI metadata.
+//!
+//! The `doc` strings live in a separate text table (`stdlib/docs.rs`), applied after
+//! expansion.
 //!
 //! The definitions are expanded in library order (the order of the MaterialX `stdlib_defs`
 //! document), which matters because nodedef resolution picks the first match.
 
+mod docs;
 mod families;
 
 use crate::library::nodedef::{DefOrigin, NodeDef, PortDef};
@@ -25,6 +29,7 @@ use crate::types::{Type, Value};
 pub fn nodedefs() -> Vec<NodeDef> {
     let mut lib = Lib::default();
     families::define(&mut lib);
+    docs::apply(&mut lib.defs);
     lib.defs
 }
 
@@ -301,34 +306,10 @@ trait Tweak: Sized {
     fn folder(self, folder: &str) -> Self {
         self.m("uifolder", folder)
     }
-    /// `doc`.
-    fn doc(self, doc: &str) -> Self {
-        self.m("doc", doc)
-    }
 }
 
 impl Tweak for PortDef {
     fn port(&mut self) -> &mut PortDef {
-        self
-    }
-}
-
-/// Nodedef-level attributes.
-trait DefTweak {
-    /// `doc`.
-    fn doc(&mut self, doc: &str) -> &mut Self;
-    /// `version` and `isdefaultversion`.
-    fn version(&mut self, version: &str, default: bool) -> &mut Self;
-}
-
-impl DefTweak for NodeDef {
-    fn doc(&mut self, doc: &str) -> &mut Self {
-        self.meta.push(("doc".to_string(), doc.to_string()));
-        self
-    }
-    fn version(&mut self, version: &str, default: bool) -> &mut Self {
-        self.version = Some(version.to_string());
-        self.isdefaultversion = default;
         self
     }
 }
@@ -355,6 +336,11 @@ fn var(suffix: &str, t: &Type, u: &Type) -> Var {
 /// `_<type>` for each type, with `u == t`.
 fn each(ts: &[Type]) -> Vec<Var> {
     ts.iter().map(|t| var(&format!("_{t}"), t, t)).collect()
+}
+
+/// The single unsuffixed variant of a one-off node (`ND_ramp`) with main type `t`.
+fn only(t: &Type) -> Vec<Var> {
+    vec![var("", t, t)]
 }
 
 /// `_<type><tag>` for each type, with second type `u`.

@@ -84,7 +84,10 @@ pub fn nodedef_for(lib: &Library, doc: &Document, id: ElemId) -> Result<DefId, D
             Diagnostic::new(
                 e.attr_span("nodedef").clone(),
                 path.clone(),
-                format!("node '{}' names nodedef '{name}', which is not defined", e.name),
+                format!(
+                    "node '{}' names nodedef '{name}', which is not defined",
+                    e.name
+                ),
             )
         });
     }
@@ -112,10 +115,9 @@ pub fn nodedef_for(lib: &Library, doc: &Document, id: ElemId) -> Result<DefId, D
         if !version_ok || nd.ty() != ty {
             continue;
         }
-        let exact = inputs.iter().all(|(name, t)| {
-            nd.input(name)
-                .is_some_and(|p| p.ty.name() == *t)
-        });
+        let exact = inputs
+            .iter()
+            .all(|(name, t)| nd.input(name).is_some_and(|p| p.ty.name() == *t));
         if exact {
             return Ok(*c);
         }
@@ -140,12 +142,19 @@ pub fn nodedef_for(lib: &Library, doc: &Document, id: ElemId) -> Result<DefId, D
     }
     for c in candidates.iter().take(24) {
         let nd = lib.get(*c);
-        let sig: Vec<String> = nd.inputs.iter().map(|p| format!("{}:{}", p.name, p.ty)).collect();
+        let sig: Vec<String> = nd
+            .inputs
+            .iter()
+            .map(|p| format!("{}:{}", p.name, p.ty))
+            .collect();
         d = d.note(format!(
             "candidate {} -> {}{}: ({})",
             nd.name,
             nd.ty(),
-            nd.version.as_ref().map(|v| format!(" version {v}")).unwrap_or_default(),
+            nd.version
+                .as_ref()
+                .map(|v| format!(" version {v}"))
+                .unwrap_or_default(),
             sig.join(", ")
         ));
     }
@@ -207,12 +216,17 @@ pub fn renderables(doc: &Document) -> Vec<Renderable> {
 
 /// Every node instance with its resolution: (node path, category, type, nodedef name or
 /// `None`), the columns of `mxjit resolve`.
-pub fn resolve_table(lib: &Library, doc: &Document) -> Vec<(String, String, String, Option<String>)> {
+pub fn resolve_table(
+    lib: &Library,
+    doc: &Document,
+) -> Vec<(String, String, String, Option<String>)> {
     node_instances(doc)
         .into_iter()
         .map(|id| {
             let e = doc.get(id);
-            let nd = nodedef_for(lib, doc, id).ok().map(|d| lib.get(d).name.clone());
+            let nd = nodedef_for(lib, doc, id)
+                .ok()
+                .map(|d| lib.get(d).name.clone());
             (
                 doc.path(id),
                 e.category.clone(),

@@ -1,5 +1,6 @@
 //! The stdlib node families, in library order. Each family states its variants once and
 //! how a variant's ports follow from its types (see the parent module for the vocabulary).
+//! Every nodedef is named `ND_<node><variant suffix>`, except the `ND_logical_*` ones.
 
 use super::D::*;
 use super::*;
@@ -16,8 +17,6 @@ const ACESCG: &[f32] = &[0.2722287, 0.6740818, 0.0536895];
 /// A tangent-space normal pointing straight out, as a color (0.5, 0.5, 1).
 const FLAT_NORMAL: &[f32] = &[0.5, 0.5, 1.0];
 const OPAQUE_BLACK: &[f32] = &[0.0, 0.0, 0.0, 1.0];
-const DOC_UV: &str = "The input 2d space. Default is the first texture coordinates.";
-const DOC_P: &str = "The input 3d space. Default is position in object-space.";
 
 /// Every family, in library order.
 pub(super) fn define(lib: &mut Lib) {
@@ -35,7 +34,7 @@ pub(super) fn define(lib: &mut Lib) {
     convolution_logic_organization(lib);
 }
 
-// ---- shared port groups -------------------------------------------------------------------
+// ---- shared port groups and shapes ----------------------------------------------------------
 
 fn uv() -> PortDef {
     geom("texcoord", &V2, "UV0")
@@ -45,36 +44,15 @@ fn pobject() -> PortDef {
     geom("position", &V3, "Pobject")
 }
 
-/// A 2d or 3d flavour of a procedural: `noise2d` samples `texcoord`, `noise3d` `position`.
-struct Dim {
-    suffix: &'static str,
-    group: &'static str,
-    coord: fn() -> PortDef,
-    coord_doc: &'static str,
-    /// The vector type of the space.
-    vec: Type,
-}
+/// A 2d or 3d flavour of a procedural: (name suffix, nodegroup, coordinate input).
+type Dim = (&'static str, &'static str, fn() -> PortDef);
 
+/// `noise2d` samples `texcoord`, `noise3d` `position`.
 fn dims() -> [Dim; 2] {
-    [
-        Dim {
-            suffix: "2d",
-            group: "procedural2d",
-            coord: uv,
-            coord_doc: DOC_UV,
-            vec: V2,
-        },
-        Dim {
-            suffix: "3d",
-            group: "procedural3d",
-            coord: pobject,
-            coord_doc: DOC_P,
-            vec: V3,
-        },
-    ]
+    [("2d", "procedural2d", uv), ("3d", "procedural3d", pobject)]
 }
 
-/// The world-space shading frame an input set defaults to.
+/// The world-space shading frame.
 fn world_frame() -> Vec<PortDef> {
     vec![
         geom("normal", &V3, "Nworld"),
@@ -83,42 +61,27 @@ fn world_frame() -> Vec<PortDef> {
     ]
 }
 
-fn documented_world_frame() -> Vec<PortDef> {
-    let docs = [
-        "Surface normal; defaults to the current world-space normal.",
-        "Surface tangent vector, defaults to the current world-space tangent vector.",
-        "Surface bitangent vector, defaults to the current world-space bitangent vector.",
-    ];
-    world_frame()
-        .into_iter()
-        .zip(docs)
-        .map(|(p, d)| p.doc(d))
-        .collect()
-}
-
 fn lumacoeffs() -> PortDef {
-    inp("lumacoeffs", &C3, L(ACESCG))
-        .menu(LUMA_SPACES)
-        .menu_values(LUMA_COEFFS)
+    let p = inp("lumacoeffs", &C3, L(ACESCG));
+    p.menu(LUMA_SPACES).menu_values(LUMA_COEFFS)
 }
 
 /// The filtering and frame inputs that end the file-based texture nodes (`image` labels them).
 fn file_tail(labels: bool) -> Vec<PortDef> {
     let label = |p: PortDef, name: &str| if labels { p.ui(name) } else { p };
     vec![
+        label(inp("filtertype", &S, Str("linear")), "Filter Type").menu(FILTERS),
+        label(inp("framerange", &S, Zero), "Frame Range"),
+        label(inp("frameoffset", &I, Zero), "Frame Offset"),
         label(
-            inp("filtertype", &S, Str("linear")).menu(FILTERS),
-            "Filter Type",
-        )
-        .uni(),
-        label(inp("framerange", &S, Zero), "Frame Range").uni(),
-        label(inp("frameoffset", &I, Zero), "Frame Offset").uni(),
-        label(
-            inp("frameendaction", &S, Str("constant")).menu(ADDRESS_MODES),
+            inp("frameendaction", &S, Str("constant")),
             "Frame End Action",
         )
-        .uni(),
+        .menu(ADDRESS_MODES),
     ]
+    .into_iter()
+    .map(Tweak::uni)
+    .collect()
 }
 
 /// The tile placement controls of the hex-tiling nodes.
@@ -135,7 +98,7 @@ fn hextile_controls() -> Vec<PortDef> {
     ]
 }
 
-/// `in` -> `out` of the variant's types, passing `in` through.
+/// `in` (type u) -> `out` (type t), passing `in` through.
 fn unary(lib: &mut Lib, node: &str, group: &str, vars: &[Var], d: D) {
     lib.fam(node, group, vars, |v| {
         (vec![inp("in", &v.u, d)], vec![pass(&v.t, "in")])
@@ -145,10 +108,17 @@ fn unary(lib: &mut Lib, node: &str, group: &str, vars: &[Var], d: D) {
 /// `in1` (type t) op `in2` (type u), passing `in1` through.
 fn binary(lib: &mut Lib, node: &str, vars: &[Var], d1: D, d2: D) {
     lib.fam(node, "math", vars, |v| {
-        (
-            vec![inp("in1", &v.t, d1), inp("in2", &v.u, d2)],
-            vec![pass(&v.t, "in1")],
-        )
+        let ins = vec![inp("in1", &v.t, d1), inp("in2", &v.u, d2)];
+        (ins, vec![pass(&v.t, "in1")])
+    });
+}
+
+/// `in` (type t) adjusted by controls of type u, passing `in` through.
+fn adjust(lib: &mut Lib, node: &str, group: &str, vars: &[Var], controls: &[(&str, D)]) {
+    lib.fam(node, group, vars, |v| {
+        let mut ins = vec![inp("in", &v.t, Zero)];
+        ins.extend(controls.iter().map(|(name, d)| inp(name, &v.u, *d)));
+        (ins, vec![pass(&v.t, "in")])
     });
 }
 
@@ -160,48 +130,35 @@ fn with_fa() -> Vec<Var> {
 // ---- families -------------------------------------------------------------------------------
 
 fn materials_and_shaders(lib: &mut Lib) {
-    let shaders = vec![
-        inp("surfaceshader", &SURF, Zero),
-        inp("backsurfaceshader", &SURF, Zero),
-        inp("displacementshader", &DISP, Zero),
-    ];
-    let material = || vec![out(&MAT, No)];
-    lib.add(
-        "ND_surfacematerial",
-        "surfacematerial",
-        "material",
-        (shaders, material()),
-    );
-    let volume = vec![inp("volumeshader", &VOL, Zero)];
-    lib.add(
-        "ND_volumematerial",
-        "volumematerial",
-        "material",
-        (volume, material()),
-    );
-    let unlit = vec![
-        inp("emission", &F, One).doc("Surface emission amount."),
-        inp("emission_color", &C3, One).doc("Surface emission color."),
-        inp("transmission", &F, Zero).doc("Surface transmission amount."),
-        inp("transmission_color", &C3, One).doc("Surface transmission color."),
-        inp("opacity", &F, One).doc("Surface cutout opacity."),
-    ];
-    lib.add(
-        "ND_surface_unlit",
-        "surface_unlit",
-        "shader",
-        (unlit, vec![out(&SURF, No)]),
-    )
-    .doc("Construct a surface shader from emission and transmission values.");
+    lib.fam("surfacematerial", "material", &only(&MAT), |v| {
+        let ins = vec![
+            inp("surfaceshader", &SURF, Zero),
+            inp("backsurfaceshader", &SURF, Zero),
+            inp("displacementshader", &DISP, Zero),
+        ];
+        (ins, vec![out(&v.t, No)])
+    });
+    lib.fam("volumematerial", "material", &only(&MAT), |v| {
+        (vec![inp("volumeshader", &VOL, Zero)], vec![out(&v.t, No)])
+    });
+    lib.fam("surface_unlit", "shader", &only(&SURF), |v| {
+        let ins = vec![
+            inp("emission", &F, One),
+            inp("emission_color", &C3, One),
+            inp("transmission", &F, Zero),
+            inp("transmission_color", &C3, One),
+            inp("opacity", &F, One),
+        ];
+        (ins, vec![out(&v.t, No)])
+    });
 }
 
 fn textures(lib: &mut Lib) {
     lib.fam("image", "texture2d", &each(&FCV), |v| {
         let address = |axis: &str| {
-            inp(&format!("{axis}addressmode"), &S, Str("periodic"))
-                .menu(ADDRESS_MODES)
-                .ui(&format!("Address Mode {}", axis.to_uppercase()))
-                .uni()
+            let p = inp(&format!("{axis}addressmode"), &S, Str("periodic"));
+            let label = format!("Address Mode {}", axis.to_uppercase());
+            p.menu(ADDRESS_MODES).ui(&label).uni()
         };
         let head = vec![
             inp("file", &FILE, Zero).ui("Filename").uni(),
@@ -225,21 +182,18 @@ fn textures(lib: &mut Lib) {
         ];
         ([head, file_tail(false)].concat(), vec![out(&v.t, Zero)])
     });
-    let latlong = vec![
-        inp("file", &FILE, Zero).uni().ui("Filename"),
-        inp("default", &C3, Zero).ui("Default Color"),
-        inp("viewdir", &V3, Axis(2)).ui("View Direction"),
-        inp("rotation", &F, Zero)
-            .degrees()
-            .range("0", "360")
-            .ui("Longitude Offset"),
-    ];
-    lib.add(
-        "ND_latlongimage",
-        "latlongimage",
-        "texture2d",
-        (latlong, vec![out(&C3, Zero)]),
-    );
+    lib.fam("latlongimage", "texture2d", &only(&C3), |v| {
+        let ins = vec![
+            inp("file", &FILE, Zero).uni().ui("Filename"),
+            inp("default", &v.t, Zero).ui("Default Color"),
+            inp("viewdir", &V3, Axis(2)).ui("View Direction"),
+            inp("rotation", &F, Zero)
+                .degrees()
+                .range("0", "360")
+                .ui("Longitude Offset"),
+        ];
+        (ins, vec![out(&v.t, Zero)])
+    });
     lib.fam("hextiledimage", "texture2d", &each(&[C3, C4]), |v| {
         let head = vec![
             inp("file", &FILE, Zero).uni(),
@@ -247,10 +201,8 @@ fn textures(lib: &mut Lib) {
             uv(),
         ];
         let tail = vec![inp("falloffcontrast", &F, Splat(0.5)), lumacoeffs()];
-        (
-            [head, hextile_controls(), tail].concat(),
-            vec![out(&v.t, Zero)],
-        )
+        let ins = [head, hextile_controls(), tail].concat();
+        (ins, vec![out(&v.t, Zero)])
     });
     lib.fam("triplanarprojection", "texture3d", &each(&FCV), |v| {
         let per_axis = |prefix: &str, ty: &Type| {
@@ -266,13 +218,11 @@ fn textures(lib: &mut Lib) {
                 .uni(),
             inp("blend", &F, One).range("0.0", "1.0"),
         ];
-        let ins = [
-            per_axis("file", &FILE).to_vec(),
-            per_axis("layer", &S).to_vec(),
-            rest,
-            file_tail(false),
-        ];
-        (ins.concat(), vec![out(&v.t, Zero)])
+        let files = [per_axis("file", &FILE), per_axis("layer", &S)].concat();
+        (
+            [files, rest, file_tail(false)].concat(),
+            vec![out(&v.t, Zero)],
+        )
     });
 }
 
@@ -283,62 +233,54 @@ fn procedurals(lib: &mut Lib) {
         (vec![value], vec![out(&v.t, Base)])
     });
 
-    // ramp: up to ten (interval, color) control points.
+    // ramp: up to ten (interval, color) control points; ramp_gradient handles one of them.
     let unit = |p: PortDef| p.range("0", "1");
     let rgba = |p: PortDef| p.range("0,0,0,0", "1,1,1,1");
     let interpolation = || {
-        inp("interpolation", &I, Int(1))
-            .menu(INTERPOLATIONS)
-            .menu_values("0,1,2")
+        let p = inp("interpolation", &I, Int(1));
+        p.menu(INTERPOLATIONS).menu_values("0,1,2")
     };
-    let mut ramp = vec![
-        uv(),
-        inp("type", &I, Zero)
-            .menu("standard,radial,circular,box")
-            .menu_values("0,1,2,3"),
-        interpolation(),
-        inp("num_intervals", &I, Int(2)).range("2", "10"),
-    ];
-    for k in 1..=10 {
-        let first = k == 1;
-        ramp.push(unit(inp(
-            &format!("interval{k}"),
-            &F,
-            if first { Zero } else { One },
-        )));
-        let color = if first { L(OPAQUE_BLACK) } else { One };
-        ramp.push(rgba(inp(&format!("color{k}"), &C4, color)));
-    }
-    lib.add(
-        "ND_ramp",
-        "ramp",
-        "procedural2d",
-        (ramp, vec![out(&C4, No)]),
-    );
-    let gradient = vec![
-        unit(inp("x", &F, Zero)),
-        unit(inp("interval1", &F, Zero)),
-        unit(inp("interval2", &F, One)),
-        rgba(inp("color1", &C4, L(OPAQUE_BLACK))),
-        rgba(inp("color2", &C4, One)),
-        interpolation(),
-        rgba(inp("prev_color", &C4, L(OPAQUE_BLACK))),
-        inp("interval_num", &I, Int(1)),
-        inp("num_intervals", &I, Int(2)),
-    ];
-    lib.add(
-        "ND_ramp_gradient",
-        "ramp_gradient",
-        "procedural2d",
-        (gradient, vec![out(&C4, No)]),
-    );
+    lib.fam("ramp", "procedural2d", &only(&C4), |v| {
+        let kind = inp("type", &I, Zero).menu("standard,radial,circular,box");
+        let mut ins = vec![
+            uv(),
+            kind.menu_values("0,1,2,3"),
+            interpolation(),
+            inp("num_intervals", &I, Int(2)).range("2", "10"),
+        ];
+        for k in 1..=10 {
+            let (interval, color) = if k == 1 {
+                (Zero, L(OPAQUE_BLACK))
+            } else {
+                (One, One)
+            };
+            ins.push(unit(inp(&format!("interval{k}"), &F, interval)));
+            ins.push(rgba(inp(&format!("color{k}"), &v.t, color)));
+        }
+        (ins, vec![out(&v.t, No)])
+    });
+    lib.fam("ramp_gradient", "procedural2d", &only(&C4), |v| {
+        let ins = vec![
+            unit(inp("x", &F, Zero)),
+            unit(inp("interval1", &F, Zero)),
+            unit(inp("interval2", &F, One)),
+            rgba(inp("color1", &v.t, L(OPAQUE_BLACK))),
+            rgba(inp("color2", &v.t, One)),
+            interpolation(),
+            rgba(inp("prev_color", &v.t, L(OPAQUE_BLACK))),
+            inp("interval_num", &I, Int(1)),
+            inp("num_intervals", &I, Int(2)),
+        ];
+        (ins, vec![out(&v.t, No)])
+    });
 
-    let corners: [(&str, &[&str]); 3] = [
+    // Gradients between values at the sides or corners of the texture space.
+    let ramps: [(&str, &[&str]); 3] = [
         ("ramplr", &["valuel", "valuer"]),
         ("ramptb", &["valuet", "valueb"]),
         ("ramp4", &["valuetl", "valuetr", "valuebl", "valuebr"]),
     ];
-    for (node, values) in corners {
+    for (node, values) in ramps {
         lib.fam(node, "procedural2d", &each(&FCV), |v| {
             let mut ins: Vec<PortDef> = values.iter().map(|n| inp(n, &v.t, Zero)).collect();
             ins.push(uv());
@@ -369,45 +311,42 @@ fn procedurals(lib: &mut Lib) {
 fn noises(lib: &mut Lib) {
     // Amplitudes are vectors of the output's lanes (a float for float and FA variants).
     let amplitude = |v: &Var| inp("amplitude", &as_vector(&v.u), One);
-    for d in dims() {
-        lib.fam(&format!("noise{}", d.suffix), d.group, &with_fa(), |v| {
-            let ins = vec![amplitude(v), inp("pivot", &F, Zero), (d.coord)()];
+    for (dim, group, coord) in dims() {
+        lib.fam(&format!("noise{dim}"), group, &with_fa(), |v| {
+            let ins = vec![amplitude(v), inp("pivot", &F, Zero), coord()];
             (ins, vec![out(&v.t, Zero)])
         });
     }
-    for d in dims() {
-        lib.fam(&format!("fractal{}", d.suffix), d.group, &with_fa(), |v| {
+    for (dim, group, coord) in dims() {
+        lib.fam(&format!("fractal{dim}"), group, &with_fa(), |v| {
             let ins = vec![
                 amplitude(v),
                 inp("octaves", &I, Int(3)),
                 inp("lacunarity", &F, Splat(2.0)),
                 inp("diminish", &F, Splat(0.5)),
-                (d.coord)(),
+                coord(),
             ];
             (ins, vec![out(&v.t, Zero)])
         });
     }
-    for d in dims() {
-        lib.fam(
-            &format!("cellnoise{}", d.suffix),
-            d.group,
-            &each(&[F]),
-            |v| (vec![(d.coord)()], vec![out(&v.t, Zero)]),
-        );
+    for (dim, group, coord) in dims() {
+        lib.fam(&format!("cellnoise{dim}"), group, &each(&[F]), |v| {
+            (vec![coord()], vec![out(&v.t, Zero)])
+        });
     }
     let cell_style = || {
         inp("style", &I, Zero)
             .menu("Distance,Solid")
             .menu_values("0,1")
     };
-    for d in dims() {
+    for (dim, group, coord) in dims() {
         lib.fam(
-            &format!("worleynoise{}", d.suffix),
-            d.group,
+            &format!("worleynoise{dim}"),
+            group,
             &each(&[F, V2, V3]),
             |v| {
                 let ins = vec![
-                    (d.coord)(),
+                    coord(),
                     inp("jitter", &F, One),
                     cell_style().ui("Cell Style"),
                 ];
@@ -415,129 +354,66 @@ fn noises(lib: &mut Lib) {
             },
         );
     }
-    for d in dims() {
-        let n = d.vec.lanes().unwrap();
-        let tuple = |x: &str| vec![x; n].join(",");
-        let common = |p: PortDef| p.folder("Common");
-        let post = |p: PortDef| p.folder("Post Process");
-        let fractal = |p: PortDef| p.folder("Fractal");
-        let ins = vec![
-            common((d.coord)()).doc(d.coord_doc),
-            common(inp("freq", &d.vec, One))
-                .ui("Frequency")
-                .doc(&format!(
-                    "Adjusts the noise frequency, with higher values producing smaller noise \
-                 shapes. Default is ({}).",
-                    tuple("1")
-                )),
-            common(inp("offset", &d.vec, Zero))
-                .ui("Offset")
-                .doc(&format!(
-                    "Shift the noise in {} space. Default is ({}).",
-                    d.suffix,
-                    tuple("0")
-                )),
-            common(inp("jitter", &F, One))
-                .ui("Jitter")
-                .soft("0.0", "1.0")
-                .doc(
-                    "Adjust uniformity of Worley noise; for other noise types jitters the results.",
-                ),
-            post(inp("outmin", &F, Zero))
-                .ui("Output Min")
-                .doc("The lowest values fit to the noise. Default is 0.0."),
-            post(inp("outmax", &F, One))
-                .ui("Output Max")
-                .doc("The highest values fit to the noise. Default is 1.0."),
-            post(inp("clampoutput", &B, Bool(true)))
-                .ui("Clamp Output")
-                .doc("Clamp the output to the min and max output values."),
-            fractal(inp("octaves", &I, Int(3)))
-                .ui("Octaves")
-                .doc("The number of octaves of Fractal noise to be generated. Default is 3."),
-            fractal(inp("lacunarity", &F, Splat(2.0)))
-                .ui("Lacunarity")
-                .doc(
-                    "The exponential scale between successive octaves of Fractal noise. \
-                 Default is 2.0.",
-                ),
-            fractal(inp("diminish", &F, Splat(0.5)))
-                .ui("Diminish")
-                .soft("0.0", "1.0")
-                .doc(
-                    "The rate at which noise amplitude is diminished for each octave of \
-                     Fractal noise. Default is 0.5.",
-                ),
-            common(inp("type", &I, Zero))
-                .ui("Noise Type")
-                .soft("0", "3")
-                .menu("Perlin,Cell,Worley,Fractal")
-                .menu_values("0,1,2,3")
-                .doc(
-                    "Menu to select the type of noise: Perlin, Cell, Worley, or Fractal. \
-                     Default is Perlin.",
-                ),
-            cell_style()
-                .ui("Worley Cell Style")
-                .doc("Sets the style of cell used when Noise Type is set to Worley."),
-        ];
-        let name = format!("ND_unifiednoise{}_float", d.suffix);
-        let node = format!("unifiednoise{}", d.suffix);
-        lib.add(&name, &node, d.group, (ins, vec![out(&F, Zero)]));
+    for (dim, group, coord) in dims() {
+        lib.fam(&format!("unifiednoise{dim}"), group, &each(&[F]), |v| {
+            let space = coord().ty;
+            let common = |p: PortDef| p.folder("Common");
+            let post = |p: PortDef| p.folder("Post Process");
+            let fractal = |p: PortDef| p.folder("Fractal");
+            let kind = inp("type", &I, Zero).menu("Perlin,Cell,Worley,Fractal");
+            let ins = vec![
+                common(coord()),
+                common(inp("freq", &space, One)).ui("Frequency"),
+                common(inp("offset", &space, Zero)).ui("Offset"),
+                common(inp("jitter", &F, One))
+                    .ui("Jitter")
+                    .soft("0.0", "1.0"),
+                post(inp("outmin", &F, Zero)).ui("Output Min"),
+                post(inp("outmax", &F, One)).ui("Output Max"),
+                post(inp("clampoutput", &B, Bool(true))).ui("Clamp Output"),
+                fractal(inp("octaves", &I, Int(3))).ui("Octaves"),
+                fractal(inp("lacunarity", &F, Splat(2.0))).ui("Lacunarity"),
+                fractal(inp("diminish", &F, Splat(0.5)))
+                    .ui("Diminish")
+                    .soft("0.0", "1.0"),
+                common(kind.menu_values("0,1,2,3"))
+                    .ui("Noise Type")
+                    .soft("0", "3"),
+                cell_style().ui("Worley Cell Style"),
+            ];
+            (ins, vec![out(&v.t, Zero)])
+        });
     }
-    for d in dims() {
-        let ins = [
-            vec![
-                inp("size", &F, Splat(0.01)).doc("Size of individual flakes."),
-                inp("roughness", &F, Splat(0.1)).doc("Roughness of the flake normal distribution."),
-                inp("coverage", &F, Splat(0.5))
-                    .doc("Density of flake coverage (0 = no flakes, 1 = full coverage)."),
-                (d.coord)().doc(d.coord_doc),
-            ],
-            documented_world_frame(),
-        ];
-        let outs = vec![
-            outp("id", &I, Zero).doc(
-                "Stable pseudo-random integer label for the selected flake, not guaranteed \
-                 to be unique (0 for no flake).",
-            ),
-            outp("rand", &F, Zero)
-                .doc("Random value per flake for additional variation (0 for no flake)."),
-            outp("presence", &F, Zero).doc(
-                "Depth-based presence value per flake for additional variation (0 for no \
-                 flake).",
-            ),
-            // The reference writes the geomprop name as the default of this output; it is not
-            // a vector3 value, so it is kept as metadata.
-            outp("flakenormal", &V3, No)
-                .m("default", "Nworld")
-                .doc("The computed flake normal (base normal if no flake present)."),
-        ];
-        let node = format!("flake{}", d.suffix);
-        lib.add(&format!("ND_{node}"), &node, d.group, (ins.concat(), outs));
+    for (dim, group, coord) in dims() {
+        lib.fam(&format!("flake{dim}"), group, &only(&I), |v| {
+            let head = vec![
+                inp("size", &F, Splat(0.01)),
+                inp("roughness", &F, Splat(0.1)),
+                inp("coverage", &F, Splat(0.5)),
+                coord(),
+            ];
+            let outs = vec![
+                outp("id", &v.t, Zero),
+                outp("rand", &F, Zero),
+                outp("presence", &F, Zero),
+                // The reference gives the geomprop name as this output's default; not being
+                // a vector3 value, it is kept as metadata.
+                outp("flakenormal", &V3, No).m("default", "Nworld"),
+            ];
+            ([head, world_frame()].concat(), outs)
+        });
     }
 }
 
 fn randoms_and_patterns(lib: &mut Lib) {
     lib.fam("randomfloat", "procedural", &from(&[F, I], &F), |v| {
-        // Only the float-seeded variant documents its inputs.
-        let doc = |p: PortDef, d: &str| if v.u == F { p.doc(d) } else { p };
         let ins = vec![
-            doc(
-                inp("in", &v.u, Zero).ui("Input"),
-                "Initial randomization seed.",
-            ),
-            doc(
-                inp("min", &F, Zero).ui("Minimum"),
-                "The minimum output value.",
-            ),
-            doc(
-                inp("max", &F, One).ui("Maximum"),
-                "The maximum output value.",
-            ),
-            doc(inp("seed", &I, Zero).ui("Seed"), "Additional seed."),
+            inp("in", &v.u, Zero).ui("Input"),
+            inp("min", &F, Zero).ui("Minimum"),
+            inp("max", &F, One).ui("Maximum"),
+            inp("seed", &I, Zero).ui("Seed"),
         ];
-        (ins, vec![out(&F, No)])
+        (ins, vec![out(&v.t, No)])
     });
     lib.fam("randomcolor", "procedural3d", &from(&[F, I], &C3), |v| {
         let unit = |name: &str, d: D, label: &str| inp(name, &F, d).ui(label).soft("0.0", "1.0");
@@ -551,49 +427,30 @@ fn randoms_and_patterns(lib: &mut Lib) {
             unit("brightnesshigh", One, "Brightness High"),
             inp("seed", &I, Zero).ui("Seed"),
         ];
-        (ins, vec![out(&C3, No)])
+        (ins, vec![out(&v.t, No)])
     });
-    let checker = vec![
-        inp("color1", &C3, One)
-            .ui("Color 1")
-            .doc("The first color used in the checkerboard pattern."),
-        inp("color2", &C3, Zero)
-            .ui("Color 2")
-            .doc("The second color used in the checkerboard pattern."),
-        inp("uvtiling", &V2, Splat(8.0)).ui("UV Tiling").doc(
-            "The tiling of the checkerboard pattern along each axis, with higher values \
-             producing smaller squares. Default is (8, 8).",
-        ),
-        inp("uvoffset", &V2, Zero)
-            .ui("UV Offset")
-            .doc("The offset of the checkerboard pattern along each axis. Default is (0, 0)."),
-        uv().ui("Texture Coordinates").doc(DOC_UV),
-    ];
-    lib.add(
-        "ND_checkerboard_color3",
-        "checkerboard",
-        "procedural2d",
-        (checker, vec![out(&C3, No)]),
-    );
-
-    // Shapes: a float mask around `center`.
-    lib.fam("line", "procedural2d", &each(&[F]), |v| {
+    lib.fam("checkerboard", "procedural2d", &each(&[C3]), |v| {
         let ins = vec![
-            uv(),
-            inp("center", &V2, Zero),
-            inp("radius", &F, Splat(0.1)),
-            inp("point1", &V2, Splat(0.25)),
-            inp("point2", &V2, Splat(0.75)),
+            inp("color1", &v.t, One).ui("Color 1"),
+            inp("color2", &v.t, Zero).ui("Color 2"),
+            inp("uvtiling", &V2, Splat(8.0)).ui("UV Tiling"),
+            inp("uvoffset", &V2, Zero).ui("UV Offset"),
+            uv().ui("Texture Coordinates"),
         ];
         (ins, vec![out(&v.t, No)])
     });
-    for node in ["circle", "cloverleaf", "hexagon"] {
+
+    // Shapes: a float mask around `center`; the line runs between two points.
+    for node in ["line", "circle", "cloverleaf", "hexagon"] {
         lib.fam(node, "procedural2d", &each(&[F]), |v| {
-            let ins = vec![
-                uv(),
-                inp("center", &V2, Zero),
-                inp("radius", &F, Splat(0.5)),
-            ];
+            let mut ins = vec![uv(), inp("center", &V2, Zero)];
+            if node == "line" {
+                ins.push(inp("radius", &F, Splat(0.1)));
+                ins.push(inp("point1", &V2, Splat(0.25)));
+                ins.push(inp("point2", &V2, Splat(0.75)));
+            } else {
+                ins.push(inp("radius", &F, Splat(0.5)));
+            }
             (ins, vec![out(&v.t, No)])
         });
     }
@@ -620,6 +477,7 @@ fn randoms_and_patterns(lib: &mut Lib) {
 }
 
 fn geometric(lib: &mut Lib) {
+    let g = "geometric";
     let space = || inp("space", &S, Str("object")).menu(SPACES).uni();
     let index = || inp("index", &I, Zero).uni();
     let frame = [
@@ -629,7 +487,7 @@ fn geometric(lib: &mut Lib) {
         ("bitangent", true, Axis(2)),
     ];
     for (node, indexed, d) in frame {
-        lib.fam(node, "geometric", &each(&[V3]), |v| {
+        lib.fam(node, g, &each(&[V3]), |v| {
             let ins = if indexed {
                 vec![space(), index()]
             } else {
@@ -639,68 +497,40 @@ fn geometric(lib: &mut Lib) {
         });
     }
     for (node, types) in [("texcoord", &[V2, V3][..]), ("geomcolor", &[F, C3, C4][..])] {
-        lib.fam(node, "geometric", &each(types), |v| {
+        lib.fam(node, g, &each(types), |v| {
             (vec![index()], vec![out(&v.t, Zero)])
         });
     }
     let props = [I, B, F, C3, C4, V2, V3, V4];
-    lib.fam("geompropvalue", "geometric", &each(&props), |v| {
+    lib.fam("geompropvalue", g, &each(&props), |v| {
         let ins = vec![inp("geomprop", &S, Zero).uni(), inp("default", &v.t, Zero)];
         (ins, vec![out(&v.t, Zero)])
     });
-    lib.fam(
-        "geompropvalueuniform",
-        "geometric",
-        &each(&[S, FILE]),
-        |v| {
-            let ins = vec![
-                inp("geomprop", &S, Zero).uni(),
-                inp("default", &v.t, Zero).uni(),
-            ];
-            (ins, vec![out(&v.t, Zero).uni()])
-        },
-    );
-    let labels = ["Normal", "Tangent", "Bitangent"];
-    let bump = [
-        vec![
-            inp("height", &F, Zero)
-                .ui("Height")
-                .soft("0.0", "1.0")
-                .doc("Amount to offset the surface normal."),
-            inp("scale", &F, One)
-                .ui("Scale")
-                .soft("0.0", "1.0")
-                .doc("Scalar to adjust the height amount."),
-        ],
-        documented_world_frame()
-            .into_iter()
-            .zip(labels)
-            .map(|(p, l)| p.ui(l))
-            .collect(),
-    ];
-    let bumped =
-        out(&V3, No).doc("Offset surface normal; connect this to a shader's 'normal' input.");
-    lib.add(
-        "ND_bump_vector3",
-        "bump",
-        "geometric",
-        (bump.concat(), vec![bumped]),
-    );
+    lib.fam("geompropvalueuniform", g, &each(&[S, FILE]), |v| {
+        let ins = vec![
+            inp("geomprop", &S, Zero).uni(),
+            inp("default", &v.t, Zero).uni(),
+        ];
+        (ins, vec![out(&v.t, Zero).uni()])
+    });
+    lib.fam("bump", g, &each(&[V3]), |v| {
+        let labels = ["Normal", "Tangent", "Bitangent"];
+        let frame = world_frame().into_iter().zip(labels).map(|(p, l)| p.ui(l));
+        let mut ins = vec![
+            inp("height", &F, Zero).ui("Height").soft("0.0", "1.0"),
+            inp("scale", &F, One).ui("Scale").soft("0.0", "1.0"),
+        ];
+        ins.extend(frame);
+        (ins, vec![out(&v.t, No)])
+    });
 
     // Application.
-    lib.add(
-        "ND_frame_float",
-        "frame",
-        "application",
-        (vec![], vec![out(&F, One)]),
-    );
-    let fps = vec![inp("fps", &F, Splat(24.0))];
-    lib.add(
-        "ND_time_float",
-        "time",
-        "application",
-        (fps, vec![out(&F, Zero)]),
-    );
+    lib.fam("frame", "application", &each(&[F]), |v| {
+        (vec![], vec![out(&v.t, One)])
+    });
+    lib.fam("time", "application", &each(&[F]), |v| {
+        (vec![inp("fps", &F, Splat(24.0))], vec![out(&v.t, Zero)])
+    });
 }
 
 fn math(lib: &mut Lib) {
@@ -708,8 +538,8 @@ fn math(lib: &mut Lib) {
     let sums = [
         each(&[F, I, C3, C4, V2, V3, V4, M3, M4]),
         fa(&[C3, C4, V2, V3, V4, M3, M4]),
-    ]
-    .concat();
+    ];
+    let sums = sums.concat();
     binary(lib, "add", &sums, Base, Zero);
     binary(lib, "subtract", &sums, Base, Zero);
     let products = [each(&[F, C3, C4, V2, V3, V4, M3, M4]), fa(&CV)].concat();
@@ -717,10 +547,7 @@ fn math(lib: &mut Lib) {
     binary(lib, "divide", &products, Base, One);
     binary(lib, "modulo", &with_fa(), Zero, One);
     unary(lib, "fract", "math", &each(&FCV), Zero);
-    lib.fam("invert", "math", &with_fa(), |v| {
-        let ins = vec![inp("in", &v.t, Zero), inp("amount", &v.u, One)];
-        (ins, vec![pass(&v.t, "in")])
-    });
+    adjust(lib, "invert", "math", &with_fa(), &[("amount", One)]);
     unary(lib, "absval", "math", &each(&FCV), Zero);
     // Rounding; the integer variants round a float.
     let rounding = [each(&FCV), vec![var("_integer", &I, &F)]].concat();
@@ -747,21 +574,20 @@ fn math(lib: &mut Lib) {
         }
     }
     unary(lib, "sign", "math", &each(&FCV), Zero);
-    lib.fam("clamp", "math", &with_fa(), |v| {
-        let ins = vec![
-            inp("in", &v.t, Zero),
-            inp("low", &v.u, Zero),
-            inp("high", &v.u, One),
-        ];
-        (ins, vec![pass(&v.t, "in")])
-    });
+    adjust(
+        lib,
+        "clamp",
+        "math",
+        &with_fa(),
+        &[("low", Zero), ("high", One)],
+    );
     binary(lib, "min", &with_fa(), Zero, Zero);
     binary(lib, "max", &with_fa(), Zero, Zero);
 
     // Reductions to a float.
     for node in ["mincomponent", "maxcomponent"] {
         lib.fam(node, "math", &from(&CV, &F), |v| {
-            (vec![inp("in", &v.u, Zero)], vec![out(&F, Zero)])
+            (vec![inp("in", &v.u, Zero)], vec![out(&v.t, Zero)])
         });
     }
 
@@ -769,25 +595,26 @@ fn math(lib: &mut Lib) {
     let vectors = [V2, V3, V4];
     unary(lib, "normalize", "math", &each(&vectors), Zero);
     lib.fam("magnitude", "math", &from(&vectors, &F), |v| {
-        (vec![inp("in", &v.u, Zero)], vec![out(&F, Zero)])
+        (vec![inp("in", &v.u, Zero)], vec![out(&v.t, Zero)])
     });
     lib.fam("distance", "math", &from(&vectors, &F), |v| {
         let ins = vec![
             inp("in1", &v.u, Zero).ui("in1"),
             inp("in2", &v.u, Zero).ui("in2"),
         ];
-        (ins, vec![out(&F, No)])
+        (ins, vec![out(&v.t, No)])
     });
     lib.fam("dotproduct", "math", &from(&vectors, &F), |v| {
         let ins = vec![inp("in1", &v.u, Zero), inp("in2", &v.u, Zero)];
-        (ins, vec![out(&F, Zero)])
+        (ins, vec![out(&v.t, Zero)])
     });
     binary(lib, "crossproduct", &each(&[V3]), Zero, Zero);
-    for (node, d) in [
+    let transforms = [
         ("transformpoint", Zero),
         ("transformvector", Zero),
         ("transformnormal", Axis(2)),
-    ] {
+    ];
+    for (node, d) in transforms {
         lib.fam(node, "math", &each(&[V3]), |v| {
             let ins = vec![
                 inp("in", &v.t, d),
@@ -797,13 +624,13 @@ fn math(lib: &mut Lib) {
             (ins, vec![pass(&v.t, "in")])
         });
     }
-    let transforms = [
+    let matrix_transforms = [
         var("_vector2M3", &V2, &M3),
         var("_vector3", &V3, &M3),
         var("_vector3M4", &V3, &M4),
         var("_vector4", &V4, &M4),
     ];
-    lib.fam("transformmatrix", "math", &transforms, |v| {
+    lib.fam("transformmatrix", "math", &matrix_transforms, |v| {
         let ins = vec![inp("in", &v.t, Zero), inp("mat", &v.u, Base)];
         (ins, vec![pass(&v.t, "in")])
     });
@@ -828,7 +655,7 @@ fn math(lib: &mut Lib) {
     let matrices = [M3, M4];
     unary(lib, "transpose", "math", &each(&matrices), Base);
     lib.fam("determinant", "math", &from(&matrices, &F), |v| {
-        (vec![inp("in", &v.u, Base)], vec![out(&F, One)])
+        (vec![inp("in", &v.u, Base)], vec![out(&v.t, One)])
     });
     unary(lib, "invertmatrix", "math", &each(&matrices), Base);
 
@@ -846,59 +673,47 @@ fn math(lib: &mut Lib) {
         (ins, vec![pass(&v.t, "in")])
     });
     lib.fam("place2d", "math", &each(&[V2]), |v| {
+        let order = inp("operationorder", &I, Zero).menu("SRT, TRS");
         let ins = vec![
             inp("texcoord", &v.t, Zero),
             inp("pivot", &v.t, Zero),
             inp("scale", &v.t, One),
             inp("rotate", &F, Zero).degrees(),
             inp("offset", &v.t, Zero),
-            inp("operationorder", &I, Zero)
-                .menu("SRT, TRS")
-                .menu_values("0, 1"),
+            order.menu_values("0, 1"),
         ];
         (ins, vec![pass(&v.t, "texcoord")])
     });
     lib.fam("trianglewave", "math", &each(&[F]), |v| {
         (vec![inp("in", &v.t, Zero)], vec![out(&v.t, No)])
     });
-    for (node, what) in [("reflect", "reflection"), ("refract", "refraction")] {
-        let mut ins = vec![
-            inp("in", &V3, Axis(0)).doc("Incident vector"),
-            geom("normal", &V3, "Nworld").doc("Surface normal"),
-        ];
-        if node == "refract" {
-            ins.push(inp("ior", &F, One).doc("Index of refraction"));
-        }
-        lib.add(
-            &format!("ND_{node}_vector3"),
-            node,
-            "math",
-            (ins, vec![out(&V3, No)]),
-        )
-        .doc(&format!("Compute the {what} vector"));
+    for node in ["reflect", "refract"] {
+        lib.fam(node, "math", &each(&[V3]), |v| {
+            let mut ins = vec![inp("in", &v.t, Axis(0)), geom("normal", &v.t, "Nworld")];
+            if node == "refract" {
+                ins.push(inp("ior", &F, One));
+            }
+            (ins, vec![out(&v.t, No)])
+        });
     }
 }
 
 fn adjustment(lib: &mut Lib) {
     let g = "adjustment";
-    lib.fam("remap", g, &with_fa(), |v| {
-        let ins = vec![
-            inp("in", &v.t, Zero),
-            inp("inlow", &v.u, Zero),
-            inp("inhigh", &v.u, One),
-            inp("outlow", &v.u, Zero),
-            inp("outhigh", &v.u, One),
-        ];
-        (ins, vec![pass(&v.t, "in")])
-    });
-    lib.fam("smoothstep", g, &with_fa(), |v| {
-        let ins = vec![
-            inp("in", &v.t, Zero),
-            inp("low", &v.u, Zero),
-            inp("high", &v.u, One),
-        ];
-        (ins, vec![pass(&v.t, "in")])
-    });
+    let remap = [
+        ("inlow", Zero),
+        ("inhigh", One),
+        ("outlow", Zero),
+        ("outhigh", One),
+    ];
+    adjust(lib, "remap", g, &with_fa(), &remap);
+    adjust(
+        lib,
+        "smoothstep",
+        g,
+        &with_fa(),
+        &[("low", Zero), ("high", One)],
+    );
     let colors = [C3, C4];
     lib.fam("luminance", g, &each(&colors), |v| {
         (
@@ -908,24 +723,25 @@ fn adjustment(lib: &mut Lib) {
     });
     unary(lib, "rgbtohsv", g, &each(&colors), Zero);
     unary(lib, "hsvtorgb", g, &each(&colors), Zero);
-    lib.fam("contrast", g, &with_fa(), |v| {
-        let ins = vec![
-            inp("in", &v.t, Zero),
-            inp("amount", &v.u, One),
-            inp("pivot", &v.u, Splat(0.5)),
-        ];
-        (ins, vec![pass(&v.t, "in")])
-    });
+    adjust(
+        lib,
+        "contrast",
+        g,
+        &with_fa(),
+        &[("amount", One), ("pivot", Splat(0.5))],
+    );
     lib.fam("range", g, &with_fa(), |v| {
-        let ins = vec![
-            inp("in", &v.t, Zero),
-            inp("inlow", &v.u, Zero),
-            inp("inhigh", &v.u, One),
-            inp("gamma", &v.u, One),
-            inp("outlow", &v.u, Zero),
-            inp("outhigh", &v.u, One),
-            inp("doclamp", &B, Zero),
-        ];
+        let mut ins = vec![inp("in", &v.t, Zero)];
+        for (name, d) in [
+            ("inlow", Zero),
+            ("inhigh", One),
+            ("gamma", One),
+            ("outlow", Zero),
+            ("outhigh", One),
+        ] {
+            ins.push(inp(name, &v.u, d));
+        }
+        ins.push(inp("doclamp", &B, Zero));
         (ins, vec![pass(&v.t, "in")])
     });
     lib.fam("hsvadjust", g, &each(&colors), |v| {
@@ -946,72 +762,20 @@ fn adjustment(lib: &mut Lib) {
         } else {
             One
         };
-        let control = |name: &str, d: D, label: &str, (min, max): (&str, &str), doc: &str| {
-            inp(name, &F, d).ui(label).soft(min, max).doc(doc)
-        };
-        let unit = ("0.0", "1.0");
-        let ins = vec![
-            inp("in", &v.t, white)
-                .ui("Input Color")
-                .doc("The input color to be adjusted."),
-            control(
-                "hue",
-                Zero,
-                "Hue",
-                unit,
-                "Rotates the color hue, with values wrapping at 0-1 boundaries.",
-            ),
-            control(
-                "saturation",
-                One,
-                "Saturation",
-                unit,
-                "Adjusts the input color saturation level.",
-            ),
-            control(
-                "gamma",
-                One,
-                "Gamma",
-                ("0.0", "3.0"),
-                "Applies a gamma correction to the color.",
-            ),
-            control(
-                "lift",
-                Zero,
-                "Lift",
-                unit,
-                "Raise the dark color values, leaving the white values unchanged.",
-            ),
-            control(
-                "gain",
-                One,
-                "Gain",
-                unit,
-                "Multiplier increases lighter color values, leaving black values unchanged.",
-            ),
-            control(
-                "contrast",
-                One,
-                "Contrast",
-                unit,
-                "Linearly increase or decrease the color contrast.",
-            ),
-            control(
-                "contrastpivot",
-                Splat(0.5),
-                "Contrast Pivot",
-                unit,
-                "Pivot value around which contrast applies. This value will not change as \
-                 contrast is adjusted.",
-            ),
-            control(
-                "exposure",
-                Zero,
-                "Exposure",
-                ("-1.0", "1.0"),
-                "Multiplier which increases or decreases color brightness by 2^value.",
-            ),
+        let controls = [
+            ("hue", Zero, "Hue", "1.0"),
+            ("saturation", One, "Saturation", "1.0"),
+            ("gamma", One, "Gamma", "3.0"),
+            ("lift", Zero, "Lift", "1.0"),
+            ("gain", One, "Gain", "1.0"),
+            ("contrast", One, "Contrast", "1.0"),
+            ("contrastpivot", Splat(0.5), "Contrast Pivot", "1.0"),
         ];
+        let mut ins = vec![inp("in", &v.t, white).ui("Input Color")];
+        for (name, d, label, max) in controls {
+            ins.push(inp(name, &F, d).ui(label).soft("0.0", max));
+        }
+        ins.push(inp("exposure", &F, Zero).ui("Exposure").soft("-1.0", "1.0"));
         (ins, vec![out(&v.t, No)])
     });
 }
@@ -1021,29 +785,35 @@ fn compositing(lib: &mut Lib) {
     unary(lib, "premult", g, &each(&[C4]), L(OPAQUE_BLACK));
     unary(lib, "unpremult", g, &each(&[C4]), L(OPAQUE_BLACK));
     // fg over bg, faded by mix; the output passes bg through.
-    let blend = |lib: &mut Lib, node: &str, types: &[Type]| {
-        lib.fam(node, g, &each(types), |v| {
-            let ins = vec![
-                inp("fg", &v.t, Zero),
-                inp("bg", &v.t, Zero),
-                inp("mix", &F, One),
-            ];
-            (ins, vec![pass(&v.t, "bg")])
-        });
-    };
-    for node in [
-        "plus",
-        "minus",
-        "difference",
-        "burn",
-        "dodge",
-        "screen",
-        "overlay",
-    ] {
-        blend(lib, node, &[F, C3, C4]);
-    }
-    for node in ["disjointover", "in", "mask", "matte", "out", "over"] {
-        blend(lib, node, &[C4]);
+    let blends = [
+        (
+            &[
+                "plus",
+                "minus",
+                "difference",
+                "burn",
+                "dodge",
+                "screen",
+                "overlay",
+            ][..],
+            &[F, C3, C4][..],
+        ),
+        (
+            &["disjointover", "in", "mask", "matte", "out", "over"][..],
+            &[C4][..],
+        ),
+    ];
+    for (nodes, types) in blends {
+        for node in nodes {
+            lib.fam(node, g, &each(types), |v| {
+                let ins = vec![
+                    inp("fg", &v.t, Zero),
+                    inp("bg", &v.t, Zero),
+                    inp("mix", &F, One),
+                ];
+                (ins, vec![pass(&v.t, "bg")])
+            });
+        }
     }
     for (node, mask) in [("inside", One), ("outside", Zero)] {
         lib.fam(node, g, &each(&[F, C3, C4]), |v| {
@@ -1066,8 +836,8 @@ fn compositing(lib: &mut Lib) {
 }
 
 fn conditional(lib: &mut Lib) {
-    // The comparisons: variants per result type, compared values float (no tag), integer (I)
-    // or, for ifequal, boolean (B). A boolean result is the comparison itself.
+    // The comparisons: variants per result type, comparing floats (no tag), integers (I) or,
+    // for ifequal, booleans (B). A boolean result is the comparison itself.
     let results = [F, I, C3, C4, V2, V3, V4, M3, M4, B];
     for (node, value1) in [("ifgreater", One), ("ifgreatereq", One), ("ifequal", Zero)] {
         let mut vars = [tagged(&results, "", &F), tagged(&results, "I", &I)].concat();
@@ -1078,7 +848,7 @@ fn conditional(lib: &mut Lib) {
             let value1 = if v.t == B && v.u != B { One } else { value1 };
             let mut ins = vec![inp("value1", &v.u, value1), inp("value2", &v.u, Zero)];
             if v.t == B {
-                return (ins, vec![out(&B, Zero)]);
+                return (ins, vec![out(&v.t, Zero)]);
             }
             ins.extend(numbered(2, &v.t, Zero));
             (ins, vec![pass(&v.t, "in1")])
@@ -1107,42 +877,44 @@ fn channel(lib: &mut Lib) {
             pairs.push(var(&format!("_{from}_{to}"), &to, &from));
         }
     }
+    for to in [C3, C4, F, V2, V3, V4, I, B] {
+        pairs.push(var(&format!("_{to}_surfaceshader"), &SURF, &to));
+    }
     lib.fam("convert", g, &pairs, |v| {
         (vec![inp("in", &v.u, Zero)], vec![out(&v.t, Zero)])
     });
-    for from in [C3, C4, F, V2, V3, V4, I, B] {
-        // The reference's doc strings, verbatim.
-        let doc = match from.name() {
-            "color4" => "Convert color4  to shader".to_string(),
-            "vector3" => "Convert vector2 to shader".to_string(),
-            n => format!("Convert {n} to shader"),
-        };
-        let name = format!("ND_convert_{from}_surfaceshader");
-        let ports = (vec![inp("in", &from, Zero)], vec![out(&SURF, No)]);
-        lib.add(&name, "convert", "shader", ports)
-            .version("1.0", true)
-            .doc(&doc);
+    // The conversions to a shader are versioned, in their own group.
+    for nd in lib
+        .defs
+        .iter_mut()
+        .filter(|nd| nd.ty() == SURF && nd.node == "convert")
+    {
+        nd.nodegroup = "shader".to_string();
+        nd.version = Some("1.0".to_string());
+        nd.isdefaultversion = true;
     }
 
     let combine2 = [
-        ("_vector2", V2, F, F),
-        ("_color4CF", C4, C3, F),
-        ("_vector4VF", V4, V3, F),
-        ("_vector4VV", V4, V2, V2),
+        var("_vector2", &V2, &F),
+        var("_color4CF", &C4, &C3),
+        var("_vector4VF", &V4, &V3),
+        var("_vector4VV", &V4, &V2),
     ];
-    for (suffix, t, a, b) in combine2 {
-        let ins = vec![inp("in1", &a, Zero), inp("in2", &b, Zero)];
-        lib.add(
-            &format!("ND_combine2{suffix}"),
-            "combine2",
+    lib.fam("combine2", g, &combine2, |v| {
+        // The second part fills the lanes the first leaves: a float, or the other half.
+        let rest = if v.u == V2 && v.t == V4 { V2 } else { F };
+        (
+            vec![inp("in1", &v.u, Zero), inp("in2", &rest, Zero)],
+            vec![out(&v.t, Zero)],
+        )
+    });
+    for types in [[C3, V3], [C4, V4]] {
+        lib.fam(
+            &format!("combine{}", dim(&types[0])),
             g,
-            (ins, vec![out(&t, Zero)]),
+            &each(&types),
+            |v| (numbered(dim(&v.t), &F, Zero), vec![out(&v.t, Zero)]),
         );
-    }
-    for (n, types) in [(3, [C3, V3]), (4, [C4, V4])] {
-        lib.fam(&format!("combine{n}"), g, &each(&types), |v| {
-            (numbered(n, &F, Zero), vec![out(&v.t, Zero)])
-        });
     }
     // creatematrix: rows of the identity (a vector3 fourth row is the zero translation).
     let creatematrix = [
@@ -1151,27 +923,20 @@ fn channel(lib: &mut Lib) {
         var("_vector4_matrix44", &M4, &V4),
     ];
     lib.fam("creatematrix", "math", &creatematrix, |v| {
-        let rows = (0..dim(&v.t))
-            .map(|k| {
-                let row = if k < dim(&v.u) { Axis(k) } else { Zero };
-                inp(&format!("in{}", k + 1), &v.u, row)
-            })
-            .collect();
-        (rows, vec![out(&v.t, Base)])
+        let row = |k: usize| if k < dim(&v.u) { Axis(k) } else { Zero };
+        let rows = (0..dim(&v.t)).map(|k| inp(&format!("in{}", k + 1), &v.u, row(k)));
+        (rows.collect(), vec![out(&v.t, Base)])
     });
     // extract: a lane of a vector, a row of a matrix.
     let mut extracts = from(&CV, &F);
-    extracts.push(var("_matrix33", &V3, &M3));
-    extracts.push(var("_matrix44", &V4, &M4));
+    extracts.extend([var("_matrix33", &V3, &M3), var("_matrix44", &V4, &M4)]);
     lib.fam("extract", g, &extracts, |v| {
         let last = (dim(&v.u) - 1).to_string();
-        let ins = vec![
-            inp("in", &v.u, Zero),
-            inp("index", &I, Zero).range("0", &last).uni(),
-        ];
-        (ins, vec![out(&v.t, Zero)])
+        let index = inp("index", &I, Zero).range("0", &last).uni();
+        (vec![inp("in", &v.u, Zero), index], vec![out(&v.t, Zero)])
     });
-    for (n, types) in [(2, &[V2][..]), (3, &[C3, V3][..]), (4, &[C4, V4][..])] {
+    for types in [&[V2][..], &[C3, V3][..], &[C4, V4][..]] {
+        let n = dim(&types[0]);
         lib.fam(&format!("separate{n}"), g, &from(types, &F), |v| {
             let lanes = if matches!(v.u, Type::Color3 | Type::Color4) {
                 "rgba"
@@ -1180,9 +945,8 @@ fn channel(lib: &mut Lib) {
             };
             let outs = lanes[..n]
                 .chars()
-                .map(|c| outp(&format!("out{c}"), &F, Zero))
-                .collect();
-            (vec![inp("in", &v.u, Zero)], outs)
+                .map(|c| outp(&format!("out{c}"), &v.t, Zero));
+            (vec![inp("in", &v.u, Zero)], outs.collect())
         });
     }
 }
@@ -1196,29 +960,19 @@ fn convolution_logic_organization(lib: &mut Lib) {
         ];
         (ins, vec![pass(&v.t, "in")])
     });
-    let height = vec![
-        inp("in", &F, Zero),
-        inp("scale", &F, One)
+    lib.fam("heighttonormal", "convolution2d", &each(&[V3]), |v| {
+        let scale = inp("scale", &F, One)
             .m("uimin", "0.0")
-            .m("uisoftmax", "5.0"),
-        uv(),
-    ];
-    let normal = vec![out(&V3, L(FLAT_NORMAL))];
-    lib.add(
-        "ND_heighttonormal_vector3",
-        "heighttonormal",
-        "convolution2d",
-        (height, normal),
-    );
+            .m("uisoftmax", "5.0");
+        (
+            vec![inp("in", &F, Zero), scale, uv()],
+            vec![out(&v.t, L(FLAT_NORMAL))],
+        )
+    });
 
     for node in ["and", "or", "xor"] {
-        let ins = numbered(2, &B, Zero);
-        lib.add(
-            &format!("ND_logical_{node}"),
-            node,
-            "conditional",
-            (ins, vec![pass(&B, "in1")]),
-        );
+        let ports = (numbered(2, &B, Zero), vec![pass(&B, "in1")]);
+        lib.add(&format!("ND_logical_{node}"), node, "conditional", ports);
     }
     let not = (vec![inp("in", &B, Zero)], vec![out(&B, Bool(true))]);
     lib.add("ND_logical_not", "not", "conditional", not);
