@@ -63,6 +63,7 @@ pub fn check(
     let doc = Arc::new(front::load_file(path, opts)?);
     let lib = base.for_document(&doc)?;
     check_custom_types(&doc, &lib)?;
+    check_geomprops(&doc, &lib)?;
     let g = ir::build(&lib, &doc, &ir::Request::All, &Default::default())?;
     Ok(CheckSummary {
         outputs: g.outputs.len(),
@@ -85,6 +86,26 @@ fn check_custom_types(doc: &document::Document, lib: &library::Library) -> diag:
                 ),
             )
             .into());
+        }
+    }
+    Ok(())
+}
+
+/// Every `defaultgeomprop` of a document's nodedefs names a known geompropdef.
+fn check_geomprops(doc: &document::Document, lib: &library::Library) -> diag::Result<()> {
+    for nd in doc.children_of(document::Document::ROOT, "nodedef") {
+        for input in doc.children(nd) {
+            let e = doc.get(input);
+            if let Some(g) = e.attr_nonempty("defaultgeomprop") {
+                if !lib.geompropdefs.contains_key(g) {
+                    return Err(diag::Diagnostic::new(
+                        e.attr_span("defaultgeomprop").clone(),
+                        doc.path(input),
+                        format!("defaultgeomprop '{g}' is not a defined geompropdef"),
+                    )
+                    .into());
+                }
+            }
         }
     }
     Ok(())

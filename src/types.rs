@@ -196,7 +196,7 @@ pub enum Value {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ValueError {
     /// A component is not a number (or not `true`/`false`).
-    #[error("'{text}' is not a valid {ty} value: component '{component}' is not a {what}")]
+    #[error("'{text}' is not a valid {ty} value: component '{component}' is not {what}")]
     BadComponent {
         /// The whole value text.
         text: String,
@@ -204,7 +204,7 @@ pub enum ValueError {
         ty: Type,
         /// The offending component.
         component: String,
-        /// What was expected ("number", "integer", "boolean").
+        /// What was expected ("a number", "an integer", "a boolean").
         what: &'static str,
     },
     /// The number of components is wrong.
@@ -277,10 +277,10 @@ impl Value {
         match ty {
             Type::Boolean => parse_bool(text)
                 .map(Value::Boolean)
-                .ok_or_else(|| bad(text.trim(), "boolean")),
+                .ok_or_else(|| bad(text.trim(), "a boolean")),
             Type::Integer => parse_i32(text)
                 .map(Value::Integer)
-                .ok_or_else(|| bad(text.trim(), "integer")),
+                .ok_or_else(|| bad(text.trim(), "an integer")),
             Type::String | Type::Filename | Type::Geomname => {
                 Ok(Value::Str(ty.clone(), text.to_string()))
             }
@@ -290,7 +290,7 @@ impl Value {
                 }
                 let mut out = vec![];
                 for c in split_components(text) {
-                    out.push(parse_i32(c).ok_or_else(|| bad(c, "integer"))?);
+                    out.push(parse_i32(c).ok_or_else(|| bad(c, "an integer"))?);
                 }
                 Ok(Value::IntegerArray(out))
             }
@@ -313,7 +313,7 @@ impl Value {
                 let mut out = vec![];
                 if !text.trim().is_empty() {
                     for c in split_components(text) {
-                        out.push(parse_f32(c).ok_or_else(|| bad(c, "number"))?);
+                        out.push(parse_f32(c).ok_or_else(|| bad(c, "a number"))?);
                     }
                 }
                 if out.len() % n != 0 {
@@ -341,7 +341,7 @@ impl Value {
                 }
                 let mut out = Vec::with_capacity(n);
                 for c in comps {
-                    out.push(parse_f32(c).ok_or_else(|| bad(c, "number"))?);
+                    out.push(parse_f32(c).ok_or_else(|| bad(c, "a number"))?);
                 }
                 Ok(Value::Floats(ty.clone(), out))
             }

@@ -90,10 +90,25 @@ fn read_text(
         )
     })?;
     String::from_utf8(bytes).map_err(|e| {
+        let good = &e.as_bytes()[..e.utf8_error().valid_up_to()];
+        let line = good.iter().filter(|b| **b == b'\n').count() as u32 + 1;
+        let line_start = good
+            .iter()
+            .rposition(|b| *b == b'\n')
+            .map(|p| p + 1)
+            .unwrap_or(0);
+        let col = String::from_utf8_lossy(&good[line_start..]).chars().count() as u32 + 1;
         Diagnostic::new(
-            span,
+            Span {
+                file: file.clone(),
+                line,
+                col,
+            },
             "",
-            format!("{} is not UTF-8 text: {e}", path.display()),
+            format!(
+                "{} is not UTF-8 text: invalid byte sequence here",
+                path.display()
+            ),
         )
         .into()
     })
@@ -210,7 +225,7 @@ fn merge_includes(
         let Some(href) = e.attr_nonempty("href") else {
             return Err(Diagnostic::new(
                 e.span.clone(),
-                doc.path(*inc),
+                "xi:include",
                 "xi:include has no href attribute",
             )
             .into());
@@ -257,7 +272,13 @@ fn merge_includes(
         }
         let file: Arc<str> = Arc::from(found.display().to_string());
         let text = read_text(&found, &file, Some(e.attr_span("href")), opts)?;
-        let sub = load_text(&text, file, Some(&found), opts, chain)?;
+        let including = e.attr_span("href").clone();
+        let sub = load_text(&text, file, Some(&found), opts, chain).map_err(|mut err| {
+            for d in &mut err.diagnostics {
+                d.notes.push(format!("in the file included at {including}"));
+            }
+            err
+        })?;
         let sub_root = sub.root().clone();
         for child in sub.children(Document::ROOT) {
             let mut copy = subtree(&sub, child);

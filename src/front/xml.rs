@@ -144,15 +144,13 @@ pub(crate) fn parse(text: &str, file: Arc<str>) -> Result<Vec<Element>, Diagnost
                 stack.pop();
             }
             Event::Eof => break,
-            Event::Text(t) => {
-                if skip_depth == 0 && stack.is_empty() {
-                    let s = t.unescape().unwrap_or_default();
-                    if !s.trim().is_empty() {
-                        return Err(err(
-                            pos,
-                            "malformed XML: text outside the root element".into(),
-                        ));
-                    }
+            Event::Text(t) if skip_depth == 0 && stack.is_empty() => {
+                let raw: &[u8] = t.as_ref();
+                if let Some(first) = raw.iter().position(|b| !b.is_ascii_whitespace()) {
+                    return Err(err(
+                        pos + first,
+                        "malformed XML: text outside the root element".into(),
+                    ));
                 }
             }
             _ => {}
@@ -187,10 +185,27 @@ fn element(
     let mut raw_attrs = vec![];
     for a in e.attributes() {
         let a = a.map_err(|x| {
+            use quick_xml::events::attributes::AttrError;
+            // Positions in attribute errors count from the start of the tag's name.
+            let (at, what) = match &x {
+                AttrError::ExpectedEq(p) => (*p, "an attribute name must be followed by '='"),
+                AttrError::ExpectedValue(p) => (*p, "an attribute has no value"),
+                AttrError::UnquotedValue(p) => (*p, "an attribute value must be in quotes"),
+                AttrError::ExpectedQuote(p, _) => {
+                    (*p, "an attribute value is not closed by its quote")
+                }
+                AttrError::Duplicated(p, _) => (*p, "an attribute is given twice"),
+            };
+            // Step back to the start of the attribute the error is in.
+            let tag_raw = text.as_bytes().get(pos + 1..).unwrap_or(&[]);
+            let mut start = at.min(tag_raw.len());
+            while start > 0 && !tag_raw[start - 1].is_ascii_whitespace() {
+                start -= 1;
+            }
             Diagnostic::new(
-                span.clone(),
+                index.span(pos + 1 + start),
                 "",
-                format!("malformed XML: bad attribute in <{tag}>: {x}"),
+                format!("malformed XML: bad attribute in <{tag}>: {what}"),
             )
         })?;
         let value = a

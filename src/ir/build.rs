@@ -409,7 +409,9 @@ impl<'a> Builder<'a> {
             e,
             format!("cycle: {} depends on itself", self.want_label(again)),
         );
-        d = d.note(format!("through {}", chain.join(" -> ")));
+        if !chain.is_empty() {
+            d = d.note(format!("through {}", chain.join(" -> ")));
+        }
         d
     }
 
@@ -495,6 +497,34 @@ impl<'a> Builder<'a> {
                 ));
             };
             let out = e.attr("output").unwrap_or("").to_string();
+            // Check the output name here, where the error can point at the connection.
+            if let Ok(def) = self.nodedef(look_scope, target) {
+                let nd = self.lib.get(def);
+                let names: Vec<&str> = nd.outputs.iter().map(|o| o.name.as_str()).collect();
+                if out.is_empty() && names.len() > 1 {
+                    return Err(self.diag(
+                        scope,
+                        elem,
+                        format!(
+                            "'{}' connects to node '{n}', which has several outputs ({}); name one with output=",
+                            e.name,
+                            names.join(", ")
+                        ),
+                    ));
+                }
+                if !out.is_empty() && !names.contains(&out.as_str()) {
+                    return Err(self.diag(
+                        scope,
+                        elem,
+                        format!(
+                            "'{}' connects to output '{out}' of node '{n}' ({}), which has only {}",
+                            e.name,
+                            nd.name,
+                            names.join(", ")
+                        ),
+                    ));
+                }
+            }
             let w = Want::Node(look_scope, target, out);
             return Ok(match self.done.get(&w) {
                 Some(h) => Src::Ready(self.check_type(scope, elem, &ty, *h)?),
@@ -522,6 +552,18 @@ impl<'a> Builder<'a> {
                 None => None,
             };
             let Some(o) = o else {
+                if e.attr_nonempty("output").is_none() {
+                    let names: Vec<&str> = outs.iter().map(|o| doc.get(*o).name.as_str()).collect();
+                    return Err(self.diag(
+                        scope,
+                        elem,
+                        format!(
+                            "'{}' connects to nodegraph '{gname}', which has several outputs ({}); name one with output=",
+                            e.name,
+                            names.join(", ")
+                        ),
+                    ));
+                }
                 return Err(self.diag(
                     scope,
                     elem,

@@ -74,7 +74,7 @@ pub(super) fn fold(
                 Op::Multiply => lanewise(ty, a, b, |x, y| x * y),
                 // Division by zero follows docs/semantics.md at run time; fold only
                 // non-zero divisors, whose IEEE quotient is the same everywhere.
-                _ if b.iter().any(|y| *y == 0.0) => None,
+                _ if b.contains(&0.0) => None,
                 _ => lanewise(ty, a, b, |x, y| x / y),
             }
         }

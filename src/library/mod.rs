@@ -311,24 +311,29 @@ fn port_from_element(
     let ty = Type::from_name(e.attr("type").unwrap_or(""));
     let mut p = PortDef::new(&e.name, ty.clone());
     let value_attr = if is_output { "default" } else { "value" };
+    let mut value_in_meta = false;
     if let Some(text) = e.attr(value_attr) {
-        if !(text.is_empty() && !ty.is_string() && !ty.is_array())
-            && !matches!(ty, Type::Custom(_))
-            && !ty.is_shader()
-        {
-            p.value = Some(Value::parse(&ty, text).map_err(|err| {
-                Diagnostic::new(
-                    e.attr_span(value_attr).clone(),
-                    doc.path(id),
-                    err.to_string(),
-                )
-            })?);
+        let has_syntax = !matches!(ty, Type::Custom(_)) && !ty.is_shader();
+        let empty_means_none = text.is_empty() && !ty.is_string() && !ty.is_array();
+        if has_syntax && !empty_means_none {
+            match Value::parse(&ty, text) {
+                Ok(v) => p.value = Some(v),
+                // An output default may name a geomprop (flake's `default="Nworld"`).
+                Err(_) if is_output && !text.contains(',') => value_in_meta = true,
+                Err(err) => {
+                    return Err(Diagnostic::new(
+                        e.attr_span(value_attr).clone(),
+                        doc.path(id),
+                        err.to_string(),
+                    ))
+                }
+            }
         }
     }
     for a in &e.attrs {
         match a.name.as_str() {
             "name" | "type" => {}
-            "value" | "default" if a.name == value_attr => {}
+            "value" | "default" if a.name == value_attr && !value_in_meta => {}
             "uniform" => p.uniform = a.value == "true",
             "defaultgeomprop" => p.defaultgeomprop = Some(a.value.clone()),
             "defaultinput" => p.defaultinput = Some(a.value.clone()),
