@@ -37,6 +37,7 @@ pub mod ir;
 pub mod library;
 pub mod ops;
 pub mod resolve;
+pub mod synth;
 pub mod types;
 
 use std::path::Path;

@@ -262,9 +262,17 @@ impl<'a> Builder<'a> {
         id
     }
 
+    /// The IR name of an element: the scope's prefix and the element's name; an input of a
+    /// node is named `node/input`.
     fn name_of(&self, scope: ScopeId, elem: ElemId) -> String {
         let s = &self.scopes[scope as usize];
-        format!("{}{}", s.prefix, s.doc.get(elem).name)
+        let e = s.doc.get(elem);
+        match e.parent.map(|p| s.doc.get(p)) {
+            Some(p) if e.category == "input" && resolve::is_node_category(&p.category) => {
+                format!("{}{}/{}", s.prefix, p.name, e.name)
+            }
+            _ => format!("{}{}", s.prefix, e.name),
+        }
     }
 
     fn diag(&self, scope: ScopeId, elem: ElemId, msg: String) -> Diagnostic {
@@ -664,11 +672,25 @@ impl<'a> Builder<'a> {
                     format!("input '{}' of type {ty} cannot have a value", e.name),
                 ));
             }
-            let v = Value::parse(&ty, text).map_err(|err| {
+            let mut v = Value::parse(&ty, text).map_err(|err| {
                 let mut d = self.diag(scope, elem, err.to_string());
                 d.span = e.attr_span("value").clone();
                 d
             })?;
+            // fileprefix / geomprefix, inherited from the element or its ancestors, prefix
+            // filename and geomname values (MaterialX's resolved value string).
+            let prefix_attr = match ty {
+                Type::Filename => Some("fileprefix"),
+                Type::Geomname => Some("geomprefix"),
+                _ => None,
+            };
+            if let (Some(attr), Value::Str(t, s)) = (prefix_attr, &v) {
+                if let Some(prefix) = doc.inherited(elem, attr).filter(|p| !p.is_empty()) {
+                    if !s.is_empty() {
+                        v = Value::Str(t.clone(), format!("{prefix}{s}"));
+                    }
+                }
+            }
             let path = doc.path(elem);
             let name = self.name_of(scope, elem);
             let in_doc = !matches!(self.scopes[scope as usize].kind, ScopeKind::Instance { .. });
