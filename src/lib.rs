@@ -33,6 +33,7 @@
 pub mod diag;
 pub mod document;
 pub mod front;
+pub mod interp;
 pub mod ir;
 pub mod library;
 pub mod ops;

@@ -40,6 +40,7 @@
 
 pub mod abi;
 pub mod color;
+pub mod context;
 pub mod flake;
 pub mod hash;
 pub mod nodes;
@@ -47,4 +48,5 @@ pub mod noise;
 pub mod real;
 
 pub use abi::{lookup, AbiType, Symbol, SYMBOLS};
+pub use context::ShadingContext;
 pub use real::Real;

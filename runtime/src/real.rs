@@ -74,6 +74,30 @@ pub trait Real:
     fn cos(self) -> Self;
     /// True if neither infinite nor NaN.
     fn is_finite(self) -> bool;
+    /// Tangent (radians).
+    fn tan(self) -> Self;
+    /// Arcsine (NaN outside [-1, 1]).
+    fn asin(self) -> Self;
+    /// Arccosine (NaN outside [-1, 1]).
+    fn acos(self) -> Self;
+    /// Four-quadrant arctangent of `self / x` (`self` is y).
+    fn atan2(self, x: Self) -> Self;
+    /// e^self.
+    fn exp(self) -> Self;
+    /// Natural logarithm.
+    fn ln(self) -> Self;
+    /// self^y (IEEE `pow`).
+    fn powf(self, y: Self) -> Self;
+    /// Rounds half away from zero.
+    fn round(self) -> Self;
+    /// Rounds half to even.
+    fn round_even(self) -> Self;
+    /// True for NaN.
+    fn is_nan(self) -> bool;
+    /// The largest finite value.
+    const MAX: Self;
+    /// The smallest positive normal value.
+    const MIN_POSITIVE: Self;
 }
 
 macro_rules! impl_real {
@@ -137,6 +161,48 @@ macro_rules! impl_real {
             fn is_finite(self) -> bool {
                 $t::is_finite(self)
             }
+            #[inline(always)]
+            fn tan(self) -> Self {
+                $t::tan(self)
+            }
+            #[inline(always)]
+            fn asin(self) -> Self {
+                $t::asin(self)
+            }
+            #[inline(always)]
+            fn acos(self) -> Self {
+                $t::acos(self)
+            }
+            #[inline(always)]
+            fn atan2(self, x: Self) -> Self {
+                $t::atan2(self, x)
+            }
+            #[inline(always)]
+            fn exp(self) -> Self {
+                $t::exp(self)
+            }
+            #[inline(always)]
+            fn ln(self) -> Self {
+                $t::ln(self)
+            }
+            #[inline(always)]
+            fn powf(self, y: Self) -> Self {
+                $t::powf(self, y)
+            }
+            #[inline(always)]
+            fn round(self) -> Self {
+                $t::round(self)
+            }
+            #[inline(always)]
+            fn round_even(self) -> Self {
+                $t::round_ties_even(self)
+            }
+            #[inline(always)]
+            fn is_nan(self) -> bool {
+                $t::is_nan(self)
+            }
+            const MAX: Self = $t::MAX;
+            const MIN_POSITIVE: Self = $t::MIN_POSITIVE;
         }
     };
 }

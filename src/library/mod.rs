@@ -414,3 +414,24 @@ pub fn library_line(nd: &NodeDef) -> String {
         inputs.join(" ")
     )
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The implementation coverage list: every embedded nodedef has exactly one
+    /// implementation kind, chosen by `Library::implementation`.
+    #[test]
+    fn every_stdlib_nodedef_has_an_implementation() {
+        let lib = Library::stdlib();
+        let missing: Vec<&str> = (0..lib.nodedefs().len() as u32)
+            .filter(|i| !matches!(lib.implementation(DefId(*i)), Some(Impl::Native(_))))
+            .map(|i| lib.get(DefId(i)).name.as_str())
+            .collect();
+        assert!(
+            missing.is_empty(),
+            "nodedefs without an implementation: {missing:?}"
+        );
+        assert_eq!(lib.nodedefs().len(), 703);
+    }
+}

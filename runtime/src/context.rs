@@ -1,0 +1,127 @@
+//! The host's description of one shading point.
+
+/// How many texture-coordinate sets a [`ShadingContext`] carries.
+pub const MAX_TEXCOORDS: usize = 4;
+/// How many geometric-color sets a [`ShadingContext`] carries.
+pub const MAX_GEOMCOLORS: usize = 2;
+
+/// The identity 4x4 matrix, row-major.
+pub const IDENTITY44: [f32; 16] = [
+    1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+];
+
+/// A named geometric property's value (`geompropvalue`), typed by its lane count.
+#[derive(Clone, Debug, PartialEq)]
+pub enum GeomPropValue {
+    /// A float-based value (float 1 lane, vector2 2, color3/vector3 3, color4/vector4 4).
+    Floats(Vec<f32>),
+    /// An integer.
+    Integer(i32),
+    /// A boolean.
+    Boolean(bool),
+    /// A string or filename.
+    String(String),
+}
+
+/// One named geometric property.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GeomProp {
+    /// Its name (the `geomprop` input of `geompropvalue`).
+    pub name: String,
+    /// Its value.
+    pub value: GeomPropValue,
+}
+
+/// Everything a material may read at one shading point.
+///
+/// Defaults ([`ShadingContext::default`]) follow the MaterialX specification where it has
+/// one: frame 1.0, time 0.0, identity transforms; positions, texture coordinates and
+/// geometric colors 0; normal (0, 0, 1), tangent (1, 0, 0), bitangent (0, 1, 0); no named
+/// properties (a `geompropvalue` then gives its `default` input); no footprint (texture
+/// lookups use level 0 and `splitlr`/`splittb` use a hard step).
+///
+/// The fixed-size part is `#[repr(C)]` so that generated code can read fields at fixed
+/// offsets; `geomprops` comes last.
+#[derive(Clone, Debug, PartialEq)]
+#[repr(C)]
+pub struct ShadingContext {
+    /// Position in object space.
+    pub position_object: [f32; 3],
+    /// Position in world space.
+    pub position_world: [f32; 3],
+    /// Shading normal in object space.
+    pub normal_object: [f32; 3],
+    /// Shading normal in world space.
+    pub normal_world: [f32; 3],
+    /// Tangent in object space (of texture-coordinate set 0).
+    pub tangent_object: [f32; 3],
+    /// Tangent in world space.
+    pub tangent_world: [f32; 3],
+    /// Bitangent in object space.
+    pub bitangent_object: [f32; 3],
+    /// Bitangent in world space.
+    pub bitangent_world: [f32; 3],
+    /// Texture coordinates by set index (u, v, w); a vector2 `texcoord` reads (u, v).
+    pub texcoord: [[f32; 3]; MAX_TEXCOORDS],
+    /// Geometric colors by set index (RGBA).
+    pub geomcolor: [[f32; 4]; MAX_GEOMCOLORS],
+    /// The frame number.
+    pub frame: f32,
+    /// The time in seconds.
+    pub time: f32,
+    /// Object-to-world matrix, row-major, row vectors (`p' = p * M`).
+    pub object_to_world: [f32; 16],
+    /// World-to-object matrix, row-major.
+    pub world_to_object: [f32; 16],
+    /// Texture-coordinate derivatives of set 0 along the screen x and y axes (a path
+    /// tracer's ray differentials): (du/dx, dv/dx, du/dy, dv/dy). All zero: no footprint.
+    pub footprint: [f32; 4],
+    /// Named geometric properties.
+    pub geomprops: Vec<GeomProp>,
+}
+
+impl Default for ShadingContext {
+    fn default() -> Self {
+        ShadingContext {
+            position_object: [0.0; 3],
+            position_world: [0.0; 3],
+            normal_object: [0.0, 0.0, 1.0],
+            normal_world: [0.0, 0.0, 1.0],
+            tangent_object: [1.0, 0.0, 0.0],
+            tangent_world: [1.0, 0.0, 0.0],
+            bitangent_object: [0.0, 1.0, 0.0],
+            bitangent_world: [0.0, 1.0, 0.0],
+            texcoord: [[0.0; 3]; MAX_TEXCOORDS],
+            geomcolor: [[0.0; 4]; MAX_GEOMCOLORS],
+            frame: 1.0,
+            time: 0.0,
+            object_to_world: IDENTITY44,
+            world_to_object: IDENTITY44,
+            footprint: [0.0; 4],
+            geomprops: Vec::new(),
+        }
+    }
+}
+
+impl ShadingContext {
+    /// The context of the bake convention (../shared/oracle/README.md): texture coordinates
+    /// (u, v) in every set, position (2u - 1, 2v - 1, 0) in object and world space, the
+    /// default frame of normal, tangent and bitangent, identity transforms.
+    pub fn bake(u: f32, v: f32) -> ShadingContext {
+        let p = [2.0 * u - 1.0, 2.0 * v - 1.0, 0.0];
+        ShadingContext {
+            position_object: p,
+            position_world: p,
+            texcoord: [[u, v, 0.0]; MAX_TEXCOORDS],
+            ..ShadingContext::default()
+        }
+    }
+
+    /// The named property `name`, if the host set it.
+    pub fn geomprop(&self, name: &str) -> Option<&GeomPropValue> {
+        self.geomprops
+            .iter()
+            .find(|p| p.name == name)
+            .map(|p| &p.value)
+    }
+}

@@ -1,0 +1,107 @@
+//! Node semantics, one file per node family. Each family lists the ops it implements
+//! (`OPS`) and evaluates them (`eval`). The policy for degenerate inputs is in
+//! docs/semantics.md: where the reference GLSL result is defined it is matched (same formula,
+//! same operation order, f32 arithmetic); elsewhere the result is finite and documented,
+//! following OSL's safe math where it has a rule; nothing traps or panics.
+
+mod adjust;
+mod channel;
+mod compositing;
+mod conditional;
+mod linalg;
+mod math;
+mod procedural;
+mod shader;
+
+use mxjit_runtime::{Real, ShadingContext};
+
+use super::value::V;
+use crate::ops::Op;
+use crate::types::Type;
+
+/// What an op sees: its arguments (in nodedef input order) and their types, its output
+/// type, nodedef name and output index, and the shading context.
+pub(crate) struct Cx<'a, 'g, R: Real> {
+    /// Arguments in nodedef input order.
+    pub args: &'a [V<'g, R>],
+    /// Their IR types.
+    pub tys: &'a [&'a Type],
+    /// The output type.
+    pub ty: &'a Type,
+    /// The nodedef (`ND_add_color3FA`): type variants that the types alone do not tell.
+    pub nodedef: &'a str,
+    /// Which output of a multi-output node.
+    pub output: u32,
+    /// The shading point.
+    pub ctx: &'a ShadingContext,
+}
+
+impl<'a, 'g, R: Real> Cx<'a, 'g, R> {
+    /// Argument `i`.
+    pub fn a(&self, i: usize) -> &V<'g, R> {
+        &self.args[i]
+    }
+
+    /// Lane count of the output (1 for non-float outputs).
+    pub fn n(&self) -> usize {
+        self.ty.lanes().unwrap_or(1)
+    }
+
+    /// Output lanes `f(lane)`.
+    pub fn map(&self, f: impl FnMut(usize) -> R) -> V<'g, R> {
+        V::from_fn(self.n(), f)
+    }
+
+    /// Lane-wise `f(a0[i])` over the output's lanes.
+    pub fn map1(&self, f: impl Fn(R) -> R) -> V<'g, R> {
+        let a = self.args[0];
+        self.map(|i| f(a.lane(i)))
+    }
+
+    /// Lane-wise `f(a0[i], a1[i])`; a one-lane argument broadcasts.
+    pub fn map2(&self, f: impl Fn(R, R) -> R) -> V<'g, R> {
+        let (a, b) = (self.args[0], self.args[1]);
+        self.map(|i| f(a.lane(i), b.lane(i)))
+    }
+
+    /// Lane-wise `f(a0[i], a1[i], a2[i])`; one-lane arguments broadcast.
+    pub fn map3(&self, f: impl Fn(R, R, R) -> R) -> V<'g, R> {
+        let (a, b, c) = (self.args[0], self.args[1], self.args[2]);
+        self.map(|i| f(a.lane(i), b.lane(i), c.lane(i)))
+    }
+}
+
+/// True when the interpreter implements `op`.
+pub(crate) fn supported(op: Op) -> bool {
+    math::OPS.contains(&op)
+        || linalg::OPS.contains(&op)
+        || adjust::OPS.contains(&op)
+        || compositing::OPS.contains(&op)
+        || conditional::OPS.contains(&op)
+        || channel::OPS.contains(&op)
+        || procedural::OPS.contains(&op)
+        || shader::OPS.contains(&op)
+}
+
+/// Evaluates `op`.
+pub(crate) fn eval<'g, R: Real>(op: Op, cx: &Cx<'_, 'g, R>) -> V<'g, R> {
+    if math::OPS.contains(&op) {
+        math::eval(op, cx)
+    } else if linalg::OPS.contains(&op) {
+        linalg::eval(op, cx)
+    } else if adjust::OPS.contains(&op) {
+        adjust::eval(op, cx)
+    } else if compositing::OPS.contains(&op) {
+        compositing::eval(op, cx)
+    } else if conditional::OPS.contains(&op) {
+        conditional::eval(op, cx)
+    } else if channel::OPS.contains(&op) {
+        channel::eval(op, cx)
+    } else if procedural::OPS.contains(&op) {
+        procedural::eval(op, cx)
+    } else if shader::OPS.contains(&op) {
+        shader::eval(op, cx)
+    } else {
+        V::Null
+    }
+}
