@@ -5,7 +5,7 @@
 //! Node semantics live in `ops/`, one file per node family, behind [`ops::eval`]; the JIT
 //! reproduces the f32 results exactly.
 
-mod ops;
+pub(crate) mod ops;
 mod value;
 
 pub use value::{MAX_LANES, V};

@@ -127,10 +127,72 @@ pub(super) fn fold(
             }
             Value::zero(ty)
         }
-        _ => None,
+        _ => evaluate(op, _nodedef, output, ty, args, g),
     };
     match r {
         Some(v) => Folded::Const(v),
         None => Folded::No,
+    }
+}
+
+/// Ops whose result depends on the shading point, not only on their arguments.
+fn reads_context(op: Op) -> bool {
+    matches!(
+        op,
+        Op::Position
+            | Op::Normal
+            | Op::Tangent
+            | Op::Bitangent
+            | Op::Texcoord
+            | Op::GeomColor
+            | Op::GeomPropValue
+            | Op::GeomPropValueUniform
+            | Op::Frame
+            | Op::Time
+            | Op::SplitLr
+            | Op::SplitTb
+    )
+}
+
+/// Folds any other op whose arguments are all constants by running the f32 interpreter's
+/// own implementation of it, so the folded value is exactly what evaluation would give.
+fn evaluate(
+    op: Op,
+    nodedef: &str,
+    output: u32,
+    ty: &Type,
+    args: &[Handle],
+    g: &Graph,
+) -> Option<Value> {
+    use crate::interp::{ops, V};
+    if reads_context(op) || !ops::supported(op) || ty.is_shader() || args.len() > 16 {
+        return None;
+    }
+    let mut vals: Vec<V<'_, f32>> = Vec::with_capacity(args.len());
+    let mut tys: Vec<&Type> = Vec::with_capacity(args.len());
+    for a in args {
+        let v = konst(g, *a)?;
+        if matches!(
+            v,
+            Value::FloatArray(..) | Value::IntegerArray(_) | Value::StringArray(..)
+        ) {
+            return None;
+        }
+        vals.push(V::from_value(v));
+        tys.push(&g.node(*a).ty);
+    }
+    let ctx = mxjit_runtime::ShadingContext::default();
+    let cx = ops::Cx {
+        args: &vals,
+        tys: &tys,
+        ty,
+        nodedef,
+        output,
+        ctx: &ctx,
+    };
+    let v = ops::eval(op, &cx);
+    match v {
+        V::Null | V::Shader { .. } => None,
+        v => v.to_value(ty),
     }
 }
