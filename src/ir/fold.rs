@@ -88,12 +88,15 @@ pub(super) fn fold(
             }
             (ty.lanes() == Some(out.len())).then(|| Value::Floats(ty.clone(), out))
         }
-        Op::Extract => match (lanes(g, args[0]), konst(g, args[1])) {
-            (Some(l), Some(Value::Integer(i))) if *i >= 0 && (*i as usize) < l.len() => {
-                Some(Value::Floats(Type::Float, vec![l[*i as usize]]))
+        // A matrix extract gives a row: left to the interpreter's implementation below.
+        Op::Extract if !matches!(g.node(args[0]).ty, Type::Matrix33 | Type::Matrix44) => {
+            match (lanes(g, args[0]), konst(g, args[1])) {
+                (Some(l), Some(Value::Integer(i))) if *i >= 0 && (*i as usize) < l.len() => {
+                    Some(Value::Floats(Type::Float, vec![l[*i as usize]]))
+                }
+                _ => None,
             }
-            _ => None,
-        },
+        }
         Op::Separate2 | Op::Separate3 | Op::Separate4 => lanes(g, args[0])
             .and_then(|l| l.get(output as usize))
             .map(|x| Value::Floats(Type::Float, vec![*x])),

@@ -49,6 +49,8 @@ pub struct Library {
     pub geompropdefs: HashMap<String, stdlib::GeomPropDef>,
     /// Custom typedefs (struct types) declared by documents: name -> where.
     pub custom_types: HashMap<String, crate::diag::Span>,
+    /// Nodedefs defined by the document itself (see [`Library::for_document`]).
+    document_defs: std::collections::HashSet<String>,
 }
 
 impl Library {
@@ -108,8 +110,14 @@ impl Library {
         let nd = self.get(id);
         let builtin = nd.origin == DefOrigin::Builtin;
         // Shaders and closures from other libraries (standard_surface, BSDFs) are not
-        // flattened: the host receives their evaluated inputs.
-        if !builtin && !nd.outputs.is_empty() && nd.outputs.iter().all(|o| is_closure(&o.ty)) {
+        // flattened: the host receives their evaluated inputs. A shader the document defines
+        // itself with a nodegraph is flattened like any other definition.
+        let own_graph = self.document_defs.contains(&nd.name) && self.graphs.contains_key(&nd.name);
+        if !builtin
+            && !own_graph
+            && !nd.outputs.is_empty()
+            && nd.outputs.iter().all(|o| is_closure(&o.ty))
+        {
             return Some(Impl::Opaque);
         }
         if let Some((doc, elem)) = self.graphs.get(&nd.name) {
@@ -236,6 +244,7 @@ impl Library {
     pub fn for_document(&self, doc: &Arc<Document>) -> Result<Library> {
         let mut lib = Library::default();
         lib.add_document(doc)?;
+        lib.document_defs = lib.defs.iter().map(|d| d.name.clone()).collect();
         for nd in &self.defs {
             if !lib.by_name.contains_key(&nd.name) {
                 let id = DefId(lib.defs.len() as u32);
