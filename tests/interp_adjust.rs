@@ -1,5 +1,5 @@
 //! Interpreter tests for the adjustment nodes (src/interp/ops/adjust.rs): the degenerate
-//! rows of docs/semantics/adjust.md, and ordinary values against the reference.
+//! rows of docs/semantics.md, and ordinary values against the reference.
 //!
 //! Reference values come from the oracle bake of /tmp/cc/cases/adjust.mtlx (MaterialX 1.39.5
 //! GLSL on llvmpipe, `mxref.py bake --size 1`); every case here is one nodegraph of that
@@ -755,7 +755,7 @@ fn colorcorrect_reference() {
     oracle(COLORCORRECT, 1e-4);
 }
 
-// ---- docs/semantics/adjust.md ----
+// ---- docs/semantics.md ----
 
 fn node(cat: &str, ty: &str, inputs: &str) -> String {
     format!(

@@ -1,5 +1,5 @@
 //! Interpreter tests for the channel nodes (src/interp/ops/channel.rs): the degenerate rows
-//! of docs/semantics/channel.md, and ordinary values against the reference.
+//! of docs/semantics.md, and ordinary values against the reference.
 //!
 //! Reference values come from the oracle bake of /tmp/cc/cases/channel.mtlx (MaterialX
 //! 1.39.5 GLSL on llvmpipe, `mxref.py bake --size 1`); every case here is one nodegraph of
@@ -822,7 +822,7 @@ fn convert_to_surfaceshader_transparency() {
     }
 }
 
-// ---- docs/semantics/channel.md ----
+// ---- docs/semantics.md ----
 
 fn extract(ty: &str, v: &str, index: &str, out: &str) -> String {
     format!(

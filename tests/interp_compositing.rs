@@ -1,5 +1,5 @@
 //! Interpreter tests for the compositing nodes (src/interp/ops/compositing.rs): the
-//! degenerate rows of docs/semantics/compositing.md, and ordinary values against the
+//! degenerate rows of docs/semantics.md, and ordinary values against the
 //! reference.
 //!
 //! Reference values come from the oracle bake of /tmp/cc/cases/compositing.mtlx
@@ -613,7 +613,7 @@ fn mix_is_the_fast_lerp() {
     go::<f64>();
 }
 
-// ---- docs/semantics/compositing.md ----
+// ---- docs/semantics.md ----
 
 fn c4(name: &str, v: &str) -> String {
     format!(r#"<input name="{name}" type="color4" value="{v}"/>"#)

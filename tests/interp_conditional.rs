@@ -1,5 +1,5 @@
 //! Interpreter tests for the conditional and logical nodes (src/interp/ops/conditional.rs):
-//! the degenerate rows of docs/semantics/conditional.md, and ordinary values against the
+//! the degenerate rows of docs/semantics.md, and ordinary values against the
 //! reference.
 //!
 //! Reference values come from the oracle bake of /tmp/cc/cases/conditional.mtlx
@@ -1981,7 +1981,7 @@ fn switch_selects_matrices() {
     }
 }
 
-// ---- docs/semantics/conditional.md ----
+// ---- docs/semantics.md ----
 
 fn cond(cat: &str, ty: &str, sel: &str, v1: &str, v2: &str) -> String {
     let (a, b) = match ty {

@@ -7,7 +7,7 @@
 //! bake's screen derivatives are reproduced with a footprint (1/N, 0, 0, -1/N). Tolerance
 //! 1e-5 * max(1, |ref|) for arithmetic, 1e-4 for noise, random, flake and atan; f32 results
 //! marked bit-identical must match bit for bit. The degenerate-input tests follow the rows
-//! of docs/semantics/procedural.md and docs/semantics/shader.md, in f32 and f64.
+//! of docs/semantics.md and docs/semantics.md, in f32 and f64.
 
 use std::sync::Arc;
 
@@ -1360,6 +1360,23 @@ fn flake_coverage_is_clamped() {
     }
 }
 
+/// Cell (13010, 3335, 0) holds a flake whose `xi1` hash is 2^32 - 128 or more: 1.0 in f32
+/// (found by searching the runtime's hash).
+#[test]
+fn flake_xi1_one_gives_nan_normal_in_f32() {
+    let d = ng(
+        r#"<flake3d name="n_f" type="multioutput"><input name="size" type="float" value="1" /><input name="coverage" type="float" value="1" /><input name="position" type="vector3" value="13010.5, 3335.5, 0.5" /></flake3d>
+<output name="id" type="integer" nodename="n_f" output="id" /><output name="presence" type="float" nodename="n_f" output="presence" /><output name="n" type="vector3" nodename="n_f" output="flakenormal" />"#,
+    );
+    let ctx = at(0.5, 0.5);
+    exact(&d, "ng/id", &ctx, &[11118066.0]);
+    let got = lanes::<f32>(&d, "ng/n", &ctx);
+    assert!(got.iter().all(|x| x.is_nan()), "{got:?}");
+    // In f64, bits / (2^32 - 1) stays below 1: a finite normal.
+    let got = lanes::<f64>(&d, "ng/n", &ctx);
+    assert!(got.iter().all(|x| x.is_finite()), "{got:?}");
+}
+
 // --- geometric and application nodes --------------------------------------------------------
 
 fn frame_ctx() -> ShadingContext {
@@ -1645,11 +1662,10 @@ fn shader_materials_without_a_shader_are_null() {
     }
 }
 
-// --- needing interpreter/IR changes ------------------------------------------------------------
+// --- more than 16 arguments, non-constant space -------------------------------------------------
 
-/// A ramp with all ten control points: ND_ramp has 24 inputs, the interpreter passes 16.
+/// A ramp with all ten control points (ND_ramp has 24 inputs).
 #[test]
-#[ignore = "the interpreter passes at most 16 arguments to an op; ND_ramp has 24"]
 fn ramp_ten_intervals() {
     let mut inputs = String::new();
     for k in 1..=10 {
@@ -1673,7 +1689,6 @@ fn ramp_ten_intervals() {
 
 /// `space` as a run-time parameter reaches the op (the IR lowers only constant spaces).
 #[test]
-#[ignore = "ir::build lowers a non-constant `space` to object space instead of keeping the op"]
 fn position_space_parameter() {
     let d = ng(
         r#"<position name="n_p" type="vector3"><input name="space" type="string" value="world" /></position><output name="o" type="vector3" nodename="n_p" />"#,

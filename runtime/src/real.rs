@@ -210,29 +210,29 @@ macro_rules! impl_real {
 impl_real!(f32, core::f32::consts::PI);
 impl_real!(f64, core::f64::consts::PI);
 
-/// GLSL `min(x, y)`: `y < x ? y : x` (returns `x` when either is NaN and the
-/// comparison fails).
+/// `min(x, y)` as the reference renderer (Mesa llvmpipe) computes it: IEEE `minNum`, the
+/// non-NaN operand when one is NaN (GLSL leaves NaN undefined).
 #[inline(always)]
 pub fn glsl_min<T: Real>(x: T, y: T) -> T {
-    if y < x {
+    if x.is_nan() || y < x {
         y
     } else {
         x
     }
 }
 
-/// GLSL `max(x, y)`: `x < y ? y : x`.
+/// `max(x, y)` as llvmpipe computes it: IEEE `maxNum`, the non-NaN operand when one is NaN.
 #[inline(always)]
 pub fn glsl_max<T: Real>(x: T, y: T) -> T {
-    if x < y {
+    if x.is_nan() || x < y {
         y
     } else {
         x
     }
 }
 
-/// GLSL `clamp(x, lo, hi)` = `min(max(x, lo), hi)` with the GLSL min/max
-/// above. (For `lo > hi`, which GLSL leaves undefined, this returns `hi`.)
+/// `clamp(x, lo, hi)` = `min(max(x, lo), hi)` with the min/max above: NaN gives `lo`, and
+/// `lo > hi` (undefined in GLSL) gives `hi`, as llvmpipe does.
 #[inline(always)]
 pub fn glsl_clamp<T: Real>(x: T, lo: T, hi: T) -> T {
     glsl_min(glsl_max(x, lo), hi)

@@ -20,6 +20,8 @@ pub struct Interp<'g, R: Real> {
     graph: &'g Graph,
     slots: Vec<V<'g, R>>,
     params: Vec<V<'g, R>>,
+    args: Vec<V<'g, R>>,
+    tys: Vec<&'g Type>,
 }
 
 /// Why an interpreter cannot be made for a graph.
@@ -60,6 +62,8 @@ impl<'g, R: Real> Interp<'g, R> {
             graph,
             slots,
             params,
+            args: Vec::with_capacity(32),
+            tys: Vec::with_capacity(32),
         })
     }
 
@@ -93,22 +97,19 @@ impl<'g, R: Real> Interp<'g, R> {
                 Expr::Param(p) => self.params[*p as usize],
                 Expr::Geom(geom) => read_geom(geom, &n.ty, ctx),
                 Expr::Op {
-                    op,
-                    nodedef,
-                    output,
-                    args,
+                    op, output, args, ..
                 } => {
-                    let mut a: [V<'g, R>; 16] = [V::Null; 16];
-                    let mut tys: [&Type; 16] = [&Type::None; 16];
-                    for (k, h) in args.iter().enumerate().take(16) {
-                        a[k] = self.slots[h.0 as usize];
-                        tys[k] = &g.nodes[h.0 as usize].ty;
+                    // Reused buffers: no allocation per node once they have grown.
+                    self.args.clear();
+                    self.tys.clear();
+                    for h in args {
+                        self.args.push(self.slots[h.0 as usize]);
+                        self.tys.push(&g.nodes[h.0 as usize].ty);
                     }
                     let cx = ops::Cx {
-                        args: &a[..args.len().min(16)],
-                        tys: &tys[..args.len().min(16)],
+                        args: &self.args,
+                        tys: &self.tys,
                         ty: &n.ty,
-                        nodedef,
                         output: *output,
                         ctx,
                     };

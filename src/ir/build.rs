@@ -353,12 +353,13 @@ impl<'a> Builder<'a> {
         if let Some(h) = self.done.get(&root) {
             return Ok(*h);
         }
+        // `visiting` holds the wants that have asked for their sources and wait for them:
+        // the current path. A want that is only pushed may be pushed again (a diamond);
+        // meeting a want of the current path again is a cycle.
         let mut stack = vec![root.clone()];
-        self.visiting.insert(root.clone());
         while let Some(w) = stack.last().cloned() {
             if self.done.contains_key(&w) {
                 stack.pop();
-                self.visiting.remove(&w);
                 continue;
             }
             match self.step(&w)? {
@@ -368,6 +369,7 @@ impl<'a> Builder<'a> {
                     stack.pop();
                 }
                 Err(mut needs) => {
+                    self.visiting.insert(w.clone());
                     // The same source may feed several inputs (x * x): want it once.
                     let mut seen = HashSet::new();
                     needs.retain(|n| seen.insert(n.clone()));
@@ -376,9 +378,13 @@ impl<'a> Builder<'a> {
                             continue;
                         }
                         if self.visiting.contains(&n) {
-                            return Err(self.cycle_error(&stack, &n));
+                            let path: Vec<Want> = stack
+                                .iter()
+                                .filter(|x| self.visiting.contains(*x))
+                                .cloned()
+                                .collect();
+                            return Err(self.cycle_error(&path, &n));
                         }
-                        self.visiting.insert(n.clone());
                         stack.push(n);
                     }
                 }
@@ -999,21 +1005,24 @@ impl<'a> Builder<'a> {
         ty: &Type,
         name: &str,
     ) -> std::result::Result<Option<Handle>, Diagnostic> {
-        let konst = |n: &str| -> Option<Value> {
-            let i = nd.inputs.iter().position(|p| p.name == n)?;
+        // Ok(None): the nodedef has no such input; Err: the input is not a constant.
+        let konst = |n: &str| -> std::result::Result<Option<Value>, ()> {
+            let Some(i) = nd.inputs.iter().position(|p| p.name == n) else {
+                return Ok(None);
+            };
             match &self.graph.node(args[i]).expr {
-                Expr::Const(v) => Some(v.clone()),
-                _ => None,
+                Expr::Const(v) => Ok(Some(v.clone())),
+                _ => Err(()),
             }
         };
         let space = || match konst("space") {
-            Some(Value::Str(_, s)) => Space::parse(&s),
-            None => Some(Space::Object),
+            Ok(Some(Value::Str(_, s))) => Space::parse(&s),
+            Ok(None) => Some(Space::Object),
             _ => None,
         };
         let index = || match konst("index") {
-            Some(Value::Integer(i)) if i >= 0 => Some(i as u32),
-            None => Some(0),
+            Ok(Some(Value::Integer(i))) if i >= 0 => Some(i as u32),
+            Ok(None) => Some(0),
             _ => None,
         };
         let geom = match op {

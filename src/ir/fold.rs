@@ -130,7 +130,7 @@ pub(super) fn fold(
             }
             Value::zero(ty)
         }
-        _ => evaluate(op, _nodedef, output, ty, args, g),
+        _ => evaluate(op, output, ty, args, g),
     };
     match r {
         Some(v) => Folded::Const(v),
@@ -154,21 +154,17 @@ fn reads_context(op: Op) -> bool {
             | Op::Time
             | Op::SplitLr
             | Op::SplitTb
+            | Op::TransformPoint
+            | Op::TransformVector
+            | Op::TransformNormal
     )
 }
 
 /// Folds any other op whose arguments are all constants by running the f32 interpreter's
 /// own implementation of it, so the folded value is exactly what evaluation would give.
-fn evaluate(
-    op: Op,
-    nodedef: &str,
-    output: u32,
-    ty: &Type,
-    args: &[Handle],
-    g: &Graph,
-) -> Option<Value> {
+fn evaluate(op: Op, output: u32, ty: &Type, args: &[Handle], g: &Graph) -> Option<Value> {
     use crate::interp::{ops, V};
-    if reads_context(op) || !ops::supported(op) || ty.is_shader() || args.len() > 16 {
+    if reads_context(op) || !ops::supported(op) || ty.is_shader() {
         return None;
     }
     let mut vals: Vec<V<'_, f32>> = Vec::with_capacity(args.len());
@@ -189,7 +185,6 @@ fn evaluate(
         args: &vals,
         tys: &tys,
         ty,
-        nodedef,
         output,
         ctx: &ctx,
     };

@@ -5,7 +5,7 @@
 //! nodegraphs in the reference; their math is reproduced here node by node, in the graphs'
 //! order, with the math family's division, power and sign (so range degenerates exactly as
 //! its remap/divide/power/sign nodes would). Degenerate inputs are in
-//! docs/semantics/adjust.md.
+//! docs/semantics.md.
 
 use mxjit_runtime::color::{hsvtorgb, rgbtohsv};
 use mxjit_runtime::real::glsl_clamp;

@@ -4,7 +4,7 @@
 //! float) broadcasts to every channel, alpha included; widening pads 0, except the fourth
 //! channel, which is 1; narrowing keeps the leading channels; the surfaceshader variants
 //! are `surface_unlit` with the colour as emission colour (and alpha as opacity for the
-//! four-channel inputs). Degenerate inputs are in docs/semantics/channel.md.
+//! four-channel inputs). Degenerate inputs are in docs/semantics.md.
 
 use mxjit_runtime::Real;
 

@@ -3,7 +3,7 @@
 //!
 //! Formulas are the reference's inline GLSL and `mx_*.glsl` files in their operation order;
 //! overlay is its reference nodegraph. Degenerate inputs are in
-//! docs/semantics/compositing.md.
+//! docs/semantics.md.
 
 use mxjit_runtime::real::glsl_min;
 use mxjit_runtime::Real;

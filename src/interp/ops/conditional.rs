@@ -3,7 +3,7 @@
 //!
 //! Comparisons are IEEE (a NaN operand compares false, so the `in2` branch is taken);
 //! integer and boolean selectors compare exactly. Switch is the reference nodegraph's
-//! `ifgreater` chain. Degenerate inputs are in docs/semantics/conditional.md.
+//! `ifgreater` chain. Degenerate inputs are in docs/semantics.md.
 
 use mxjit_runtime::Real;
 

@@ -4,7 +4,7 @@
 //! receives the transposed matrices, so its `mx_matrix_mul(mat, v)` is `v * M` here and
 //! `mx_matrix_mul(in2, in1)` is `in1 * in2`. Nodes that are nodegraphs in the reference
 //! (distance, reflect, refract, place2d) follow the nodegraph's node math in its order.
-//! Degenerate inputs follow docs/semantics/math.md.
+//! Degenerate inputs follow docs/semantics.md.
 
 use mxjit_runtime::Real;
 

@@ -3,7 +3,7 @@
 //! Formulas follow the reference GLSL (stdlib_genglsl_impl.mtlx inline templates) and, for
 //! the nodes that are nodegraphs in the reference (safepower, trianglewave,
 //! mincomponent/maxcomponent), the nodegraph's node math in its order. Degenerate inputs
-//! follow docs/semantics/math.md.
+//! follow docs/semantics.md.
 
 use mxjit_runtime::real::{glsl_clamp, glsl_max, glsl_min};
 use mxjit_runtime::Real;
@@ -152,9 +152,7 @@ fn glsl_round<R: Real>(x: R) -> R {
 pub(super) fn safe_pow<R: Real>(x: R, y: R) -> R {
     if y == R::ZERO {
         R::ONE
-    } else if x == R::ZERO {
-        R::ZERO
-    } else if x < R::ZERO && y.floor() != y {
+    } else if x == R::ZERO || (x < R::ZERO && y.floor() != y) {
         R::ZERO
     } else {
         x.powf(y)

@@ -20,7 +20,7 @@ use crate::ops::Op;
 use crate::types::Type;
 
 /// What an op sees: its arguments (in nodedef input order) and their types, its output
-/// type, nodedef name and output index, and the shading context.
+/// type and output index, and the shading context.
 pub(crate) struct Cx<'a, 'g, R: Real> {
     /// Arguments in nodedef input order.
     pub args: &'a [V<'g, R>],
@@ -28,8 +28,6 @@ pub(crate) struct Cx<'a, 'g, R: Real> {
     pub tys: &'a [&'a Type],
     /// The output type.
     pub ty: &'a Type,
-    /// The nodedef (`ND_add_color3FA`): type variants that the types alone do not tell.
-    pub nodedef: &'a str,
     /// Which output of a multi-output node.
     pub output: u32,
     /// The shading point.

@@ -8,7 +8,7 @@
 //! `t = clamp((x - e0)/(e1 - e0), 0, 1)` saturating NaN to 0; division and `mod` are IEEE
 //! (`mod(x, y) = x - y*floor(x/y)`). Where the reference GLSL is undefined (a division by
 //! zero, `sqrt` of a negative number, `atan(0, 0)`) the OSL safe-math value is used; the
-//! cases are listed in docs/semantics/procedural.md. Noise comes from the runtime crate.
+//! cases are listed in docs/semantics.md. Noise comes from the runtime crate.
 
 use mxjit_runtime::context::{GeomPropValue, MAX_GEOMCOLORS, MAX_TEXCOORDS};
 use mxjit_runtime::{flake, nodes, Real};
@@ -297,28 +297,8 @@ impl<'g, R: Real> Args<'_, '_, 'g, R> {
 
 // --- the reference renderer's arithmetic -------------------------------------------------
 
-/// GLSL `max` as llvmpipe computes it: the other operand when one is NaN.
-fn max<R: Real>(a: R, b: R) -> R {
-    if a.is_nan() || a < b {
-        b
-    } else {
-        a
-    }
-}
-
-/// GLSL `min` as llvmpipe computes it: the other operand when one is NaN.
-fn min<R: Real>(a: R, b: R) -> R {
-    if a.is_nan() || b < a {
-        b
-    } else {
-        a
-    }
-}
-
-/// GLSL `clamp(x, lo, hi) = min(max(x, lo), hi)` with the `min`/`max` above.
-fn clamp<R: Real>(x: R, lo: R, hi: R) -> R {
-    min(max(x, lo), hi)
-}
+// min/max/clamp as llvmpipe computes them (the non-NaN operand), shared with every family.
+use mxjit_runtime::real::{glsl_clamp as clamp, glsl_max as max, glsl_min as min};
 
 /// GLSL `mix(x, y, t)` as llvmpipe computes it: `x + t*(y - x)`.
 fn mix<R: Real>(x: R, y: R, t: R) -> R {
@@ -743,7 +723,6 @@ mod tests {
             args,
             tys: &tys,
             ty,
-            nodedef: "",
             output: 0,
             ctx,
         };
