@@ -27,16 +27,19 @@
 //! from other libraries (standard_surface: opaque, their inputs go to the host).
 
 use std::collections::HashMap;
+
+mod common;
+use common::golden::{read_exr, read_tolerances, rel_err};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use mxjit::front::{load_file, LoadOptions};
-use mxjit::interp::{Interp, V};
+use mxjit::interp::Interp;
 use mxjit::ir::{build, BuildOptions, Expr, Graph, Request};
 use mxjit::library::Library;
 use mxjit::ops::Op;
 use mxjit::types::Type;
-use mxjit_runtime::{Real, ShadingContext};
+use mxjit_runtime::ShadingContext;
 
 const N: usize = 32;
 
@@ -193,87 +196,6 @@ fn json_value(b: &[char], i: &mut usize) -> Result<Json, String> {
     }
 }
 
-fn read_tolerances(path: &Path) -> HashMap<String, f64> {
-    let text = std::fs::read_to_string(path).expect("tests/probes/tolerances.tsv");
-    let mut map = HashMap::new();
-    for l in text
-        .lines()
-        .filter(|l| !l.is_empty() && !l.starts_with('#'))
-    {
-        let f: Vec<&str> = l.split('\t').collect();
-        let tol: f64 = f[1].parse().expect("tolerance");
-        for cat in f[2].split(',').filter(|s| !s.is_empty()) {
-            map.insert(cat.to_string(), tol);
-        }
-    }
-    map
-}
-
-fn read_exr(path: &Path) -> Result<(usize, Vec<[f32; 4]>), String> {
-    let img = exr::prelude::read_first_rgba_layer_from_file(
-        path,
-        |res, _| (res.width(), vec![[0f32; 4]; res.width() * res.height()]),
-        |(w, px), pos, (r, g, b, a): (f32, f32, f32, f32)| {
-            px[pos.y() * *w + pos.x()] = [r, g, b, a]
-        },
-    )
-    .map_err(|e| format!("{}: {e}", path.display()))?;
-    let (w, px) = img.layer_data.channel_data.pixels;
-    Ok((w, px))
-}
-
-fn rgba<R: Real>(v: &V<'_, R>) -> Option<[f64; 4]> {
-    Some(match v {
-        V::F { .. } => {
-            let l: Vec<f64> = v.lanes().iter().map(|x| x.to_f64()).collect();
-            match l.len() {
-                1 => [l[0], l[0], l[0], 1.0],
-                2 => [l[0], l[1], 0.0, 1.0],
-                3 => [l[0], l[1], l[2], 1.0],
-                4 => [l[0], l[1], l[2], l[3]],
-                _ => return None,
-            }
-        }
-        V::I(i) => {
-            let x = *i as f32 as f64;
-            [x, x, x, 1.0]
-        }
-        V::B(b) => {
-            let x = if *b { 1.0 } else { 0.0 };
-            [x, x, x, 1.0]
-        }
-        V::Shader { color, .. } => [color[0].to_f64(), color[1].to_f64(), color[2].to_f64(), 1.0],
-        _ => return None,
-    })
-}
-
-fn rel_err(got: f64, reference: f64) -> f64 {
-    if reference.is_nan() || got.is_nan() {
-        if reference.is_nan() && got.is_nan() {
-            0.0
-        } else {
-            f64::INFINITY
-        }
-    } else if reference.is_infinite() || got.is_infinite() {
-        if got == reference {
-            0.0
-        } else {
-            f64::INFINITY
-        }
-    } else {
-        (got - reference).abs() / reference.abs().max(1.0)
-    }
-}
-
-fn pixel_ctx(col: usize, row: usize) -> ShadingContext {
-    let n = N as f32;
-    let u = (col as f32 + 0.5) / n;
-    let v = 1.0 - (row as f32 + 0.5) / n;
-    let mut ctx = ShadingContext::bake(u, v);
-    ctx.footprint = [1.0 / n, 0.0, 0.0, -1.0 / n];
-    ctx
-}
-
 fn index_files(dir: &Path, out: &mut Vec<PathBuf>) {
     let Ok(rd) = std::fs::read_dir(dir) else {
         return;
@@ -359,9 +281,9 @@ fn check_output(
     let mut first = None;
     for row in 0..N {
         for col in 0..N {
-            let ctx = pixel_ctx(col, row);
+            let ctx = ShadingContext::bake_pixel(col, row, N, N);
             let out = it.eval(&ctx);
-            let got = match (rgba(&out[0]), &opaque) {
+            let got = match (out[0].bake_rgba(), &opaque) {
                 (Some(px), _) => px,
                 (None, Some(nd)) => return Verdict::Skip(format!("through opaque shader {nd}")),
                 // No shader at all (an unconnected surfaceshader input): the reference renders
@@ -396,8 +318,11 @@ fn testsuite_bakes_match_the_interpreter() {
     let Some(shared) = shared() else { return };
     let bakes = shared.join("reference/testsuite-bakes/stdlib");
     let suite = shared.join("testsuite/stdlib");
-    let tols =
-        read_tolerances(&Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/probes/tolerances.tsv"));
+    let tols: HashMap<String, f64> =
+        read_tolerances(&Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/probes/tolerances.tsv"))
+            .into_iter()
+            .map(|(cat, (_, tol))| (cat, tol))
+            .collect();
     let opts = LoadOptions::default();
     let mut base = Library::stdlib();
     base.add_folder(&shared.join("reference/pbr"), &opts)

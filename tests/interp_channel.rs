@@ -1,102 +1,12 @@
 //! Interpreter tests for the channel nodes (src/interp/ops/channel.rs): the degenerate rows
 //! of docs/semantics.md, and ordinary values against the reference.
 //!
-//! Reference values come from the oracle bake of /tmp/cc/cases/channel.mtlx (MaterialX
-//! 1.39.5 GLSL on llvmpipe, `mxref.py bake --size 1`); every case here is one nodegraph of
+//! Reference values come from an oracle bake of the nodegraphs below (MaterialX 1.39.5 GLSL on llvmpipe, `mxref.py bake --size 1`); every case here is one nodegraph of
 //! that document (the reference bakes a surface shader as its colour). These nodes only move
 //! channels (and convert integers and booleans), so the comparison is exact.
-// ---- shared harness (the same in each tests/interp_*.rs) ----
 
-use mxjit::interp::eval_str;
-use mxjit::types::Value;
-use mxjit_runtime::{Real, ShadingContext};
-
-/// (name, output type, nodegraph body with an output `out`, expected lanes).
-type Case = (&'static str, &'static str, &'static str, &'static [f64]);
-
-fn doc(body: &str) -> String {
-    format!(
-        r#"<?xml version="1.0"?><materialx version="1.39"><nodegraph name="ng">{body}</nodegraph></materialx>"#
-    )
-}
-
-/// Evaluates `ng/out` of a nodegraph body, unfolded, at the centre of the bake square.
-fn eval<R: Real>(body: &str) -> Value {
-    eval_str::<R>(&doc(body), "ng/out", &ShadingContext::bake(0.5, 0.5), false)
-        .unwrap_or_else(|e| panic!("{e}\n{body}"))
-        .unwrap_or_else(|| panic!("no value\n{body}"))
-}
-
-/// The lanes of a value (booleans 0/1, integers exact, shaders colour then transparency.x).
-fn lanes(v: &Value) -> Vec<f64> {
-    match v {
-        Value::Floats(_, l) => l.iter().map(|x| *x as f64).collect(),
-        Value::Integer(i) => vec![*i as f64],
-        Value::Boolean(b) => vec![*b as u8 as f64],
-        other => panic!("unexpected value {other:?}"),
-    }
-}
-
-/// The lanes of `ng/out` in f32 and in f64.
-fn both(body: &str) -> [Vec<f64>; 2] {
-    [lanes(&eval::<f32>(body)), lanes(&eval::<f64>(body))]
-}
-
-fn same(a: f64, b: f64) -> bool {
-    (a.is_nan() && b.is_nan()) || (a as f32).to_bits() == (b as f32).to_bits()
-}
-
-/// Checks `body` against exact lanes, bit for bit in f32 (NaN equals NaN), in both
-/// precisions.
-fn exact(body: &str, want: &[f64]) {
-    for (p, got) in ["f32", "f64"].iter().zip(both(body)) {
-        assert_eq!(got.len(), want.len(), "{p}: {got:?} vs {want:?}\n{body}");
-        for (g, w) in got.iter().zip(want) {
-            assert!(same(*g, *w), "{p}: got {got:?}, want {want:?}\n{body}");
-        }
-    }
-}
-
-/// Checks `body` in precision `R` against lanes computed in `R` (rounded to f32 as the
-/// results are), bit for bit (NaN equals NaN).
-#[allow(dead_code)]
-fn check<R: Real>(body: &str, want: &[R]) {
-    let got = lanes(&eval::<R>(body));
-    let want: Vec<f64> = want.iter().map(|x| x.to_f64()).collect();
-    assert_eq!(got.len(), want.len(), "{got:?} vs {want:?}\n{body}");
-    for (g, w) in got.iter().zip(&want) {
-        assert!(same(*g, *w), "got {got:?}, want {want:?}\n{body}");
-    }
-}
-
-/// Checks oracle cases in both precisions within `tol * max(1, |ref|)`; surface shaders
-/// compare their colour (what the reference bakes). Reports (does not fail on) f32 lanes
-/// that are not bit-identical to the reference.
-fn oracle(cases: &[Case], tol: f64) {
-    let mut inexact = 0;
-    for (name, ty, body, want) in cases {
-        for (p, got) in ["f32", "f64"].iter().zip(both(body)) {
-            let got = if *ty == "surfaceshader" {
-                &got[..3]
-            } else {
-                &got[..]
-            };
-            assert_eq!(got.len(), want.len(), "{name} ({p}): {got:?} vs {want:?}");
-            for (g, w) in got.iter().zip(want.iter()) {
-                let ok = same(*g, *w) || (g - w).abs() <= tol * w.abs().max(1.0);
-                assert!(ok, "{name} ({p}): got {got:?}, reference {want:?}");
-                if *p == "f32" && !same(*g, *w) {
-                    inexact += 1;
-                    eprintln!("{name}: f32 {g} vs reference {w}");
-                }
-            }
-        }
-    }
-    eprintln!(
-        "{} cases, {inexact} f32 lanes not bit-identical",
-        cases.len()
-    );
-}
+mod common;
+use common::*;
 
 // ---- reference cases (generated from the oracle bake) ----
 

@@ -23,6 +23,9 @@
 //! f64 must both match the golden, and must agree with each other within the same tolerance.
 
 use std::collections::HashMap;
+
+mod common;
+use common::golden::{read_exr, read_tolerances, rel_err};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -85,92 +88,6 @@ fn read_index() -> Vec<Entry> {
             }
         })
         .collect()
-}
-
-/// Node category -> (tolerance class, tolerance), from tolerances.tsv.
-fn read_tolerances(path: &Path) -> HashMap<String, (String, f64)> {
-    let text = std::fs::read_to_string(path).expect("tolerances.tsv");
-    let mut map = HashMap::new();
-    for l in text
-        .lines()
-        .filter(|l| !l.is_empty() && !l.starts_with('#'))
-    {
-        let f: Vec<&str> = l.split('\t').collect();
-        assert!(f.len() >= 4, "malformed tolerances.tsv line: {l}");
-        let tol: f64 = f[1].parse().expect("tolerance");
-        for cat in f[2].split(',').filter(|s| !s.is_empty()) {
-            let old = map.insert(cat.to_string(), (f[0].to_string(), tol));
-            assert!(old.is_none(), "{cat} is in two tolerance classes");
-        }
-    }
-    map
-}
-
-/// An RGBA float32 EXR as rows top to bottom.
-fn read_exr(path: &Path) -> Result<Vec<[f32; 4]>, String> {
-    let img = exr::prelude::read_first_rgba_layer_from_file(
-        path,
-        |res, _| (res.width(), vec![[0f32; 4]; res.width() * res.height()]),
-        |(w, px), pos, (r, g, b, a): (f32, f32, f32, f32)| {
-            px[pos.y() * *w + pos.x()] = [r, g, b, a]
-        },
-    )
-    .map_err(|e| format!("{}: {e}", path.display()))?;
-    Ok(img.layer_data.channel_data.pixels.1)
-}
-
-/// The bake's RGBA of a value.
-fn rgba<R: Real>(v: &V<'_, R>) -> Option<[f64; 4]> {
-    Some(match v {
-        V::F { .. } => {
-            let l: Vec<f64> = v.lanes().iter().map(|x| x.to_f64()).collect();
-            match l.len() {
-                1 => [l[0], l[0], l[0], 1.0],
-                2 => [l[0], l[1], 0.0, 1.0],
-                3 => [l[0], l[1], l[2], 1.0],
-                4 => [l[0], l[1], l[2], l[3]],
-                _ => return None,
-            }
-        }
-        V::I(i) => {
-            let x = *i as f32 as f64;
-            [x, x, x, 1.0]
-        }
-        V::B(b) => {
-            let x = if *b { 1.0 } else { 0.0 };
-            [x, x, x, 1.0]
-        }
-        V::Shader { color, .. } => [color[0].to_f64(), color[1].to_f64(), color[2].to_f64(), 1.0],
-        _ => return None,
-    })
-}
-
-/// |got - ref| / max(1, |ref|), with NaN equal only to NaN and infinities only to themselves.
-fn rel_err(got: f64, reference: f64) -> f64 {
-    if reference.is_nan() || got.is_nan() {
-        if reference.is_nan() && got.is_nan() {
-            0.0
-        } else {
-            f64::INFINITY
-        }
-    } else if reference.is_infinite() || got.is_infinite() {
-        if got == reference {
-            0.0
-        } else {
-            f64::INFINITY
-        }
-    } else {
-        (got - reference).abs() / reference.abs().max(1.0)
-    }
-}
-
-fn pixel_ctx(col: usize, row: usize) -> ShadingContext {
-    let n = N as f32;
-    let u = (col as f32 + 0.5) / n;
-    let v = 1.0 - (row as f32 + 0.5) / n;
-    let mut ctx = ShadingContext::bake(u, v);
-    ctx.footprint = [1.0 / n, 0.0, 0.0, -1.0 / n];
-    ctx
 }
 
 fn show<R: Real>(v: &V<'_, R>) -> String {
@@ -261,13 +178,13 @@ fn evaluate(g: &Graph, f64_too: bool) -> Result<(Pixels, Pixels), String> {
     let mut r64 = vec![vec![]; g.outputs.len()];
     for row in 0..N {
         for col in 0..N {
-            let ctx = pixel_ctx(col, row);
+            let ctx = ShadingContext::bake_pixel(col, row, N, N);
             for (k, v) in i32_.eval(&ctx).iter().enumerate() {
-                r32[k].push(rgba(v));
+                r32[k].push(v.bake_rgba());
             }
             if f64_too {
                 for (k, v) in i64_.eval(&ctx).iter().enumerate() {
-                    r64[k].push(rgba(v));
+                    r64[k].push(v.bake_rgba());
                 }
             }
         }
@@ -312,7 +229,7 @@ fn probe(lib: &Library, e: &Entry, tol: f64) -> Outcome {
     let mut worst = 0.0f64;
     for (k, o) in e.outputs.iter().enumerate() {
         let golden = match read_exr(&dir.join(format!("golden/{}__{o}.exr", e.nodedef))) {
-            Ok(p) if p.len() == N * N => p,
+            Ok((_, p)) if p.len() == N * N => p,
             Ok(_) => return fail(format!("{o}: golden is not {N} x {N}")),
             Err(err) => return fail(format!("{o}: {err}")),
         };
@@ -333,7 +250,7 @@ fn probe(lib: &Library, e: &Entry, tol: f64) -> Outcome {
             }
         }
         if let Some((col, row)) = missing {
-            let ctx = pixel_ctx(col, row);
+            let ctx = ShadingContext::bake_pixel(col, row, N, N);
             let msg = format!(
                 "{o}: no pixel value (type {}) at ({col},{row}); inputs: {}",
                 g.outputs[k].ty,
@@ -352,7 +269,7 @@ fn probe(lib: &Library, e: &Entry, tol: f64) -> Outcome {
         ];
         for ((label, what), c) in labels.into_iter().zip(&checks) {
             if let Some((col, row, got, want)) = c.first {
-                let ctx = pixel_ctx(col, row);
+                let ctx = ShadingContext::bake_pixel(col, row, N, N);
                 let against = if label == "f64-vs-f32" { "f32" } else { "ref" };
                 let mut msg = String::new();
                 let _ = write!(

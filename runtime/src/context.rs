@@ -117,6 +117,19 @@ impl ShadingContext {
         }
     }
 
+    /// The context of pixel (`col`, `row`) of a `width` x `height` bake: uv at the pixel
+    /// center, (u, v) = ((col + 0.5) / width, 1 - (row + 0.5) / height) (row 0 is the top),
+    /// as [`ShadingContext::bake`], with a footprint of one pixel (du/dx = 1/width,
+    /// dv/dy = -1/height).
+    pub fn bake_pixel(col: usize, row: usize, width: usize, height: usize) -> ShadingContext {
+        let (w, h) = (width.max(1) as f32, height.max(1) as f32);
+        let u = (col as f32 + 0.5) / w;
+        let v = 1.0 - (row as f32 + 0.5) / h;
+        let mut ctx = ShadingContext::bake(u, v);
+        ctx.footprint = [1.0 / w, 0.0, 0.0, -1.0 / h];
+        ctx
+    }
+
     /// The named property `name`, if the host set it.
     pub fn geomprop(&self, name: &str) -> Option<&GeomPropValue> {
         self.geomprops

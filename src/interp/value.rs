@@ -126,6 +126,37 @@ impl<'g, R: Real> V<'g, R> {
         }
     }
 
+    /// The value as an RGBA pixel of the bake convention (../shared/oracle/README.md): float,
+    /// integer and boolean give (x, x, x, 1); vector2 (x, y, 0, 1); three lanes (x, y, z, 1);
+    /// four lanes as they are; a surface shader its color with alpha 1, as the reference
+    /// renders it. `None` for values with no pixel (matrices, strings, no value).
+    pub fn bake_rgba(&self) -> Option<[f64; 4]> {
+        Some(match self {
+            V::F { .. } => {
+                let l: Vec<f64> = self.lanes().iter().map(|x| x.to_f64()).collect();
+                match l.len() {
+                    1 => [l[0], l[0], l[0], 1.0],
+                    2 => [l[0], l[1], 0.0, 1.0],
+                    3 => [l[0], l[1], l[2], 1.0],
+                    4 => [l[0], l[1], l[2], l[3]],
+                    _ => return None,
+                }
+            }
+            V::I(i) => {
+                let x = *i as f32 as f64;
+                [x, x, x, 1.0]
+            }
+            V::B(b) => {
+                let x = if *b { 1.0 } else { 0.0 };
+                [x, x, x, 1.0]
+            }
+            V::Shader { color, .. } => {
+                [color[0].to_f64(), color[1].to_f64(), color[2].to_f64(), 1.0]
+            }
+            _ => return None,
+        })
+    }
+
     /// Converts a document value that borrows nothing (not a string).
     pub fn from_owned(v: &Value) -> Option<V<'static, R>> {
         Some(match v {
