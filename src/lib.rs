@@ -30,6 +30,7 @@
 //! ```
 #![deny(missing_docs)]
 
+pub mod codegen;
 pub mod diag;
 pub mod document;
 pub mod front;

@@ -1,0 +1,464 @@
+//! Cranelift: the only module that imports it. IR to CLIF, one function per compiled graph,
+//! values scalarized per lane (`Lanes`), runtime calls through the runtime's symbol table.
+
+use cranelift_codegen::ir::condcodes::FloatCC;
+use cranelift_codegen::ir::{types, AbiParam, InstBuilder, MemFlagsData, Value};
+use cranelift_codegen::settings::{self, Configurable};
+use cranelift_frontend::{FunctionBuilder, FunctionBuilderContext};
+use cranelift_jit::{JITBuilder, JITModule};
+use cranelift_module::{Linkage, Module};
+
+use super::{CodegenError, ContextLayout, OptLevel, OutputSlot};
+use crate::ir::{Expr, Geom, Graph, Handle, Space};
+use crate::ops::Op;
+use crate::types::{Type, Value as MxValue};
+
+/// How an IR value lives in CLIF: one SSA value per lane (f32 lanes, an i32, or a boolean
+/// as i8 0/1), or a compile-time string.
+#[derive(Clone, Debug)]
+enum Lanes {
+    F(Vec<Value>),
+    I(Value),
+    B(Value),
+    Str,
+    Null,
+}
+
+/// The lowering state passed to every lowering function.
+struct FunctionCx<'a, 'b> {
+    b: FunctionBuilder<'b>,
+    graph: &'a Graph,
+    vals: Vec<Lanes>,
+    ctx_ptr: Value,
+    params_ptr: Value,
+    layout: &'a ContextLayout,
+}
+
+/// A finished module: machine code for one function that stays valid while this lives.
+pub(super) struct Code {
+    module: Option<JITModule>,
+    pub(super) entry: *const u8,
+}
+
+impl Drop for Code {
+    fn drop(&mut self) {
+        if let Some(m) = self.module.take() {
+            // SAFETY: `Code` is the only owner of the module and of `entry`; once it drops
+            // nothing can call into the code any more.
+            unsafe { m.free_memory() };
+        }
+    }
+}
+
+fn err(msg: impl Into<String>) -> CodegenError {
+    CodegenError {
+        message: msg.into(),
+    }
+}
+
+/// Compiles `graph` into `extern "C" fn(ctx: *const ShadingContext, params: *const f32,
+/// out: *mut f32)` writing every output's lanes at its slot.
+pub(super) fn compile(
+    graph: &Graph,
+    slots: &[OutputSlot],
+    layout: &ContextLayout,
+    opt: OptLevel,
+) -> Result<Code, CodegenError> {
+    let mut flags = settings::builder();
+    let level = match opt {
+        OptLevel::None => "none",
+        OptLevel::Speed => "speed",
+    };
+    flags
+        .set("opt_level", level)
+        .map_err(|e| err(e.to_string()))?;
+    flags
+        .set(
+            "enable_verifier",
+            if cfg!(debug_assertions) {
+                "true"
+            } else {
+                "false"
+            },
+        )
+        .map_err(|e| err(e.to_string()))?;
+    let isa = cranelift_native::builder()
+        .map_err(|e| err(e.to_string()))?
+        .finish(settings::Flags::new(flags))
+        .map_err(|e| err(e.to_string()))?;
+    let mut jb = JITBuilder::with_isa(isa.clone(), cranelift_module::default_libcall_names());
+    for s in mxjit_runtime::SYMBOLS {
+        jb.symbol(s.name, s.addr);
+    }
+    let mut module = JITModule::new(jb);
+    let ptr = module.target_config().pointer_type();
+    let mut ctx = module.make_context();
+    for _ in 0..3 {
+        ctx.func.signature.params.push(AbiParam::new(ptr));
+    }
+    let mut fbc = FunctionBuilderContext::new();
+    {
+        let mut b = FunctionBuilder::new(&mut ctx.func, &mut fbc);
+        let block = b.create_block();
+        b.append_block_params_for_function_params(block);
+        b.switch_to_block(block);
+        b.seal_block(block);
+        let p = b.block_params(block).to_vec();
+        let mut fx = FunctionCx {
+            b,
+            graph,
+            vals: Vec::with_capacity(graph.nodes.len()),
+            ctx_ptr: p[0],
+            params_ptr: p[1],
+            layout,
+        };
+        for i in 0..graph.nodes.len() {
+            let v = fx.lower_node(Handle(i as u32))?;
+            fx.vals.push(v);
+        }
+        let out_ptr = p[2];
+        for (o, slot) in graph.outputs.iter().zip(slots) {
+            let v = fx.vals[o.value.0 as usize].clone();
+            let lanes = fx.as_floats(&v)?;
+            for (k, l) in lanes.iter().take(slot.lanes).enumerate() {
+                let off = ((slot.offset + k) * 4) as i32;
+                fx.b.ins().store(MemFlagsData::trusted(), *l, out_ptr, off);
+            }
+        }
+        fx.b.ins().return_(&[]);
+        fx.b.finalize(isa.frontend_config());
+    }
+    let id = module
+        .declare_function("mxjit_graph", Linkage::Export, &ctx.func.signature)
+        .map_err(|e| err(e.to_string()))?;
+    module
+        .define_function(id, &mut ctx)
+        .map_err(|e| err(format!("{e:?}")))?;
+    module.clear_context(&mut ctx);
+    module
+        .finalize_definitions()
+        .map_err(|e| err(e.to_string()))?;
+    let entry = module.get_finalized_function(id);
+    Ok(Code {
+        module: Some(module),
+        entry,
+    })
+}
+
+impl FunctionCx<'_, '_> {
+    fn f32const(&mut self, x: f32) -> Value {
+        self.b.ins().f32const(x)
+    }
+
+    fn load_f32(&mut self, base: Value, offset: usize) -> Value {
+        self.b
+            .ins()
+            .load(types::F32, MemFlagsData::trusted(), base, offset as i32)
+    }
+
+    fn arg(&self, h: Handle) -> &Lanes {
+        &self.vals[h.0 as usize]
+    }
+
+    /// A value as f32 lanes (integers convert, booleans are 0/1).
+    fn as_floats(&mut self, v: &Lanes) -> Result<Vec<Value>, CodegenError> {
+        Ok(match v {
+            Lanes::F(l) => l.clone(),
+            Lanes::I(i) => vec![self.b.ins().fcvt_from_sint(types::F32, *i)],
+            Lanes::B(b) => {
+                let w = self.b.ins().uextend(types::I32, *b);
+                vec![self.b.ins().fcvt_from_uint(types::F32, w)]
+            }
+            _ => return Err(err("a value with no lanes cannot be an output")),
+        })
+    }
+
+    /// Lane `i` of a float value; one-lane values broadcast (FA variants).
+    fn lane(&self, v: &Lanes, i: usize) -> Value {
+        match v {
+            Lanes::F(l) if l.len() == 1 => l[0],
+            Lanes::F(l) => l[i],
+            _ => unreachable!("lane() of a non-float value is rejected by the caller"),
+        }
+    }
+
+    fn lower_node(&mut self, h: Handle) -> Result<Lanes, CodegenError> {
+        let node = &self.graph.nodes[h.0 as usize];
+        let ty = node.ty.clone();
+        match &node.expr {
+            Expr::Const(v) => self.constant(v),
+            Expr::Null => Ok(Lanes::Null),
+            Expr::Param(p) => {
+                let p = &self.graph.params[*p as usize];
+                let n = p.ty.lanes().ok_or_else(|| {
+                    err(format!(
+                        "parameter {} of type {} is not compiled yet",
+                        p.name, p.ty
+                    ))
+                })?;
+                let base: usize = self.graph.params[..]
+                    .iter()
+                    .take_while(|q| q.name != p.name)
+                    .map(|q| q.ty.lanes().unwrap_or(1))
+                    .sum();
+                let lanes = (0..n)
+                    .map(|k| self.load_f32(self.params_ptr, (base + k) * 4))
+                    .collect();
+                Ok(Lanes::F(lanes))
+            }
+            Expr::Geom(g) => Ok(self.geom(g, &ty)),
+            Expr::Op {
+                op, args, output, ..
+            } => self.op(*op, &ty, args, *output, &node.name),
+            Expr::Opaque { nodedef, .. } => Err(err(format!(
+                "{}: the opaque shader {nodedef} has no compiled value",
+                node.name
+            ))),
+        }
+    }
+
+    fn constant(&mut self, v: &MxValue) -> Result<Lanes, CodegenError> {
+        Ok(match v {
+            MxValue::Floats(_, l) => Lanes::F(l.iter().map(|x| self.f32const(*x)).collect()),
+            MxValue::Integer(i) => Lanes::I(self.b.ins().iconst(types::I32, *i as i64)),
+            MxValue::Boolean(b) => Lanes::B(self.b.ins().iconst(types::I8, *b as i64)),
+            MxValue::Str(..) => Lanes::Str,
+            _ => Lanes::Null,
+        })
+    }
+
+    fn geom(&mut self, g: &Geom, ty: &Type) -> Lanes {
+        let l = self.layout;
+        let pick = |s: &Space, obj: usize, world: usize| match s {
+            Space::World => world,
+            _ => obj,
+        };
+        let (off, n) = match g {
+            Geom::Position(s) => (pick(s, l.position_object, l.position_world), 3),
+            Geom::Normal(s) => (pick(s, l.normal_object, l.normal_world), 3),
+            Geom::Tangent(s, _) => (pick(s, l.tangent_object, l.tangent_world), 3),
+            Geom::Bitangent(s, _) => (pick(s, l.bitangent_object, l.bitangent_world), 3),
+            Geom::Texcoord(i) => {
+                let i = (*i as usize).min(mxjit_runtime::context::MAX_TEXCOORDS - 1);
+                (l.texcoord + i * 12, ty.lanes().unwrap_or(2).min(3))
+            }
+            Geom::GeomColor(i) => {
+                let i = (*i as usize).min(mxjit_runtime::context::MAX_GEOMCOLORS - 1);
+                (l.geomcolor + i * 16, ty.lanes().unwrap_or(3).min(4))
+            }
+            Geom::Frame => (l.frame, 1),
+            Geom::Time => (l.time, 1),
+        };
+        // Sets past the context's arrays read as zeros, as the interpreter does.
+        let out_of_range = match g {
+            Geom::Texcoord(i) => *i as usize >= mxjit_runtime::context::MAX_TEXCOORDS,
+            Geom::GeomColor(i) => *i as usize >= mxjit_runtime::context::MAX_GEOMCOLORS,
+            _ => false,
+        };
+        let ctx = self.ctx_ptr;
+        Lanes::F(
+            (0..n)
+                .map(|k| {
+                    if out_of_range {
+                        self.f32const(0.0)
+                    } else {
+                        self.load_f32(ctx, off + k * 4)
+                    }
+                })
+                .collect(),
+        )
+    }
+
+    fn floats_of(&self, h: Handle, name: &str) -> Result<Lanes, CodegenError> {
+        match self.arg(h) {
+            v @ Lanes::F(_) => Ok(v.clone()),
+            _ => Err(err(format!(
+                "{name}: a non-float argument is not compiled yet"
+            ))),
+        }
+    }
+
+    /// Lane-wise binary float op over the output's lanes.
+    fn map2(
+        &mut self,
+        ty: &Type,
+        args: &[Handle],
+        name: &str,
+        f: impl Fn(&mut FunctionBuilder<'_>, Value, Value) -> Value,
+    ) -> Result<Lanes, CodegenError> {
+        let n = ty
+            .lanes()
+            .ok_or_else(|| err(format!("{name}: output type {ty} is not compiled yet")))?;
+        let a = self.floats_of(args[0], name)?;
+        let c = self.floats_of(args[1], name)?;
+        let mut out = Vec::with_capacity(n);
+        for i in 0..n {
+            let (x, y) = (self.lane(&a, i), self.lane(&c, i));
+            out.push(f(&mut self.b, x, y));
+        }
+        Ok(Lanes::F(out))
+    }
+
+    /// Lane-wise unary float op over the output's lanes.
+    fn map1(
+        &mut self,
+        ty: &Type,
+        args: &[Handle],
+        name: &str,
+        f: impl Fn(&mut FunctionBuilder<'_>, Value) -> Value,
+    ) -> Result<Lanes, CodegenError> {
+        let n = ty
+            .lanes()
+            .ok_or_else(|| err(format!("{name}: output type {ty} is not compiled yet")))?;
+        let a = self.floats_of(args[0], name)?;
+        let mut out = Vec::with_capacity(n);
+        for i in 0..n {
+            let x = self.lane(&a, i);
+            out.push(f(&mut self.b, x));
+        }
+        Ok(Lanes::F(out))
+    }
+
+    /// Lane-wise ternary float op over the output's lanes.
+    fn map3(
+        &mut self,
+        ty: &Type,
+        args: &[Handle],
+        name: &str,
+        f: impl Fn(&mut FunctionBuilder<'_>, Value, Value, Value) -> Value,
+    ) -> Result<Lanes, CodegenError> {
+        let n = ty
+            .lanes()
+            .ok_or_else(|| err(format!("{name}: output type {ty} is not compiled yet")))?;
+        let a = self.floats_of(args[0], name)?;
+        let c = self.floats_of(args[1], name)?;
+        let d = self.floats_of(args[2], name)?;
+        let mut out = Vec::with_capacity(n);
+        for i in 0..n {
+            let (x, y, z) = (self.lane(&a, i), self.lane(&c, i), self.lane(&d, i));
+            out.push(f(&mut self.b, x, y, z));
+        }
+        Ok(Lanes::F(out))
+    }
+
+    fn op(
+        &mut self,
+        op: Op,
+        ty: &Type,
+        args: &[Handle],
+        output: u32,
+        name: &str,
+    ) -> Result<Lanes, CodegenError> {
+        if matches!(ty, Type::Matrix33 | Type::Matrix44) && matches!(op, Op::Multiply | Op::Divide)
+        {
+            return Err(err(format!(
+                "{name}: matrix {} is not compiled yet",
+                op.name()
+            )));
+        }
+        match op {
+            Op::Constant | Op::Dot => Ok(self.arg(args[0]).clone()),
+            Op::Add if ty.lanes().is_some() => {
+                self.map2(ty, args, name, |b, x, y| b.ins().fadd(x, y))
+            }
+            Op::Subtract if ty.lanes().is_some() => {
+                self.map2(ty, args, name, |b, x, y| b.ins().fsub(x, y))
+            }
+            Op::Multiply if ty.lanes().is_some() => {
+                self.map2(ty, args, name, |b, x, y| b.ins().fmul(x, y))
+            }
+            // docs/semantics.md: a zero divisor lane gives 0 (never IEEE inf/NaN).
+            Op::Divide if ty.lanes().is_some() => self.map2(ty, args, name, |b, x, y| {
+                let q = b.ins().fdiv(x, y);
+                let zero = b.ins().f32const(0.0);
+                let is_zero = b.ins().fcmp(FloatCC::Equal, y, zero);
+                b.ins().select(is_zero, zero, q)
+            }),
+            // min/max: the non-NaN operand (IEEE minNum/maxNum), as the interpreter.
+            Op::Min if ty.lanes().is_some() => self.map2(ty, args, name, |b, x, y| {
+                let x_nan = b.ins().fcmp(FloatCC::Unordered, x, x);
+                let y_lt = b.ins().fcmp(FloatCC::LessThan, y, x);
+                let take_y = b.ins().bor(x_nan, y_lt);
+                b.ins().select(take_y, y, x)
+            }),
+            Op::Max if ty.lanes().is_some() => self.map2(ty, args, name, |b, x, y| {
+                let x_nan = b.ins().fcmp(FloatCC::Unordered, x, x);
+                let x_lt = b.ins().fcmp(FloatCC::LessThan, x, y);
+                let take_y = b.ins().bor(x_nan, x_lt);
+                b.ins().select(take_y, y, x)
+            }),
+            Op::AbsVal if ty.lanes().is_some() => self.map1(ty, args, name, |b, x| b.ins().fabs(x)),
+            Op::Floor if ty.lanes().is_some() => self.map1(ty, args, name, |b, x| b.ins().floor(x)),
+            Op::Ceil if ty.lanes().is_some() => self.map1(ty, args, name, |b, x| b.ins().ceil(x)),
+            Op::Fract if ty.lanes().is_some() => self.map1(ty, args, name, |b, x| {
+                let f = b.ins().floor(x);
+                b.ins().fsub(x, f)
+            }),
+            // `amount - in` (argument order: in, amount).
+            Op::Invert if ty.lanes().is_some() => {
+                self.map2(ty, args, name, |b, x, amount| b.ins().fsub(amount, x))
+            }
+            // Compositing with a mix weight: (m * op(fg, bg)) + ((1 - m) * bg).
+            Op::Plus | Op::Minus | Op::Difference | Op::Screen if ty.lanes().is_some() => self
+                .map3(ty, args, name, move |b, fg, bg, m| {
+                    let one = b.ins().f32const(1.0);
+                    let v = match op {
+                        Op::Plus => b.ins().fadd(bg, fg),
+                        Op::Minus => b.ins().fsub(bg, fg),
+                        Op::Difference => {
+                            let d = b.ins().fsub(bg, fg);
+                            b.ins().fabs(d)
+                        }
+                        _ => {
+                            let a = b.ins().fsub(one, fg);
+                            let c = b.ins().fsub(one, bg);
+                            let p = b.ins().fmul(a, c);
+                            b.ins().fsub(one, p)
+                        }
+                    };
+                    let l = b.ins().fmul(m, v);
+                    let om = b.ins().fsub(one, m);
+                    let r = b.ins().fmul(om, bg);
+                    b.ins().fadd(l, r)
+                }),
+            Op::Separate2 | Op::Separate3 | Op::Separate4 => match self.arg(args[0]) {
+                Lanes::F(l) if (output as usize) < l.len() => {
+                    Ok(Lanes::F(vec![l[output as usize]]))
+                }
+                _ => Err(err(format!("{name}: separate of a non-float"))),
+            },
+            // Extract with a constant index (it is uniform); out of range gives 0.
+            Op::Extract if ty.lanes() == Some(1) => {
+                let idx = match &self.graph.nodes[args[1].0 as usize].expr {
+                    Expr::Const(MxValue::Integer(i)) => *i,
+                    _ => {
+                        return Err(err(format!(
+                            "{name}: extract with a run-time index is not compiled yet"
+                        )))
+                    }
+                };
+                match self.arg(args[0]).clone() {
+                    Lanes::F(l) => Ok(Lanes::F(vec![match usize::try_from(idx) {
+                        Ok(i) if i < l.len() => l[i],
+                        _ => self.f32const(0.0),
+                    }])),
+                    _ => Err(err(format!("{name}: extract of a non-float"))),
+                }
+            }
+            Op::Combine2 | Op::Combine3 | Op::Combine4 => {
+                let mut out = vec![];
+                for a in args {
+                    match self.arg(*a) {
+                        Lanes::F(l) => out.extend_from_slice(l),
+                        _ => return Err(err(format!("{name}: combine of a non-float"))),
+                    }
+                }
+                Ok(Lanes::F(out))
+            }
+            _ => Err(err(format!(
+                "{name}: {} ({ty}) is not compiled yet",
+                op.name()
+            ))),
+        }
+    }
+}

@@ -1,0 +1,113 @@
+//! JIT against the f32 interpreter: every probe whose graph the JIT compiles so far gives
+//! bit-identical results (NaN equals NaN) at every pixel of a 16 x 16 bake. (Work in
+//! progress, issue 4: the count of compiled probes grows as the lowering does.)
+
+use std::path::Path;
+use std::sync::Arc;
+
+use mxjit::codegen::{CompiledMaterial, OptLevel};
+use mxjit::interp::Interp;
+use mxjit::ir::{self, Request};
+use mxjit::library::Library;
+use mxjit_runtime::ShadingContext;
+
+fn same(a: f32, b: f32) -> bool {
+    (a.is_nan() && b.is_nan()) || a.to_bits() == b.to_bits()
+}
+
+#[test]
+fn compiled_probes_match_the_interpreter_bit_for_bit() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/probes");
+    let mut files: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "mtlx"))
+        .collect();
+    files.sort();
+    let (mut compiled, mut mismatches) = (0, vec![]);
+    for f in &files {
+        let doc = Arc::new(mxjit::front::load_file(f, &Default::default()).unwrap());
+        let lib = Library::stdlib().for_document(&doc).unwrap();
+        let opts = ir::BuildOptions {
+            fold: false,
+            ..Default::default()
+        };
+        let g = ir::build(&lib, &doc, &Request::All, &opts).unwrap();
+        let Ok(cm) = CompiledMaterial::compile(&g, OptLevel::Speed) else {
+            continue;
+        };
+        compiled += 1;
+        let mut it = Interp::<f32>::new(&g).unwrap();
+        let mut buf = vec![0f32; cm.lanes()];
+        for row in 0..16 {
+            for col in 0..16 {
+                let ctx = ShadingContext::bake_pixel(col, row, 16, 16);
+                cm.eval_into(&ctx, &mut buf);
+                let want = it.eval(&ctx);
+                for (slot, w) in cm.outputs().iter().zip(&want) {
+                    let w = w.to_value(&slot.ty).unwrap();
+                    let w: Vec<f32> = match &w {
+                        mxjit::types::Value::Floats(_, l) => l.clone(),
+                        mxjit::types::Value::Integer(i) => vec![*i as f32],
+                        mxjit::types::Value::Boolean(b) => vec![*b as u8 as f32],
+                        _ => continue,
+                    };
+                    let got = &buf[slot.offset..slot.offset + slot.lanes];
+                    if !got.iter().zip(&w).all(|(a, b)| same(*a, *b)) {
+                        mismatches.push(format!(
+                            "{}: {} at ({col}, {row}): jit {got:?}, interp {w:?}",
+                            f.display(),
+                            slot.name
+                        ));
+                    }
+                }
+            }
+        }
+    }
+    println!(
+        "jit: {compiled} of {} probes compiled, {} mismatching pixels",
+        files.len(),
+        mismatches.len()
+    );
+    assert!(
+        mismatches.is_empty(),
+        "{}",
+        mismatches[..mismatches.len().min(20)].join("\n")
+    );
+    assert!(compiled >= 20, "only {compiled} probes compile");
+}
+
+#[test]
+fn compiled_material_is_send_sync_and_evaluates_context_reads() {
+    fn assert_send_sync<T: Send + Sync>() {}
+    assert_send_sync::<CompiledMaterial>();
+    let text = r#"<?xml version="1.0"?><materialx version="1.39">
+      <position name="p" type="vector3"><input name="space" type="string" value="world" /></position>
+      <add name="a" type="vector3"><input name="in1" type="vector3" nodename="p" /><input name="in2" type="float" value="0.5" /></add>
+      <divide name="d" type="float"><input name="in1" type="float" value="1" /><input name="in2" type="float" value="0" /></divide>
+      <output name="out" type="vector3" nodename="a" />
+      <output name="safe" type="float" nodename="d" />
+    </materialx>"#;
+    let doc = Arc::new(mxjit::front::load_str(text, "t.mtlx", &Default::default()).unwrap());
+    let lib = Library::stdlib().for_document(&doc).unwrap();
+    let opts = ir::BuildOptions {
+        fold: false,
+        ..Default::default()
+    };
+    let g = ir::build(&lib, &doc, &Request::All, &opts).unwrap();
+    let cm = CompiledMaterial::compile(&g, OptLevel::None).unwrap();
+    let ctx = ShadingContext {
+        position_world: [1.0, 2.0, 3.0],
+        ..Default::default()
+    };
+    let mut out = [0f32; 4];
+    // Evaluate from another thread: the closure is Send + Sync.
+    let cm2 = cm.clone();
+    let handle = std::thread::spawn(move || {
+        let mut o = [0f32; 4];
+        cm2.eval_into(&ctx, &mut o);
+        o
+    });
+    out.copy_from_slice(&handle.join().unwrap());
+    assert_eq!(out, [1.5, 2.5, 3.5, 0.0]);
+}
