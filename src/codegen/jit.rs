@@ -427,6 +427,56 @@ impl FunctionCx<'_, '_> {
                 }
                 _ => Err(err(format!("{name}: separate of a non-float"))),
             },
+            // GLSL mix as llvmpipe evaluates it: bg + m * (fg - bg) (arguments fg, bg, mix).
+            Op::Mix if ty.lanes().is_some() => self.map3(ty, args, name, |b, fg, bg, m| {
+                let d = b.ins().fsub(fg, bg);
+                let p = b.ins().fmul(m, d);
+                b.ins().fadd(bg, p)
+            }),
+            // docs/semantics.md: sqrt of a negative gives 0.
+            Op::Sqrt if ty.lanes().is_some() => self.map1(ty, args, name, |b, x| {
+                let zero = b.ins().f32const(0.0);
+                let neg = b.ins().fcmp(FloatCC::LessThan, x, zero);
+                let r = b.ins().sqrt(x);
+                b.ins().select(neg, zero, r)
+            }),
+            // sign: 1, -1, or 0 (also for NaN and -0).
+            Op::Sign if ty.lanes().is_some() => self.map1(ty, args, name, |b, x| {
+                let zero = b.ins().f32const(0.0);
+                let one = b.ins().f32const(1.0);
+                let minus = b.ins().f32const(-1.0);
+                let gt = b.ins().fcmp(FloatCC::GreaterThan, x, zero);
+                let lt = b.ins().fcmp(FloatCC::LessThan, x, zero);
+                let neg = b.ins().select(lt, minus, zero);
+                b.ins().select(gt, one, neg)
+            }),
+            // Float-selector conditionals with data outputs: (value1 OP value2) ? in1 : in2.
+            Op::IfGreater | Op::IfGreaterEq | Op::IfEqual
+                if args.len() == 4 && ty.lanes().is_some() =>
+            {
+                let (Lanes::F(a), Lanes::F(c)) =
+                    (self.arg(args[0]).clone(), self.arg(args[1]).clone())
+                else {
+                    return Err(err(format!(
+                        "{name}: a non-float selector is not compiled yet"
+                    )));
+                };
+                let cc = match op {
+                    Op::IfGreater => FloatCC::GreaterThan,
+                    Op::IfGreaterEq => FloatCC::GreaterThanOrEqual,
+                    _ => FloatCC::Equal,
+                };
+                let take = self.b.ins().fcmp(cc, a[0], c[0]);
+                let n = ty.lanes().unwrap_or(1);
+                let x = self.floats_of(args[2], name)?;
+                let y = self.floats_of(args[3], name)?;
+                let mut out = Vec::with_capacity(n);
+                for i in 0..n {
+                    let (p, q) = (self.lane(&x, i), self.lane(&y, i));
+                    out.push(self.b.ins().select(take, p, q));
+                }
+                Ok(Lanes::F(out))
+            }
             // Extract with a constant index (it is uniform); out of range gives 0.
             Op::Extract if ty.lanes() == Some(1) => {
                 let idx = match &self.graph.nodes[args[1].0 as usize].expr {
