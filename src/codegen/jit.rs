@@ -477,6 +477,52 @@ impl FunctionCx<'_, '_> {
                 }
                 Ok(Lanes::F(out))
             }
+            // GLSL mod with safe division: a - b * floor(b == 0 ? 0 : a / b).
+            Op::Modulo if ty.lanes().is_some() => self.map2(ty, args, name, |b, x, y| {
+                let zero = b.ins().f32const(0.0);
+                let q = b.ins().fdiv(x, y);
+                let is_zero = b.ins().fcmp(FloatCC::Equal, y, zero);
+                let q = b.ins().select(is_zero, zero, q);
+                let f = b.ins().floor(q);
+                let p = b.ins().fmul(y, f);
+                b.ins().fsub(x, p)
+            }),
+            // clamp = min(max(x, low), high) with the NaN rule of min/max (NaN gives low).
+            Op::Clamp if ty.lanes().is_some() => self.map3(ty, args, name, |b, x, lo, hi| {
+                let x_nan = b.ins().fcmp(FloatCC::Unordered, x, x);
+                let x_lt = b.ins().fcmp(FloatCC::LessThan, x, lo);
+                let take_lo = b.ins().bor(x_nan, x_lt);
+                let m = b.ins().select(take_lo, lo, x);
+                let m_nan = b.ins().fcmp(FloatCC::Unordered, m, m);
+                let hi_lt = b.ins().fcmp(FloatCC::LessThan, hi, m);
+                let take_hi = b.ins().bor(m_nan, hi_lt);
+                b.ins().select(take_hi, hi, m)
+            }),
+            // Float-to-float conversions: a scalar broadcasts; otherwise leading channels are
+            // kept and missing ones are 0, except the fourth, which is 1.
+            Op::Convert
+                if ty.lanes().is_some() && !matches!(ty, Type::Matrix33 | Type::Matrix44) =>
+            {
+                let Lanes::F(src) = self.arg(args[0]).clone() else {
+                    return Err(err(format!(
+                        "{name}: convert of a non-float is not compiled yet"
+                    )));
+                };
+                let n = ty.lanes().unwrap_or(1);
+                let mut out = Vec::with_capacity(n);
+                for k in 0..n {
+                    out.push(if src.len() <= 1 {
+                        src[0]
+                    } else if k < src.len() {
+                        src[k]
+                    } else if k == 3 {
+                        self.f32const(1.0)
+                    } else {
+                        self.f32const(0.0)
+                    });
+                }
+                Ok(Lanes::F(out))
+            }
             // Extract with a constant index (it is uniform); out of range gives 0.
             Op::Extract if ty.lanes() == Some(1) => {
                 let idx = match &self.graph.nodes[args[1].0 as usize].expr {
