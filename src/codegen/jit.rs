@@ -341,6 +341,27 @@ impl FunctionCx<'_, '_> {
         Ok(Lanes::F(out))
     }
 
+    /// `dot(a, b)` in the reference's order: from the last lane down.
+    fn dot(&mut self, a: &[Value], c: &[Value]) -> Value {
+        let n = a.len().min(c.len());
+        if n == 0 {
+            return self.f32const(0.0);
+        }
+        let mut s = self.b.ins().fmul(a[n - 1], c[n - 1]);
+        for i in (0..n - 1).rev() {
+            let p = self.b.ins().fmul(a[i], c[i]);
+            s = self.b.ins().fadd(s, p);
+        }
+        s
+    }
+
+    fn vector(&self, h: Handle, name: &str) -> Result<Vec<Value>, CodegenError> {
+        match self.arg(h) {
+            Lanes::F(l) => Ok(l.clone()),
+            _ => Err(err(format!("{name}: a non-float vector"))),
+        }
+    }
+
     fn op(
         &mut self,
         op: Op,
@@ -520,6 +541,55 @@ impl FunctionCx<'_, '_> {
                     } else {
                         self.f32const(0.0)
                     });
+                }
+                Ok(Lanes::F(out))
+            }
+            Op::DotProduct => {
+                let (a, c) = (self.vector(args[0], name)?, self.vector(args[1], name)?);
+                Ok(Lanes::F(vec![self.dot(&a, &c)]))
+            }
+            Op::Magnitude => {
+                let a = self.vector(args[0], name)?;
+                let d = self.dot(&a, &a);
+                Ok(Lanes::F(vec![self.b.ins().sqrt(d)]))
+            }
+            // NG_distance: magnitude(in1 - in2).
+            Op::Distance => {
+                let (a, c) = (self.vector(args[0], name)?, self.vector(args[1], name)?);
+                let d: Vec<Value> = a
+                    .iter()
+                    .zip(&c)
+                    .map(|(x, y)| self.b.ins().fsub(*x, *y))
+                    .collect();
+                let s = self.dot(&d, &d);
+                Ok(Lanes::F(vec![self.b.ins().sqrt(s)]))
+            }
+            // v * (1 / sqrt(dot(v, v))); the zero vector gives 0.
+            Op::Normalize => {
+                let a = self.vector(args[0], name)?;
+                let d = self.dot(&a, &a);
+                let zero = self.f32const(0.0);
+                let one = self.f32const(1.0);
+                let is_zero = self.b.ins().fcmp(FloatCC::Equal, d, zero);
+                let r = self.b.ins().sqrt(d);
+                let inv = self.b.ins().fdiv(one, r);
+                let mut out = Vec::with_capacity(a.len());
+                for x in &a {
+                    let m = self.b.ins().fmul(*x, inv);
+                    out.push(self.b.ins().select(is_zero, zero, m));
+                }
+                Ok(Lanes::F(out))
+            }
+            Op::CrossProduct => {
+                let (a, c) = (self.vector(args[0], name)?, self.vector(args[1], name)?);
+                if a.len() < 3 || c.len() < 3 {
+                    return Err(err(format!("{name}: crossproduct of short vectors")));
+                }
+                let mut out = Vec::with_capacity(3);
+                for (i, j) in [(1, 2), (2, 0), (0, 1)] {
+                    let p = self.b.ins().fmul(a[i], c[j]);
+                    let q = self.b.ins().fmul(a[j], c[i]);
+                    out.push(self.b.ins().fsub(p, q));
                 }
                 Ok(Lanes::F(out))
             }
