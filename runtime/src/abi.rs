@@ -550,6 +550,16 @@ entries! {
             };
             unifiednoise3d([x, y, z], &params)
         }
+
+        // --- math the instruction set lacks (the interpreter calls the same functions) ----
+        /// Sine ([`Real::sin`](crate::Real::sin)).
+        safe fn mxr_sin(x: R) -> R { crate::Real::sin(x) }
+        /// Cosine ([`Real::cos`](crate::Real::cos)).
+        safe fn mxr_cos(x: R) -> R { crate::Real::cos(x) }
+        /// Tangent ([`Real::tan`](crate::Real::tan)).
+        safe fn mxr_tan(x: R) -> R { crate::Real::tan(x) }
+        /// e^x ([`Real::exp`](crate::Real::exp)).
+        safe fn mxr_exp(x: R) -> R { crate::Real::exp(x) }
     }
     fixed {
         /// [`hash1`] (result bits as `u32`).

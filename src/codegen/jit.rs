@@ -27,6 +27,7 @@ enum Lanes {
 /// The lowering state passed to every lowering function.
 struct FunctionCx<'a, 'b> {
     b: FunctionBuilder<'b>,
+    module: &'a mut JITModule,
     graph: &'a Graph,
     vals: Vec<Lanes>,
     ctx_ptr: Value,
@@ -106,6 +107,7 @@ pub(super) fn compile(
         let p = b.block_params(block).to_vec();
         let mut fx = FunctionCx {
             b,
+            module: &mut module,
             graph,
             vals: Vec::with_capacity(graph.nodes.len()),
             ctx_ptr: p[0],
@@ -146,6 +148,30 @@ pub(super) fn compile(
 }
 
 impl FunctionCx<'_, '_> {
+    /// Calls the runtime entry `name` (from the runtime's symbol table) with `args`.
+    fn lib_call(&mut self, name: &str, args: &[Value]) -> Result<Value, CodegenError> {
+        let sym = mxjit_runtime::lookup(name)
+            .ok_or_else(|| err(format!("runtime symbol {name} does not exist")))?;
+        let ptr = self.module.target_config().pointer_type();
+        let abi = |t: &mxjit_runtime::AbiType| match t {
+            mxjit_runtime::AbiType::F32 => types::F32,
+            mxjit_runtime::AbiType::F64 => types::F64,
+            mxjit_runtime::AbiType::I32 => types::I32,
+            mxjit_runtime::AbiType::I64 => types::I64,
+            mxjit_runtime::AbiType::Ptr => ptr,
+        };
+        let mut sig = self.module.make_signature();
+        sig.params = sym.params.iter().map(|t| AbiParam::new(abi(t))).collect();
+        sig.returns = sym.returns.iter().map(|t| AbiParam::new(abi(t))).collect();
+        let id = self
+            .module
+            .declare_function(sym.name, Linkage::Import, &sig)
+            .map_err(|e| err(e.to_string()))?;
+        let fref = self.module.declare_func_in_func(id, self.b.func);
+        let call = self.b.ins().call(fref, args);
+        Ok(self.b.inst_results(call)[0])
+    }
+
     fn f32const(&mut self, x: f32) -> Value {
         self.b.ins().f32const(x)
     }
@@ -590,6 +616,22 @@ impl FunctionCx<'_, '_> {
                     let p = self.b.ins().fmul(a[i], c[j]);
                     let q = self.b.ins().fmul(a[j], c[i]);
                     out.push(self.b.ins().fsub(p, q));
+                }
+                Ok(Lanes::F(out))
+            }
+            Op::Sin | Op::Cos | Op::Tan | Op::Exp if ty.lanes().is_some() => {
+                let sym = match op {
+                    Op::Sin => "mxr_sin_f32",
+                    Op::Cos => "mxr_cos_f32",
+                    Op::Tan => "mxr_tan_f32",
+                    _ => "mxr_exp_f32",
+                };
+                let a = self.floats_of(args[0], name)?;
+                let n = ty.lanes().unwrap_or(1);
+                let mut out = Vec::with_capacity(n);
+                for i in 0..n {
+                    let x = self.lane(&a, i);
+                    out.push(self.lib_call(sym, &[x])?);
                 }
                 Ok(Lanes::F(out))
             }
