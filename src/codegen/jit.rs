@@ -28,6 +28,8 @@ enum Lanes {
 struct FunctionCx<'a, 'b> {
     b: FunctionBuilder<'b>,
     module: &'a mut JITModule,
+    /// Runtime functions already imported into this function.
+    imports: std::collections::HashMap<&'static str, cranelift_codegen::ir::FuncRef>,
     graph: &'a Graph,
     vals: Vec<Lanes>,
     ctx_ptr: Value,
@@ -108,6 +110,7 @@ pub(super) fn compile(
         let mut fx = FunctionCx {
             b,
             module: &mut module,
+            imports: Default::default(),
             graph,
             vals: Vec::with_capacity(graph.nodes.len()),
             ctx_ptr: p[0],
@@ -152,22 +155,29 @@ impl FunctionCx<'_, '_> {
     fn lib_call(&mut self, name: &str, args: &[Value]) -> Result<Value, CodegenError> {
         let sym = mxjit_runtime::lookup(name)
             .ok_or_else(|| err(format!("runtime symbol {name} does not exist")))?;
-        let ptr = self.module.target_config().pointer_type();
-        let abi = |t: &mxjit_runtime::AbiType| match t {
-            mxjit_runtime::AbiType::F32 => types::F32,
-            mxjit_runtime::AbiType::F64 => types::F64,
-            mxjit_runtime::AbiType::I32 => types::I32,
-            mxjit_runtime::AbiType::I64 => types::I64,
-            mxjit_runtime::AbiType::Ptr => ptr,
+        let fref = match self.imports.get(sym.name) {
+            Some(f) => *f,
+            None => {
+                let ptr = self.module.target_config().pointer_type();
+                let abi = |t: &mxjit_runtime::AbiType| match t {
+                    mxjit_runtime::AbiType::F32 => types::F32,
+                    mxjit_runtime::AbiType::F64 => types::F64,
+                    mxjit_runtime::AbiType::I32 => types::I32,
+                    mxjit_runtime::AbiType::I64 => types::I64,
+                    mxjit_runtime::AbiType::Ptr => ptr,
+                };
+                let mut sig = self.module.make_signature();
+                sig.params = sym.params.iter().map(|t| AbiParam::new(abi(t))).collect();
+                sig.returns = sym.returns.iter().map(|t| AbiParam::new(abi(t))).collect();
+                let id = self
+                    .module
+                    .declare_function(sym.name, Linkage::Import, &sig)
+                    .map_err(|e| err(e.to_string()))?;
+                let f = self.module.declare_func_in_func(id, self.b.func);
+                self.imports.insert(sym.name, f);
+                f
+            }
         };
-        let mut sig = self.module.make_signature();
-        sig.params = sym.params.iter().map(|t| AbiParam::new(abi(t))).collect();
-        sig.returns = sym.returns.iter().map(|t| AbiParam::new(abi(t))).collect();
-        let id = self
-            .module
-            .declare_function(sym.name, Linkage::Import, &sig)
-            .map_err(|e| err(e.to_string()))?;
-        let fref = self.module.declare_func_in_func(id, self.b.func);
         let call = self.b.ins().call(fref, args);
         Ok(self.b.inst_results(call)[0])
     }
