@@ -314,28 +314,30 @@ impl FunctionCx<'_, '_> {
         }
     }
 
-    /// Lane-wise binary float op over the output's lanes.
-    fn map2(
+    /// Lane-wise float op of `K` arguments over the output's lanes; one-lane arguments
+    /// broadcast (FA variants).
+    fn map_lanes<const K: usize>(
         &mut self,
         ty: &Type,
         args: &[Handle],
         name: &str,
-        f: impl Fn(&mut FunctionBuilder<'_>, Value, Value) -> Value,
+        f: impl Fn(&mut FunctionBuilder<'_>, [Value; K]) -> Value,
     ) -> Result<Lanes, CodegenError> {
         let n = ty
             .lanes()
             .ok_or_else(|| err(format!("{name}: output type {ty} is not compiled yet")))?;
-        let a = self.floats_of(args[0], name)?;
-        let c = self.floats_of(args[1], name)?;
+        let mut ins = Vec::with_capacity(K);
+        for a in &args[..K] {
+            ins.push(self.floats_of(*a, name)?);
+        }
         let mut out = Vec::with_capacity(n);
         for i in 0..n {
-            let (x, y) = (self.lane(&a, i), self.lane(&c, i));
-            out.push(f(&mut self.b, x, y));
+            let lanes: [Value; K] = std::array::from_fn(|k| self.lane(&ins[k], i));
+            out.push(f(&mut self.b, lanes));
         }
         Ok(Lanes::F(out))
     }
 
-    /// Lane-wise unary float op over the output's lanes.
     fn map1(
         &mut self,
         ty: &Type,
@@ -343,19 +345,19 @@ impl FunctionCx<'_, '_> {
         name: &str,
         f: impl Fn(&mut FunctionBuilder<'_>, Value) -> Value,
     ) -> Result<Lanes, CodegenError> {
-        let n = ty
-            .lanes()
-            .ok_or_else(|| err(format!("{name}: output type {ty} is not compiled yet")))?;
-        let a = self.floats_of(args[0], name)?;
-        let mut out = Vec::with_capacity(n);
-        for i in 0..n {
-            let x = self.lane(&a, i);
-            out.push(f(&mut self.b, x));
-        }
-        Ok(Lanes::F(out))
+        self.map_lanes::<1>(ty, args, name, |b, [x]| f(b, x))
     }
 
-    /// Lane-wise ternary float op over the output's lanes.
+    fn map2(
+        &mut self,
+        ty: &Type,
+        args: &[Handle],
+        name: &str,
+        f: impl Fn(&mut FunctionBuilder<'_>, Value, Value) -> Value,
+    ) -> Result<Lanes, CodegenError> {
+        self.map_lanes::<2>(ty, args, name, |b, [x, y]| f(b, x, y))
+    }
+
     fn map3(
         &mut self,
         ty: &Type,
@@ -363,18 +365,7 @@ impl FunctionCx<'_, '_> {
         name: &str,
         f: impl Fn(&mut FunctionBuilder<'_>, Value, Value, Value) -> Value,
     ) -> Result<Lanes, CodegenError> {
-        let n = ty
-            .lanes()
-            .ok_or_else(|| err(format!("{name}: output type {ty} is not compiled yet")))?;
-        let a = self.floats_of(args[0], name)?;
-        let c = self.floats_of(args[1], name)?;
-        let d = self.floats_of(args[2], name)?;
-        let mut out = Vec::with_capacity(n);
-        for i in 0..n {
-            let (x, y, z) = (self.lane(&a, i), self.lane(&c, i), self.lane(&d, i));
-            out.push(f(&mut self.b, x, y, z));
-        }
-        Ok(Lanes::F(out))
+        self.map_lanes::<3>(ty, args, name, |b, [x, y, z]| f(b, x, y, z))
     }
 
     /// `dot(a, b)` in the reference's order: from the last lane down.
