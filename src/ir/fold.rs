@@ -1,9 +1,9 @@
 //! Constant folding at node creation.
 //!
-//! Only folds whose result is exactly what the evaluators compute at run time are done: IEEE
-//! f32 lane arithmetic that is exact by definition, pass-through nodes, channel moves, and
-//! conditionals whose selector is constant (which also prunes the branch not taken, so its
-//! subgraph is never compiled).
+//! Pass-through nodes forward their input; conditionals whose selector is constant forward the
+//! branch taken (so the other branch is never compiled, even when it is not constant); any
+//! other pure op with constant arguments is evaluated by the f32 interpreter's own code, so a
+//! folded value is exactly what evaluation would give.
 
 use super::{Expr, Graph, Handle};
 use crate::ops::Op;
@@ -25,10 +25,6 @@ fn konst(g: &Graph, h: Handle) -> Option<&Value> {
     }
 }
 
-fn lanes(g: &Graph, h: Handle) -> Option<&[f32]> {
-    konst(g, h).and_then(|v| v.floats())
-}
-
 /// A selector value as f64 (float or integer or boolean), for conditionals.
 fn scalar(g: &Graph, h: Handle) -> Option<f64> {
     match konst(g, h)? {
@@ -37,17 +33,6 @@ fn scalar(g: &Graph, h: Handle) -> Option<f64> {
         Value::Boolean(b) => Some(*b as u8 as f64),
         _ => None,
     }
-}
-
-fn lanewise(ty: &Type, a: &[f32], b: &[f32], f: impl Fn(f32, f32) -> f32) -> Option<Value> {
-    let n = ty.lanes()?;
-    if a.len() != n || !(b.len() == n || b.len() == 1) {
-        return None;
-    }
-    let out: Vec<f32> = (0..n)
-        .map(|i| f(a[i], if b.len() == 1 { b[0] } else { b[i] }))
-        .collect();
-    Some(Value::Floats(ty.clone(), out))
 }
 
 pub(super) fn fold(
@@ -61,45 +46,6 @@ pub(super) fn fold(
     let r = match op {
         // Pass-through nodes.
         Op::Constant | Op::Dot => return Folded::Forward(args[0]),
-        Op::Add | Op::Subtract | Op::Multiply | Op::Divide
-            if !matches!(ty, Type::Matrix33 | Type::Matrix44)
-                || matches!(op, Op::Add | Op::Subtract) =>
-        {
-            let (Some(a), Some(b)) = (lanes(g, args[0]), lanes(g, args[1])) else {
-                return Folded::No;
-            };
-            match op {
-                Op::Add => lanewise(ty, a, b, |x, y| x + y),
-                Op::Subtract => lanewise(ty, a, b, |x, y| x - y),
-                Op::Multiply => lanewise(ty, a, b, |x, y| x * y),
-                // Division by zero follows docs/semantics.md at run time; fold only
-                // non-zero divisors, whose IEEE quotient is the same everywhere.
-                _ if b.contains(&0.0) => None,
-                _ => lanewise(ty, a, b, |x, y| x / y),
-            }
-        }
-        Op::Combine2 | Op::Combine3 | Op::Combine4 => {
-            let mut out = vec![];
-            for a in args {
-                match lanes(g, *a) {
-                    Some(l) => out.extend_from_slice(l),
-                    None => return Folded::No,
-                }
-            }
-            (ty.lanes() == Some(out.len())).then(|| Value::Floats(ty.clone(), out))
-        }
-        // A matrix extract gives a row: left to the interpreter's implementation below.
-        Op::Extract if !matches!(g.node(args[0]).ty, Type::Matrix33 | Type::Matrix44) => {
-            match (lanes(g, args[0]), konst(g, args[1])) {
-                (Some(l), Some(Value::Integer(i))) if *i >= 0 && (*i as usize) < l.len() => {
-                    Some(Value::Floats(Type::Float, vec![l[*i as usize]]))
-                }
-                _ => None,
-            }
-        }
-        Op::Separate2 | Op::Separate3 | Op::Separate4 => lanes(g, args[0])
-            .and_then(|l| l.get(output as usize))
-            .map(|x| Value::Floats(Type::Float, vec![*x])),
         Op::IfGreater | Op::IfGreaterEq | Op::IfEqual if args.len() == 4 => {
             let (Some(a), Some(b)) = (scalar(g, args[0]), scalar(g, args[1])) else {
                 return Folded::No;
