@@ -112,11 +112,7 @@ fn finish<'g, R: Real>(cx: &Cx<'_, 'g, R>, c: [R; 3], a: R) -> V<'g, R> {
     }
 }
 
-/// GLSL `mix(x, y, a)` as llvmpipe evaluates it in general: `x + a * (y - x)` (checked
-/// bit for bit against the reference).
-fn mix<R: Real>(x: R, y: R, a: R) -> R {
-    x + a * (y - x)
-}
+use super::mix;
 
 /// GLSL `mix(x, y, a)` in Mesa's strict lowering, `x * (1 - a) + y * a`, which llvmpipe
 /// uses when several lanes share both `x` and `a` (saturate's grey lanes; checked bit for

@@ -114,11 +114,7 @@ pub(super) fn eval<'g, R: Real>(op: Op, cx: &Cx<'_, 'g, R>) -> V<'g, R> {
     }
 }
 
-/// GLSL `mix(x, y, a)` as llvmpipe evaluates it: `x + a * (y - x)` (checked bit for bit
-/// against the reference).
-fn mix<R: Real>(x: R, y: R, a: R) -> R {
-    x + a * (y - x)
-}
+use super::mix;
 
 fn lanes4<R: Real>(v: &V<'_, R>) -> [R; 4] {
     core::array::from_fn(|k| v.lane(k))

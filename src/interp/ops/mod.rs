@@ -69,6 +69,12 @@ impl<'a, 'g, R: Real> Cx<'a, 'g, R> {
     }
 }
 
+/// GLSL `mix(x, y, a)` as llvmpipe evaluates it: `x + a * (y - x)` (checked bit for bit
+/// against the reference; the strict form some nodegraphs need is in adjust.rs).
+pub(super) fn mix<R: Real>(x: R, y: R, a: R) -> R {
+    x + a * (y - x)
+}
+
 /// True when the interpreter implements `op`.
 pub(crate) fn supported(op: Op) -> bool {
     math::OPS.contains(&op)

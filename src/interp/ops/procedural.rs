@@ -300,10 +300,7 @@ impl<'g, R: Real> Args<'_, '_, 'g, R> {
 // min/max/clamp as llvmpipe computes them (the non-NaN operand), shared with every family.
 use mxjit_runtime::real::{glsl_clamp as clamp, glsl_max as max, glsl_min as min};
 
-/// GLSL `mix(x, y, t)` as llvmpipe computes it: `x + t*(y - x)`.
-fn mix<R: Real>(x: R, y: R, t: R) -> R {
-    x + t * (y - x)
-}
+use super::mix;
 
 /// Saturation to [0, 1] with NaN → 0 (the builtin `smoothstep`'s clamp).
 fn saturate<R: Real>(t: R) -> R {
