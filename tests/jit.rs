@@ -6,7 +6,7 @@ use std::path::Path;
 use std::sync::Arc;
 
 use mxjit::codegen::{CompiledMaterial, OptLevel};
-use mxjit::interp::Interp;
+use mxjit::interp::{Interp, V};
 use mxjit::ir::{self, Request};
 use mxjit::library::Library;
 use mxjit_runtime::ShadingContext;
@@ -45,11 +45,14 @@ fn compiled_probes_match_the_interpreter_bit_for_bit() {
                 cm.eval_into(&ctx, &mut buf);
                 let want = it.eval(&ctx);
                 for (slot, w) in cm.outputs().iter().zip(&want) {
-                    let w = w.to_value(&slot.ty).unwrap();
-                    let w: Vec<f32> = match &w {
-                        mxjit::types::Value::Floats(_, l) => l.clone(),
-                        mxjit::types::Value::Integer(i) => vec![*i as f32],
-                        mxjit::types::Value::Boolean(b) => vec![*b as u8 as f32],
+                    let w: Vec<f32> = match w {
+                        V::F { .. } => w.lanes().to_vec(),
+                        V::I(i) => vec![f32::from_bits(*i as u32)],
+                        V::B(b) => vec![*b as u8 as f32],
+                        V::Shader {
+                            color,
+                            transparency,
+                        } => color.iter().chain(transparency).copied().collect(),
                         _ => continue,
                     };
                     let got = &buf[slot.offset..slot.offset + slot.lanes];

@@ -1,26 +1,31 @@
 //! Cranelift: the only module that imports it. IR to CLIF, one function per compiled graph,
 //! values scalarized per lane (`Lanes`), runtime calls through the runtime's symbol table.
 
-use cranelift_codegen::ir::condcodes::FloatCC;
-use cranelift_codegen::ir::{types, AbiParam, InstBuilder, MemFlagsData, Value};
+use cranelift_codegen::ir::condcodes::{FloatCC, IntCC};
+use cranelift_codegen::ir::{
+    types, AbiParam, InstBuilder, MemFlagsData, Signature, StackSlot, StackSlotData,
+    StackSlotKind, Value,
+};
 use cranelift_codegen::settings::{self, Configurable};
 use cranelift_frontend::{FunctionBuilder, FunctionBuilderContext};
 use cranelift_jit::{JITBuilder, JITModule};
 use cranelift_module::{Linkage, Module};
 
+use super::kernel::{self, Kind, KernelNode};
 use super::{CodegenError, ContextLayout, OptLevel, OutputSlot};
 use crate::ir::{Expr, Geom, Graph, Handle, Space};
 use crate::ops::Op;
 use crate::types::{Type, Value as MxValue};
 
-/// How an IR value lives in CLIF: one SSA value per lane (f32 lanes, an i32, or a boolean
-/// as i8 0/1), or a compile-time string.
+/// How an IR value lives in CLIF: one SSA value per lane (f32 lanes, an i32, a boolean as
+/// i8 0/1, a shader's color and transparency as six f32), or a compile-time string.
 #[derive(Clone, Debug)]
 enum Lanes {
     F(Vec<Value>),
     I(Value),
     B(Value),
-    Str,
+    Str(String),
+    Shader(Vec<Value>),
     Null,
 }
 
@@ -34,13 +39,22 @@ struct FunctionCx<'a, 'b> {
     vals: Vec<Lanes>,
     ctx_ptr: Value,
     params_ptr: Value,
+    /// Word offset of each run-time parameter in the parameter buffer.
+    param_offsets: &'a [usize],
     layout: &'a ContextLayout,
+    /// Host-kernel call sites (their addresses are baked into the code).
+    kernels: &'a mut Vec<Box<KernelNode>>,
+    /// The argument and result word buffers of kernel calls.
+    arg_slot: StackSlot,
+    out_slot: StackSlot,
 }
 
 /// A finished module: machine code for one function that stays valid while this lives.
 pub(super) struct Code {
     module: Option<JITModule>,
     pub(super) entry: *const u8,
+    /// Kernel call sites the code points into; they live as long as the code.
+    _kernels: Vec<Box<KernelNode>>,
 }
 
 impl Drop for Code {
@@ -59,14 +73,41 @@ fn err(msg: impl Into<String>) -> CodegenError {
     }
 }
 
-/// Compiles `graph` into `extern "C" fn(ctx: *const ShadingContext, params: *const f32,
-/// out: *mut f32)` writing every output's lanes at its slot.
+/// The word layout of a value of type `ty` (see kernel.rs).
+fn kind_of(ty: &Type) -> Kind {
+    Kind::of_result(ty)
+}
+
+/// Compiles `graph` into `extern "C" fn(ctx: *const ShadingContext, params: *const u32,
+/// out: *mut u32)` writing every output's words at its slot; `param_offsets` gives each
+/// parameter's first word.
 pub(super) fn compile(
     graph: &Graph,
     slots: &[OutputSlot],
+    param_offsets: &[usize],
     layout: &ContextLayout,
     opt: OptLevel,
 ) -> Result<Code, CodegenError> {
+    // The kernel buffers: room for the largest call site.
+    let (mut arg_words, mut out_words) = (1usize, 6usize);
+    for n in &graph.nodes {
+        if let Expr::Op { args, .. } = &n.expr {
+            if args.len() > kernel::MAX_ARGS {
+                return Err(err(format!(
+                    "{}: {} arguments (at most {} are supported)",
+                    n.name,
+                    args.len(),
+                    kernel::MAX_ARGS
+                )));
+            }
+            let w: usize = args
+                .iter()
+                .map(|a| kind_of(&graph.nodes[a.0 as usize].ty).words())
+                .sum();
+            arg_words = arg_words.max(w);
+            out_words = out_words.max(kind_of(&n.ty).words());
+        }
+    }
     let mut flags = settings::builder();
     let level = match opt {
         OptLevel::None => "none",
@@ -100,6 +141,7 @@ pub(super) fn compile(
         ctx.func.signature.params.push(AbiParam::new(ptr));
     }
     let mut fbc = FunctionBuilderContext::new();
+    let mut kernels = vec![];
     {
         let mut b = FunctionBuilder::new(&mut ctx.func, &mut fbc);
         let block = b.create_block();
@@ -107,6 +149,15 @@ pub(super) fn compile(
         b.switch_to_block(block);
         b.seal_block(block);
         let p = b.block_params(block).to_vec();
+        let slot = |b: &mut FunctionBuilder, words: usize| {
+            b.create_sized_stack_slot(StackSlotData::new(
+                StackSlotKind::ExplicitSlot,
+                (words * 4) as u32,
+                4,
+            ))
+        };
+        let arg_slot = slot(&mut b, arg_words);
+        let out_slot = slot(&mut b, out_words);
         let mut fx = FunctionCx {
             b,
             module: &mut module,
@@ -115,19 +166,28 @@ pub(super) fn compile(
             vals: Vec::with_capacity(graph.nodes.len()),
             ctx_ptr: p[0],
             params_ptr: p[1],
+            param_offsets,
             layout,
+            kernels: &mut kernels,
+            arg_slot,
+            out_slot,
         };
         for i in 0..graph.nodes.len() {
+            fx.b.set_srcloc(cranelift_codegen::ir::SourceLoc::new(i as u32));
             let v = fx.lower_node(Handle(i as u32))?;
             fx.vals.push(v);
         }
         let out_ptr = p[2];
         for (o, slot) in graph.outputs.iter().zip(slots) {
             let v = fx.vals[o.value.0 as usize].clone();
-            let lanes = fx.as_floats(&v)?;
-            for (k, l) in lanes.iter().take(slot.lanes).enumerate() {
+            let words = fx.words(&v);
+            for k in 0..slot.lanes {
                 let off = ((slot.offset + k) * 4) as i32;
-                fx.b.ins().store(MemFlagsData::trusted(), *l, out_ptr, off);
+                let w = match words.get(k) {
+                    Some(w) => *w,
+                    None => fx.b.ins().iconst(types::I32, 0),
+                };
+                fx.b.ins().store(MemFlagsData::trusted(), w, out_ptr, off);
             }
         }
         fx.b.ins().return_(&[]);
@@ -147,6 +207,7 @@ pub(super) fn compile(
     Ok(Code {
         module: Some(module),
         entry,
+        _kernels: kernels,
     })
 }
 
@@ -196,17 +257,122 @@ impl FunctionCx<'_, '_> {
         &self.vals[h.0 as usize]
     }
 
-    /// A value as f32 lanes (integers convert, booleans are 0/1).
-    fn as_floats(&mut self, v: &Lanes) -> Result<Vec<Value>, CodegenError> {
-        Ok(match v {
-            Lanes::F(l) => l.clone(),
-            Lanes::I(i) => vec![self.b.ins().fcvt_from_sint(types::F32, *i)],
+    /// A value as output words: f32 lanes, i32 bits, a boolean as 1.0 or 0.0, a shader's six
+    /// lanes; strings and no value give none.
+    fn words(&mut self, v: &Lanes) -> Vec<Value> {
+        match v {
+            Lanes::F(l) | Lanes::Shader(l) => l.clone(),
+            Lanes::I(i) => vec![*i],
             Lanes::B(b) => {
-                let w = self.b.ins().uextend(types::I32, *b);
-                vec![self.b.ins().fcvt_from_uint(types::F32, w)]
+                let one = self.f32const(1.0);
+                let zero = self.f32const(0.0);
+                vec![self.b.ins().select(*b, one, zero)]
             }
-            _ => return Err(err("a value with no lanes cannot be an output")),
-        })
+            Lanes::Str(_) | Lanes::Null => vec![],
+        }
+    }
+
+    /// Stores `v` in the kernel word layout at word `off` of `base`.
+    fn store_words(&mut self, v: &Lanes, base: Value, off: usize) {
+        let ws: Vec<Value> = match v {
+            Lanes::F(l) | Lanes::Shader(l) => l.clone(),
+            Lanes::I(i) => vec![*i],
+            Lanes::B(b) => vec![self.b.ins().uextend(types::I32, *b)],
+            Lanes::Str(_) | Lanes::Null => vec![],
+        };
+        for (k, w) in ws.into_iter().enumerate() {
+            self.b
+                .ins()
+                .store(MemFlagsData::trusted(), w, base, ((off + k) * 4) as i32);
+        }
+    }
+
+    /// Loads a value of layout `kind` from word `off` of `base + 0`.
+    fn load_words(&mut self, kind: &Kind, base: Value, off: usize) -> Lanes {
+        let f = |fx: &mut Self, k: usize| fx.load_f32(base, (off + k) * 4);
+        match kind {
+            Kind::F(n) => Lanes::F((0..*n as usize).map(|k| f(self, k)).collect()),
+            Kind::Shader => Lanes::Shader((0..6).map(|k| f(self, k)).collect()),
+            Kind::I => Lanes::I(self.b.ins().load(
+                types::I32,
+                MemFlagsData::trusted(),
+                base,
+                (off * 4) as i32,
+            )),
+            Kind::B => {
+                let w = self
+                    .b
+                    .ins()
+                    .load(types::I32, MemFlagsData::trusted(), base, (off * 4) as i32);
+                Lanes::B(self.b.ins().icmp_imm_u(IntCC::NotEqual, w, 0))
+            }
+            Kind::S(s) => Lanes::Str(s.clone()),
+            Kind::Null => Lanes::Null,
+        }
+    }
+
+    /// The kernel layout of an argument value.
+    fn kind_of_lanes(v: &Lanes) -> Kind {
+        match v {
+            Lanes::F(l) => Kind::F(l.len() as u8),
+            Lanes::I(_) => Kind::I,
+            Lanes::B(_) => Kind::B,
+            Lanes::Str(s) => Kind::S(s.clone()),
+            Lanes::Shader(_) => Kind::Shader,
+            Lanes::Null => Kind::Null,
+        }
+    }
+
+    /// Runs `op` through the interpreter's f32 op code (kernel.rs): the arguments go to the
+    /// frame's word buffer, the result comes back from the result buffer.
+    fn kernel_call(
+        &mut self,
+        op: Op,
+        ty: &Type,
+        args: &[Handle],
+        output: u32,
+    ) -> Result<Lanes, CodegenError> {
+        let ptr = self.module.target_config().pointer_type();
+        let args_addr = self.b.ins().stack_addr(ptr, self.arg_slot, 0);
+        let mut layout = Vec::with_capacity(args.len());
+        let mut off = 0;
+        for a in args {
+            let v = self.arg(*a).clone();
+            let kind = Self::kind_of_lanes(&v);
+            self.store_words(&v, args_addr, off);
+            let w = kind.words();
+            layout.push((kind, off));
+            off += w;
+        }
+        let node = Box::new(KernelNode {
+            op,
+            ty: ty.clone(),
+            output,
+            args: layout,
+            tys: args
+                .iter()
+                .map(|a| self.graph.nodes[a.0 as usize].ty.clone())
+                .collect(),
+        });
+        let node_addr = self
+            .b
+            .ins()
+            .iconst(ptr, &*node as *const KernelNode as usize as i64);
+        self.kernels.push(node);
+        let mut sig = Signature::new(self.module.target_config().default_call_conv);
+        for _ in 0..4 {
+            sig.params.push(AbiParam::new(ptr));
+        }
+        let sigref = self.b.import_signature(sig);
+        let f: unsafe extern "C" fn(*const KernelNode, _, *const u32, *mut u32) =
+            kernel::kernel_f32;
+        let callee = self.b.ins().iconst(ptr, f as usize as i64);
+        let out_addr = self.b.ins().stack_addr(ptr, self.out_slot, 0);
+        let ctx = self.ctx_ptr;
+        self.b
+            .ins()
+            .call_indirect(sigref, callee, &[node_addr, ctx, args_addr, out_addr]);
+        Ok(self.load_words(&Kind::of_result(ty), out_addr, 0))
     }
 
     /// Lane `i` of a float value; one-lane values broadcast (FA variants).
@@ -224,32 +390,32 @@ impl FunctionCx<'_, '_> {
         match &node.expr {
             Expr::Const(v) => self.constant(v),
             Expr::Null => Ok(Lanes::Null),
-            Expr::Param(p) => {
-                let p = &self.graph.params[*p as usize];
-                let n = p.ty.lanes().ok_or_else(|| {
-                    err(format!(
-                        "parameter {} of type {} is not compiled yet",
-                        p.name, p.ty
-                    ))
-                })?;
-                let base: usize = self.graph.params[..]
-                    .iter()
-                    .take_while(|q| q.name != p.name)
-                    .map(|q| q.ty.lanes().unwrap_or(1))
-                    .sum();
-                let lanes = (0..n)
-                    .map(|k| self.load_f32(self.params_ptr, (base + k) * 4))
-                    .collect();
-                Ok(Lanes::F(lanes))
+            Expr::Param(i) => {
+                let p = &self.graph.params[*i as usize];
+                // Strings are fixed at build time; other parameters are read from the buffer.
+                let kind = match &p.default {
+                    MxValue::Str(_, s) => Kind::S(s.clone()),
+                    _ => kind_of(&p.ty),
+                };
+                let base = self.param_offsets[*i as usize];
+                Ok(self.load_words(&kind, self.params_ptr, base))
             }
             Expr::Geom(g) => Ok(self.geom(g, &ty)),
             Expr::Op {
                 op, args, output, ..
-            } => self.op(*op, &ty, args, *output, &node.name),
-            Expr::Opaque { nodedef, .. } => Err(err(format!(
-                "{}: the opaque shader {nodedef} has no compiled value",
-                node.name
-            ))),
+            } => match self.op(*op, &ty, args, *output, &node.name)? {
+                Some(v) => Ok(v),
+                None if crate::interp::ops::supported(*op) => {
+                    self.kernel_call(*op, &ty, args, *output)
+                }
+                None => Err(err(format!(
+                    "{}: {} is not implemented yet",
+                    node.name,
+                    op.name()
+                ))),
+            },
+            // The host evaluates an opaque shader's inputs; the shader itself has no value.
+            Expr::Opaque { .. } => Ok(Lanes::Null),
         }
     }
 
@@ -258,7 +424,7 @@ impl FunctionCx<'_, '_> {
             MxValue::Floats(_, l) => Lanes::F(l.iter().map(|x| self.f32const(*x)).collect()),
             MxValue::Integer(i) => Lanes::I(self.b.ins().iconst(types::I32, *i as i64)),
             MxValue::Boolean(b) => Lanes::B(self.b.ins().iconst(types::I8, *b as i64)),
-            MxValue::Str(..) => Lanes::Str,
+            MxValue::Str(_, s) => Lanes::Str(s.clone()),
             _ => Lanes::Null,
         })
     }
@@ -389,7 +555,20 @@ impl FunctionCx<'_, '_> {
         }
     }
 
+    /// The native lowering of `op`, or `None` when it has none (the kernel runs it).
     fn op(
+        &mut self,
+        op: Op,
+        ty: &Type,
+        args: &[Handle],
+        output: u32,
+        name: &str,
+    ) -> Result<Option<Lanes>, CodegenError> {
+        Ok(self.native(op, ty, args, output, name).ok())
+    }
+
+    /// CLIF for the ops with a native lowering; an error means "no native lowering".
+    fn native(
         &mut self,
         op: Op,
         ty: &Type,

@@ -6,6 +6,7 @@
 //! every op it compiles (tests/jit.rs).
 
 mod jit;
+mod kernel;
 
 use std::mem::offset_of;
 use std::sync::Arc;
@@ -13,7 +14,7 @@ use std::sync::Arc;
 use mxjit_runtime::ShadingContext;
 
 use crate::ir::Graph;
-use crate::types::Type;
+use crate::types::{Type, Value};
 
 /// Cranelift's optimisation level for generated code.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -78,11 +79,13 @@ pub struct OutputSlot {
     pub ty: Type,
     /// First lane in the buffer.
     pub offset: usize,
-    /// Lanes it writes (integers and booleans write one f32).
+    /// Lanes it writes: a float-based type its lanes; an integer one lane holding its i32
+    /// bits (`f32::to_bits`); a boolean one lane, 1.0 or 0.0; a shader or material six
+    /// lanes, its emitted color then its transparency; other types none.
     pub lanes: usize,
 }
 
-type Entry = unsafe extern "C" fn(*const ShadingContext, *const f32, *mut f32);
+type Entry = unsafe extern "C" fn(*const ShadingContext, *const u32, *mut f32);
 
 /// A compiled graph: native code that evaluates every output at a shading point. The code
 /// is freed when the last clone drops.
@@ -91,7 +94,12 @@ pub struct CompiledMaterial {
     code: Arc<jit::Code>,
     slots: Vec<OutputSlot>,
     lanes: usize,
-    params: Vec<f32>,
+    /// Run-time parameter words (f32 bits, i32 bits, booleans 0/1), in `Graph::params`
+    /// order.
+    params: Vec<u32>,
+    /// First word of each parameter.
+    param_offsets: Vec<usize>,
+    param_types: Vec<Type>,
 }
 
 // SAFETY: the machine code is immutable after finalization and reads only its arguments;
@@ -106,12 +114,7 @@ impl CompiledMaterial {
         let mut slots = vec![];
         let mut offset = 0;
         for o in &graph.outputs {
-            let lanes = match &o.ty {
-                Type::Integer | Type::Boolean => 1,
-                t => t.lanes().ok_or_else(|| CodegenError {
-                    message: format!("output {} of type {t} is not compiled yet", o.name),
-                })?,
-            };
+            let lanes = kernel::Kind::of_result(&o.ty).words();
             slots.push(OutputSlot {
                 name: o.name.clone(),
                 ty: o.ty.clone(),
@@ -120,18 +123,81 @@ impl CompiledMaterial {
             });
             offset += lanes;
         }
-        let params = graph
-            .params
-            .iter()
-            .flat_map(|p| p.default.floats().map(|l| l.to_vec()).unwrap_or_default())
-            .collect();
-        let code = jit::compile(graph, &slots, &ContextLayout::of_shading_context(), opt)?;
+        let (mut params, mut param_offsets) = (vec![], vec![]);
+        for p in &graph.params {
+            param_offsets.push(params.len());
+            params.extend(param_words(&p.default));
+        }
+        let code = jit::compile(
+            graph,
+            &slots,
+            &param_offsets,
+            &ContextLayout::of_shading_context(),
+            opt,
+        )?;
         Ok(CompiledMaterial {
             code: Arc::new(code),
             slots,
             lanes: offset,
             params,
+            param_offsets,
+            param_types: graph.params.iter().map(|p| p.ty.clone()).collect(),
         })
+    }
+
+    /// Sets run-time parameter `index` (see [`crate::ir::Param`]) to `value`: the next
+    /// evaluation uses it, with no recompile. String parameters are fixed at compile time.
+    pub fn set_param(&mut self, index: usize, value: &Value) -> Result<(), CodegenError> {
+        let ty = self.param_types.get(index).ok_or_else(|| CodegenError {
+            message: format!("no parameter {index}"),
+        })?;
+        if value.ty() != *ty || matches!(value, Value::Str(..)) {
+            return Err(CodegenError {
+                message: format!(
+                    "parameter {index} is {ty}; {} cannot be set at run time",
+                    value.ty()
+                ),
+            });
+        }
+        let off = self.param_offsets[index];
+        for (k, w) in param_words(value).into_iter().enumerate() {
+            self.params[off + k] = w;
+        }
+        Ok(())
+    }
+
+    /// Evaluates at `ctx` and returns each output as a typed value (allocates; see
+    /// [`CompiledMaterial::eval_into`] for the allocation-free form). A shader or material
+    /// output is a `vector4` of its color and the first lane of its transparency, as the
+    /// interpreter's `to_value` gives it; types with no lanes give `None`.
+    pub fn eval(&self, ctx: &ShadingContext) -> Vec<Option<Value>> {
+        let mut buf = vec![0f32; self.lanes];
+        self.eval_into(ctx, &mut buf);
+        self.slots
+            .iter()
+            .map(|s| {
+                let l = &buf[s.offset..s.offset + s.lanes];
+                Some(match &s.ty {
+                    Type::Integer => Value::Integer(l[0].to_bits() as i32),
+                    Type::Boolean => Value::Boolean(l[0] != 0.0),
+                    t if t.is_shader() => Value::Floats(Type::Vector4, l[..4].to_vec()),
+                    t if t.lanes().is_some() => Value::Floats(t.clone(), l.to_vec()),
+                    _ => return None,
+                })
+            })
+            .collect()
+    }
+
+    /// Evaluates at every point of `ctxs`; the results of point `i` go to
+    /// `out[i * lanes()..(i + 1) * lanes()]`. Does not allocate.
+    pub fn eval_batch(&self, ctxs: &[ShadingContext], out: &mut [f32]) {
+        assert!(
+            out.len() >= ctxs.len() * self.lanes,
+            "result buffer too short"
+        );
+        for (c, o) in ctxs.iter().zip(out.chunks_exact_mut(self.lanes.max(1))) {
+            self.eval_into(c, o);
+        }
     }
 
     /// The outputs and where their lanes go.
@@ -151,8 +217,18 @@ impl CompiledMaterial {
         // SAFETY: `entry` has the `Entry` signature (built in jit.rs); it reads the context's
         // fixed-layout fields, `params.len()` floats and writes `lanes` floats to `out`.
         unsafe {
-            let f: Entry = std::mem::transmute(self.code.entry);
+            let f: Entry = std::mem::transmute::<*const u8, Entry>(self.code.entry);
             f(ctx, self.params.as_ptr(), out.as_mut_ptr());
         }
+    }
+}
+
+/// A parameter value as words (f32 bits, i32 bits, booleans 0/1; strings none).
+fn param_words(v: &Value) -> Vec<u32> {
+    match v {
+        Value::Floats(_, l) => l.iter().map(|x| x.to_bits()).collect(),
+        Value::Integer(i) => vec![*i as u32],
+        Value::Boolean(b) => vec![*b as u32],
+        _ => vec![],
     }
 }
