@@ -62,6 +62,9 @@ enum Cmd {
         /// Do not fold constants.
         #[arg(long)]
         no_fold: bool,
+        /// Print the Cranelift IR (CLIF) the JIT generates, with node-name comments.
+        #[arg(long)]
+        clif: bool,
         #[command(flatten)]
         lib: LibArgs,
     },
@@ -141,6 +144,7 @@ fn run(cli: Cli) -> Result<ExitCode, mxjit::diag::Error> {
             output,
             param,
             no_fold,
+            clif,
             lib,
         } => {
             let opts = load_options(&lib);
@@ -158,7 +162,17 @@ fn run(cli: Cli) -> Result<ExitCode, mxjit::diag::Error> {
                 ..BuildOptions::default()
             };
             let g = mxjit::ir::build(&l, &doc, &req, &bopts)?;
-            print!("{}", mxjit::ir::print(&g));
+            if clif {
+                match mxjit::codegen::clif_text(&g) {
+                    Ok(t) => print!("{t}"),
+                    Err(e) => {
+                        eprintln!("error: {e}");
+                        return Ok(ExitCode::FAILURE);
+                    }
+                }
+            } else {
+                print!("{}", mxjit::ir::print(&g));
+            }
             Ok(ExitCode::SUCCESS)
         }
     }

@@ -1,5 +1,6 @@
-//! IR snapshot tests: each `tests/in/NAME.mtlx` is built (every renderable output) and
-//! printed; the text must equal `tests/out/NAME.ir`. Review changes with `git diff`;
+//! IR and CLIF snapshot tests: each `tests/in/NAME.mtlx` is built (every renderable output)
+//! and printed; the text must equal `tests/out/NAME.ir`, and the CLIF the JIT generates for
+//! it (`mxjit ir --clif`) must equal `tests/out/NAME.clif`. Review changes with `git diff`;
 //! regenerate with `MXJIT_BLESS=1 cargo test --test snapshots`.
 //!
 //! A document may start with `<!-- mxjit-test params: a/in2 b/in1 -->` to keep those inputs
@@ -25,7 +26,7 @@ fn header(text: &str, key: &str) -> Vec<String> {
         .unwrap_or_default()
 }
 
-fn render(path: &Path) -> String {
+fn build(path: &Path) -> ir::Graph {
     let text = std::fs::read_to_string(path).unwrap();
     let doc = Arc::new(mxjit::front::load_file(path, &Default::default()).unwrap());
     let lib = Library::stdlib().for_document(&doc).unwrap();
@@ -41,11 +42,27 @@ fn render(path: &Path) -> String {
     };
     let g = ir::build(&lib, &doc, &req, &opts).unwrap();
     g.validate().unwrap();
-    ir::print(&g)
+    g
+}
+
+fn render(path: &Path) -> String {
+    ir::print(&build(path))
 }
 
 #[test]
 fn ir_snapshots() {
+    snapshots("ir", render);
+}
+
+#[test]
+fn clif_snapshots() {
+    // A graph the JIT cannot compile yet snapshots its error.
+    snapshots("clif", |p| {
+        mxjit::codegen::clif_text(&build(p)).unwrap_or_else(|e| format!("error: {e}\n"))
+    });
+}
+
+fn snapshots(ext: &str, render: impl Fn(&Path) -> String) {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests");
     let bless = std::env::var_os("MXJIT_BLESS").is_some();
     let mut entries: Vec<_> = std::fs::read_dir(root.join("in"))
@@ -61,7 +78,7 @@ fn ir_snapshots() {
         let out = root
             .join("out")
             .join(input.file_stem().unwrap())
-            .with_extension("ir");
+            .with_extension(ext);
         if bless {
             std::fs::write(&out, &got).unwrap();
             continue;
@@ -69,7 +86,7 @@ fn ir_snapshots() {
         let want = std::fs::read_to_string(&out).unwrap_or_default();
         if got != want {
             failures.push(format!(
-                "{}: IR differs from {}\n--- got ---\n{got}--- want ---\n{want}",
+                "{}: {ext} differs from {}\n--- got ---\n{got}--- want ---\n{want}",
                 input.display(),
                 out.display()
             ));

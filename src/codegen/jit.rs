@@ -3,7 +3,7 @@
 
 use cranelift_codegen::ir::condcodes::{FloatCC, IntCC};
 use cranelift_codegen::ir::{
-    types, AbiParam, InstBuilder, MemFlagsData, Signature, StackSlot, StackSlotData,
+    types, AbiParam, InstBuilder, MemFlagsData, StackSlot, StackSlotData,
     StackSlotKind, Value,
 };
 use cranelift_codegen::settings::{self, Configurable};
@@ -39,11 +39,12 @@ struct FunctionCx<'a, 'b> {
     vals: Vec<Lanes>,
     ctx_ptr: Value,
     params_ptr: Value,
+    kernels_ptr: Value,
     /// Word offset of each run-time parameter in the parameter buffer.
     param_offsets: &'a [usize],
     layout: &'a ContextLayout,
     /// Host-kernel call sites (their addresses are baked into the code).
-    kernels: &'a mut Vec<Box<KernelNode>>,
+    kernels: &'a mut Vec<KernelNode>,
     /// The argument and result word buffers of kernel calls.
     arg_slot: StackSlot,
     out_slot: StackSlot,
@@ -53,8 +54,8 @@ struct FunctionCx<'a, 'b> {
 pub(super) struct Code {
     module: Option<JITModule>,
     pub(super) entry: *const u8,
-    /// Kernel call sites the code points into; they live as long as the code.
-    _kernels: Vec<Box<KernelNode>>,
+    /// Kernel call sites; the code receives a pointer to them.
+    pub(super) kernels: Vec<KernelNode>,
 }
 
 impl Drop for Code {
@@ -78,16 +79,56 @@ fn kind_of(ty: &Type) -> Kind {
     Kind::of_result(ty)
 }
 
-/// Compiles `graph` into `extern "C" fn(ctx: *const ShadingContext, params: *const u32,
-/// out: *mut u32)` writing every output's words at its slot; `param_offsets` gives each
-/// parameter's first word.
-pub(super) fn compile(
+/// The name under which the host kernel (kernel.rs) is registered with the JIT.
+const KERNEL_SYMBOL: &str = "mxjit_kernel_f32";
+
+/// The target ISA for `opt`, with the verifier on in debug builds.
+fn isa(opt: OptLevel) -> Result<std::sync::Arc<dyn cranelift_codegen::isa::TargetIsa>, CodegenError> {
+    let mut flags = settings::builder();
+    let level = match opt {
+        OptLevel::None => "none",
+        OptLevel::Speed => "speed",
+    };
+    let verifier = if cfg!(debug_assertions) { "true" } else { "false" };
+    for (k, v) in [("opt_level", level), ("enable_verifier", verifier)] {
+        flags.set(k, v).map_err(|e| err(e.to_string()))?;
+    }
+    cranelift_native::builder()
+        .map_err(|e| err(e.to_string()))?
+        .finish(settings::Flags::new(flags))
+        .map_err(|e| err(e.to_string()))
+}
+
+/// A module with every runtime symbol and the host kernel registered.
+fn new_module(opt: OptLevel) -> Result<JITModule, CodegenError> {
+    let mut jb = JITBuilder::with_isa(isa(opt)?, cranelift_module::default_libcall_names());
+    for s in mxjit_runtime::SYMBOLS {
+        jb.symbol(s.name, s.addr);
+    }
+    let k: kernel::KernelFn = kernel::kernel_f32;
+    jb.symbol(KERNEL_SYMBOL, k as *const u8);
+    Ok(JITModule::new(jb))
+}
+
+/// A lowered function: its CLIF, its kernel call sites and the names of the functions it
+/// imports.
+struct Lowered {
+    ctx: cranelift_codegen::Context,
+    kernels: Vec<KernelNode>,
+    imports: Vec<(cranelift_codegen::ir::FuncRef, &'static str)>,
+}
+
+/// Lowers `graph` into the CLIF of `extern "C" fn(ctx: *const ShadingContext, params: *const
+/// u32, out: *mut u32, kernels: *const KernelNode)` that writes every output's words at its
+/// slot; `param_offsets` gives each parameter's first word. Returns the function and its
+/// kernel call sites (indexed by the code through `kernels`).
+fn lower(
+    module: &mut JITModule,
     graph: &Graph,
     slots: &[OutputSlot],
     param_offsets: &[usize],
     layout: &ContextLayout,
-    opt: OptLevel,
-) -> Result<Code, CodegenError> {
+) -> Result<Lowered, CodegenError> {
     // The kernel buffers: room for the largest call site.
     let (mut arg_words, mut out_words) = (1usize, 6usize);
     for n in &graph.nodes {
@@ -108,91 +149,85 @@ pub(super) fn compile(
             out_words = out_words.max(kind_of(&n.ty).words());
         }
     }
-    let mut flags = settings::builder();
-    let level = match opt {
-        OptLevel::None => "none",
-        OptLevel::Speed => "speed",
-    };
-    flags
-        .set("opt_level", level)
-        .map_err(|e| err(e.to_string()))?;
-    flags
-        .set(
-            "enable_verifier",
-            if cfg!(debug_assertions) {
-                "true"
-            } else {
-                "false"
-            },
-        )
-        .map_err(|e| err(e.to_string()))?;
-    let isa = cranelift_native::builder()
-        .map_err(|e| err(e.to_string()))?
-        .finish(settings::Flags::new(flags))
-        .map_err(|e| err(e.to_string()))?;
-    let mut jb = JITBuilder::with_isa(isa.clone(), cranelift_module::default_libcall_names());
-    for s in mxjit_runtime::SYMBOLS {
-        jb.symbol(s.name, s.addr);
-    }
-    let mut module = JITModule::new(jb);
     let ptr = module.target_config().pointer_type();
     let mut ctx = module.make_context();
-    for _ in 0..3 {
+    for _ in 0..4 {
         ctx.func.signature.params.push(AbiParam::new(ptr));
     }
     let mut fbc = FunctionBuilderContext::new();
     let mut kernels = vec![];
-    {
-        let mut b = FunctionBuilder::new(&mut ctx.func, &mut fbc);
-        let block = b.create_block();
-        b.append_block_params_for_function_params(block);
-        b.switch_to_block(block);
-        b.seal_block(block);
-        let p = b.block_params(block).to_vec();
-        let slot = |b: &mut FunctionBuilder, words: usize| {
-            b.create_sized_stack_slot(StackSlotData::new(
-                StackSlotKind::ExplicitSlot,
-                (words * 4) as u32,
-                4,
-            ))
-        };
-        let arg_slot = slot(&mut b, arg_words);
-        let out_slot = slot(&mut b, out_words);
-        let mut fx = FunctionCx {
-            b,
-            module: &mut module,
-            imports: Default::default(),
-            graph,
-            vals: Vec::with_capacity(graph.nodes.len()),
-            ctx_ptr: p[0],
-            params_ptr: p[1],
-            param_offsets,
-            layout,
-            kernels: &mut kernels,
-            arg_slot,
-            out_slot,
-        };
-        for i in 0..graph.nodes.len() {
-            fx.b.set_srcloc(cranelift_codegen::ir::SourceLoc::new(i as u32));
-            let v = fx.lower_node(Handle(i as u32))?;
-            fx.vals.push(v);
-        }
-        let out_ptr = p[2];
-        for (o, slot) in graph.outputs.iter().zip(slots) {
-            let v = fx.vals[o.value.0 as usize].clone();
-            let words = fx.words(&v);
-            for k in 0..slot.lanes {
-                let off = ((slot.offset + k) * 4) as i32;
-                let w = match words.get(k) {
-                    Some(w) => *w,
-                    None => fx.b.ins().iconst(types::I32, 0),
-                };
-                fx.b.ins().store(MemFlagsData::trusted(), w, out_ptr, off);
-            }
-        }
-        fx.b.ins().return_(&[]);
-        fx.b.finalize(isa.frontend_config());
+    let mut b = FunctionBuilder::new(&mut ctx.func, &mut fbc);
+    let block = b.create_block();
+    b.append_block_params_for_function_params(block);
+    b.switch_to_block(block);
+    b.seal_block(block);
+    let p = b.block_params(block).to_vec();
+    let slot = |b: &mut FunctionBuilder, words: usize| {
+        b.create_sized_stack_slot(StackSlotData::new(
+            StackSlotKind::ExplicitSlot,
+            (words * 4) as u32,
+            2,
+        ))
+    };
+    let arg_slot = slot(&mut b, arg_words);
+    let out_slot = slot(&mut b, out_words);
+    let frontend = module.isa().frontend_config();
+    let mut fx = FunctionCx {
+        b,
+        module,
+        imports: Default::default(),
+        graph,
+        vals: Vec::with_capacity(graph.nodes.len()),
+        ctx_ptr: p[0],
+        params_ptr: p[1],
+        kernels_ptr: p[3],
+        param_offsets,
+        layout,
+        kernels: &mut kernels,
+        arg_slot,
+        out_slot,
+    };
+    for i in 0..graph.nodes.len() {
+        fx.b.set_srcloc(cranelift_codegen::ir::SourceLoc::new(i as u32));
+        let v = fx.lower_node(Handle(i as u32))?;
+        fx.vals.push(v);
     }
+    fx.b.set_srcloc(cranelift_codegen::ir::SourceLoc::default());
+    let out_ptr = p[2];
+    for (o, slot) in graph.outputs.iter().zip(slots) {
+        let v = fx.vals[o.value.0 as usize].clone();
+        let words = fx.words(&v);
+        for k in 0..slot.lanes {
+            let off = ((slot.offset + k) * 4) as i32;
+            let w = match words.get(k) {
+                Some(w) => *w,
+                None => fx.b.ins().iconst(types::I32, 0),
+            };
+            fx.b.ins().store(MemFlagsData::trusted(), w, out_ptr, off);
+        }
+    }
+    fx.b.ins().return_(&[]);
+    let imports = fx.imports.iter().map(|(n, f)| (*f, *n)).collect();
+    fx.b.finalize(frontend);
+    Ok(Lowered {
+        ctx,
+        kernels,
+        imports,
+    })
+}
+
+/// Compiles `graph` (see [`lower`]) into native code.
+pub(super) fn compile(
+    graph: &Graph,
+    slots: &[OutputSlot],
+    param_offsets: &[usize],
+    layout: &ContextLayout,
+    opt: OptLevel,
+) -> Result<Code, CodegenError> {
+    let mut module = new_module(opt)?;
+    let Lowered {
+        mut ctx, kernels, ..
+    } = lower(&mut module, graph, slots, param_offsets, layout)?;
     let id = module
         .declare_function("mxjit_graph", Linkage::Export, &ctx.func.signature)
         .map_err(|e| err(e.to_string()))?;
@@ -207,40 +242,144 @@ pub(super) fn compile(
     Ok(Code {
         module: Some(module),
         entry,
-        _kernels: kernels,
+        kernels,
     })
 }
 
+/// The CLIF of `graph` as [`compile`] hands it to Cranelift (before Cranelift's own
+/// optimisation), with a comment naming the IR node before each node's instructions.
+pub(super) fn clif_text(
+    graph: &Graph,
+    slots: &[OutputSlot],
+    param_offsets: &[usize],
+    layout: &ContextLayout,
+) -> Result<String, CodegenError> {
+    let mut module = new_module(OptLevel::None)?;
+    let l = lower(&mut module, graph, slots, param_offsets, layout)?;
+    let mut w = NodeComments {
+        graph,
+        last: std::cell::Cell::new(None),
+    };
+    let mut text = String::new();
+    cranelift_codegen::write::decorate_function(&mut w, &mut text, &l.ctx.func)
+        .map_err(|e| err(e.to_string()))?;
+    // Name the imported functions (the module numbers them).
+    let mut out = String::with_capacity(text.len());
+    for line in text.lines() {
+        out.push_str(line);
+        let name = l.imports.iter().find(|(f, _)| {
+            line.trim_start()
+                .strip_prefix(&format!("{f} = "))
+                .is_some()
+        });
+        if let Some((_, n)) = name {
+            out.push_str("  ; ");
+            out.push_str(n);
+        }
+        out.push('\n');
+    }
+    Ok(out)
+}
+
+/// Writes `; %N name (op)` before the first instruction of each IR node (its source
+/// location is the node's index).
+struct NodeComments<'g> {
+    graph: &'g Graph,
+    last: std::cell::Cell<Option<u32>>,
+}
+
+impl cranelift_codegen::write::FuncWriter for NodeComments<'_> {
+    fn write_block_header(
+        &mut self,
+        w: &mut dyn std::fmt::Write,
+        func: &cranelift_codegen::ir::Function,
+        block: cranelift_codegen::ir::Block,
+        indent: usize,
+    ) -> std::fmt::Result {
+        // Source locations carry node indices; they are shown as comments, so no column
+        // for them.
+        let _ = indent;
+        cranelift_codegen::write::PlainWriter.write_block_header(w, func, block, 4)
+    }
+
+    fn write_instruction(
+        &mut self,
+        w: &mut dyn std::fmt::Write,
+        func: &cranelift_codegen::ir::Function,
+        aliases: &cranelift_codegen::entity::SecondaryMap<Value, Vec<Value>>,
+        inst: cranelift_codegen::ir::Inst,
+        indent: usize,
+    ) -> std::fmt::Result {
+        let _ = indent;
+        let indent = 4;
+        let loc = func.srcloc(inst);
+        if !loc.is_default() && self.last.get() != Some(loc.bits()) {
+            self.last.set(Some(loc.bits()));
+            if let Some(n) = self.graph.nodes.get(loc.bits() as usize) {
+                let what = match &n.expr {
+                    Expr::Op { op, .. } => op.name().to_string(),
+                    Expr::Const(_) => "const".into(),
+                    Expr::Param(_) => "param".into(),
+                    Expr::Geom(_) => "geom".into(),
+                    _ => "".into(),
+                };
+                writeln!(w, "{:indent$}; %{} {} ({what})", "", loc.bits(), n.name)?;
+            }
+        }
+        // The plain writer, without the `@srcloc` prefix the comment replaces.
+        let mut line = String::new();
+        cranelift_codegen::write::PlainWriter.write_instruction(&mut line, func, aliases, inst, indent)?;
+        match line.trim_start().strip_prefix('@') {
+            Some(rest) => {
+                let rest = rest.split_once(char::is_whitespace).map_or("", |r| r.1);
+                write!(w, "{:indent$}{}", "", rest.trim_start())
+            }
+            None => w.write_str(&line),
+        }
+    }
+}
+
 impl FunctionCx<'_, '_> {
-    /// Calls the runtime entry `name` (from the runtime's symbol table) with `args`.
-    fn lib_call(&mut self, name: &str, args: &[Value]) -> Result<Value, CodegenError> {
+    /// The function `name` (registered with the module), imported into this function once.
+    fn import(
+        &mut self,
+        name: &'static str,
+        params: &[types::Type],
+        returns: &[types::Type],
+    ) -> Result<cranelift_codegen::ir::FuncRef, CodegenError> {
+        if let Some(f) = self.imports.get(name) {
+            return Ok(*f);
+        }
+        let mut sig = self.module.make_signature();
+        sig.params = params.iter().map(|t| AbiParam::new(*t)).collect();
+        sig.returns = returns.iter().map(|t| AbiParam::new(*t)).collect();
+        let id = self
+            .module
+            .declare_function(name, Linkage::Import, &sig)
+            .map_err(|e| err(e.to_string()))?;
+        let f = self.module.declare_func_in_func(id, self.b.func);
+        self.imports.insert(name, f);
+        Ok(f)
+    }
+
+    /// Calls the runtime entry `name` (from the runtime's symbol table) with `args`; returns
+    /// its results.
+    fn lib_call(&mut self, name: &str, args: &[Value]) -> Result<Vec<Value>, CodegenError> {
         let sym = mxjit_runtime::lookup(name)
             .ok_or_else(|| err(format!("runtime symbol {name} does not exist")))?;
-        let fref = match self.imports.get(sym.name) {
-            Some(f) => *f,
-            None => {
-                let ptr = self.module.target_config().pointer_type();
-                let abi = |t: &mxjit_runtime::AbiType| match t {
-                    mxjit_runtime::AbiType::F32 => types::F32,
-                    mxjit_runtime::AbiType::F64 => types::F64,
-                    mxjit_runtime::AbiType::I32 => types::I32,
-                    mxjit_runtime::AbiType::I64 => types::I64,
-                    mxjit_runtime::AbiType::Ptr => ptr,
-                };
-                let mut sig = self.module.make_signature();
-                sig.params = sym.params.iter().map(|t| AbiParam::new(abi(t))).collect();
-                sig.returns = sym.returns.iter().map(|t| AbiParam::new(abi(t))).collect();
-                let id = self
-                    .module
-                    .declare_function(sym.name, Linkage::Import, &sig)
-                    .map_err(|e| err(e.to_string()))?;
-                let f = self.module.declare_func_in_func(id, self.b.func);
-                self.imports.insert(sym.name, f);
-                f
-            }
+        let ptr = self.module.target_config().pointer_type();
+        let abi = |t: &mxjit_runtime::AbiType| match t {
+            mxjit_runtime::AbiType::F32 => types::F32,
+            mxjit_runtime::AbiType::F64 => types::F64,
+            mxjit_runtime::AbiType::I32 => types::I32,
+            mxjit_runtime::AbiType::I64 => types::I64,
+            mxjit_runtime::AbiType::Ptr => ptr,
         };
+        let params: Vec<types::Type> = sym.params.iter().map(abi).collect();
+        let returns: Vec<types::Type> = sym.returns.iter().map(abi).collect();
+        let fref = self.import(sym.name, &params, &returns)?;
         let call = self.b.ins().call(fref, args);
-        Ok(self.b.inst_results(call)[0])
+        Ok(self.b.inst_results(call).to_vec())
     }
 
     fn f32const(&mut self, x: f32) -> Value {
@@ -344,7 +483,7 @@ impl FunctionCx<'_, '_> {
             layout.push((kind, off));
             off += w;
         }
-        let node = Box::new(KernelNode {
+        let node = KernelNode {
             op,
             ty: ty.clone(),
             output,
@@ -353,25 +492,16 @@ impl FunctionCx<'_, '_> {
                 .iter()
                 .map(|a| self.graph.nodes[a.0 as usize].ty.clone())
                 .collect(),
-        });
-        let node_addr = self
-            .b
-            .ins()
-            .iconst(ptr, &*node as *const KernelNode as usize as i64);
+        };
+        let at = self.kernels.len() * std::mem::size_of::<KernelNode>();
+        let node_addr = self.b.ins().iadd_imm_u(self.kernels_ptr, at as i64);
         self.kernels.push(node);
-        let mut sig = Signature::new(self.module.target_config().default_call_conv);
-        for _ in 0..4 {
-            sig.params.push(AbiParam::new(ptr));
-        }
-        let sigref = self.b.import_signature(sig);
-        let f: unsafe extern "C" fn(*const KernelNode, _, *const u32, *mut u32) =
-            kernel::kernel_f32;
-        let callee = self.b.ins().iconst(ptr, f as usize as i64);
+        let callee = self.import(KERNEL_SYMBOL, &[ptr; 4], &[])?;
         let out_addr = self.b.ins().stack_addr(ptr, self.out_slot, 0);
         let ctx = self.ctx_ptr;
         self.b
             .ins()
-            .call_indirect(sigref, callee, &[node_addr, ctx, args_addr, out_addr]);
+            .call(callee, &[node_addr, ctx, args_addr, out_addr]);
         Ok(self.load_words(&Kind::of_result(ty), out_addr, 0))
     }
 
@@ -811,7 +941,7 @@ impl FunctionCx<'_, '_> {
                 let mut out = Vec::with_capacity(n);
                 for i in 0..n {
                     let x = self.lane(&a, i);
-                    out.push(self.lib_call(sym, &[x])?);
+                    out.push(self.lib_call(sym, &[x])?[0]);
                 }
                 Ok(Lanes::F(out))
             }

@@ -115,6 +115,10 @@ fn write(kind: &Kind, v: &V<'_, f32>, out: &mut [u32]) {
     }
 }
 
+/// The kernel's signature.
+pub(super) type KernelFn =
+    unsafe extern "C" fn(*const KernelNode, *const ShadingContext, *const u32, *mut u32);
+
 /// Evaluates `node` on the argument words at `args` into the result words at `out`.
 ///
 /// # Safety

@@ -85,7 +85,8 @@ pub struct OutputSlot {
     pub lanes: usize,
 }
 
-type Entry = unsafe extern "C" fn(*const ShadingContext, *const u32, *mut f32);
+type Entry =
+    unsafe extern "C" fn(*const ShadingContext, *const u32, *mut f32, *const kernel::KernelNode);
 
 /// A compiled graph: native code that evaluates every output at a shading point. The code
 /// is freed when the last clone drops.
@@ -111,36 +112,20 @@ unsafe impl Sync for jit::Code {}
 impl CompiledMaterial {
     /// Compiles every output of `graph`.
     pub fn compile(graph: &Graph, opt: OptLevel) -> Result<CompiledMaterial, CodegenError> {
-        let mut slots = vec![];
-        let mut offset = 0;
-        for o in &graph.outputs {
-            let lanes = kernel::Kind::of_result(&o.ty).words();
-            slots.push(OutputSlot {
-                name: o.name.clone(),
-                ty: o.ty.clone(),
-                offset,
-                lanes,
-            });
-            offset += lanes;
-        }
-        let (mut params, mut param_offsets) = (vec![], vec![]);
-        for p in &graph.params {
-            param_offsets.push(params.len());
-            params.extend(param_words(&p.default));
-        }
+        let l = Layout::of(graph);
         let code = jit::compile(
             graph,
-            &slots,
-            &param_offsets,
+            &l.slots,
+            &l.param_offsets,
             &ContextLayout::of_shading_context(),
             opt,
         )?;
         Ok(CompiledMaterial {
             code: Arc::new(code),
-            slots,
-            lanes: offset,
-            params,
-            param_offsets,
+            slots: l.slots,
+            lanes: l.lanes,
+            params: l.params,
+            param_offsets: l.param_offsets,
             param_types: graph.params.iter().map(|p| p.ty.clone()).collect(),
         })
     }
@@ -218,9 +203,63 @@ impl CompiledMaterial {
         // fixed-layout fields, `params.len()` floats and writes `lanes` floats to `out`.
         unsafe {
             let f: Entry = std::mem::transmute::<*const u8, Entry>(self.code.entry);
-            f(ctx, self.params.as_ptr(), out.as_mut_ptr());
+            f(
+                ctx,
+                self.params.as_ptr(),
+                out.as_mut_ptr(),
+                self.code.kernels.as_ptr(),
+            );
         }
     }
+}
+
+/// Where a graph's outputs and parameters live in the result and parameter buffers.
+struct Layout {
+    slots: Vec<OutputSlot>,
+    lanes: usize,
+    params: Vec<u32>,
+    param_offsets: Vec<usize>,
+}
+
+impl Layout {
+    fn of(graph: &Graph) -> Layout {
+        let mut slots = vec![];
+        let mut offset = 0;
+        for o in &graph.outputs {
+            let lanes = kernel::Kind::of_result(&o.ty).words();
+            slots.push(OutputSlot {
+                name: o.name.clone(),
+                ty: o.ty.clone(),
+                offset,
+                lanes,
+            });
+            offset += lanes;
+        }
+        let (mut params, mut param_offsets) = (vec![], vec![]);
+        for p in &graph.params {
+            param_offsets.push(params.len());
+            params.extend(param_words(&p.default));
+        }
+        Layout {
+            slots,
+            lanes: offset,
+            params,
+            param_offsets,
+        }
+    }
+}
+
+/// The CLIF that [`CompiledMaterial::compile`] hands to Cranelift for `graph` (before
+/// Cranelift's optimisation), with a `; %N name (op)` comment before each IR node's
+/// instructions.
+pub fn clif_text(graph: &Graph) -> Result<String, CodegenError> {
+    let l = Layout::of(graph);
+    jit::clif_text(
+        graph,
+        &l.slots,
+        &l.param_offsets,
+        &ContextLayout::of_shading_context(),
+    )
 }
 
 /// A parameter value as words (f32 bits, i32 bits, booleans 0/1; strings none).
