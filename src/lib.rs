@@ -5,28 +5,58 @@
 //! nodedefs and any loaded from files; [`resolve`] picks each node's nodedef; [`ir`] builds
 //! the typed graph of what the requested outputs reach, folded and pruned.
 //!
+//! [`codegen`] compiles a graph with Cranelift into a [`CompiledMaterial`]: native code that
+//! is `Send + Sync`, evaluates every output at a [`ShadingContext`] and never traps.
+//! [`interp`] evaluates the same graph in f32 or f64 as the reference the JIT is tested
+//! against.
+//!
 //! ```
 //! use std::sync::Arc;
-//! use mxjit::{front, ir, library::Library};
+//! use mxjit::{front, ir, library::Library, CompileOptions, ShadingContext};
+//! use mxjit::types::{Type, Value};
 //!
 //! let text = r#"<?xml version="1.0"?>
 //! <materialx version="1.39">
-//!   <add name="a" type="float">
-//!     <input name="in1" type="float" value="1" />
-//!     <input name="in2" type="float" value="2" />
-//!   </add>
+//!   <texcoord name="uv" type="vector2" />
+//!   <extract name="u" type="float">
+//!     <input name="in" type="vector2" nodename="uv" />
+//!     <input name="index" type="integer" value="0" />
+//!   </extract>
 //!   <multiply name="m" type="float">
-//!     <input name="in1" type="float" nodename="a" />
+//!     <input name="in1" type="float" nodename="u" />
 //!     <input name="in2" type="float" value="0.5" />
 //!   </multiply>
 //!   <output name="out" type="float" nodename="m" />
 //! </materialx>"#;
 //! let doc = Arc::new(front::load_str(text, "example.mtlx", &Default::default()).unwrap());
 //! let lib = Library::stdlib().for_document(&doc).unwrap();
-//! let graph = ir::build(&lib, &doc, &ir::Request::All, &Default::default()).unwrap();
-//! // (1 + 2) * 0.5 folds to one constant.
-//! assert_eq!(graph.nodes.len(), 1);
-//! assert_eq!(ir::print(&graph), "%0 = const float \"1.5\"  ; m\noutput out: float = %0\n");
+//!
+//! // The IR keeps what `out` reaches; `m/in2` stays a run-time parameter.
+//! let opts = CompileOptions {
+//!     build: ir::BuildOptions { params: vec!["m/in2".into()], ..Default::default() },
+//!     ..Default::default()
+//! };
+//! let mut out = mxjit::compile(&doc, &lib, &["out"], &opts).unwrap().remove(0);
+//! assert_eq!(out.outputs()[0].name, "out");
+//! assert_eq!(out.outputs()[0].ty, Type::Float);
+//!
+//! // Evaluate at a shading point: typed values, or lanes into a buffer without allocating.
+//! let ctx = ShadingContext::bake(0.25, 0.75);
+//! assert_eq!(out.eval(&ctx), vec![Some(Value::Floats(Type::Float, vec![0.125]))]);
+//! let mut buf = vec![0f32; out.lanes()];
+//! out.eval_into(&ctx, &mut buf);
+//! assert_eq!(buf, [0.125]);
+//!
+//! // A value edit does not recompile.
+//! out.set_param(0, &Value::Floats(Type::Float, vec![2.0])).unwrap();
+//! out.eval_into(&ctx, &mut buf);
+//! assert_eq!(buf, [0.5]);
+//!
+//! // Many points at once.
+//! let points: Vec<_> = (0..4).map(|i| ShadingContext::bake(i as f32 / 4.0, 0.0)).collect();
+//! let mut many = vec![0f32; points.len() * out.lanes()];
+//! out.eval_batch(&points, &mut many);
+//! assert_eq!(many, [0.0, 0.5, 1.0, 1.5]);
 //! ```
 #![deny(missing_docs)]
 
@@ -42,8 +72,50 @@ pub mod resolve;
 pub mod synth;
 pub mod types;
 
+pub use codegen::{CompiledMaterial, OptLevel};
+pub use mxjit_runtime::ShadingContext;
+
 use std::path::Path;
 use std::sync::Arc;
+
+/// An error of building or compiling a graph.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// The document is invalid (the diagnostics name the file, line, column and element).
+    #[error(transparent)]
+    Document(#[from] diag::Error),
+    /// Code generation failed (the message names the node).
+    #[error(transparent)]
+    Codegen(#[from] codegen::CodegenError),
+}
+
+/// Options of [`compile`].
+#[derive(Clone, Debug, Default)]
+pub struct CompileOptions {
+    /// IR build options (run-time parameters, folding, limits).
+    pub build: ir::BuildOptions,
+    /// Cranelift's optimisation level.
+    pub opt: OptLevel,
+}
+
+/// Compiles one native closure per element path of `doc` (a material, a top-level output, a
+/// nodegraph output or a node; see [`resolve::renderables`] for a document's list). Each
+/// closure holds only the nodes its path reaches.
+pub fn compile(
+    doc: &Arc<document::Document>,
+    lib: &library::Library,
+    paths: &[&str],
+    opts: &CompileOptions,
+) -> Result<Vec<CompiledMaterial>, Error> {
+    paths
+        .iter()
+        .map(|p| {
+            let req = ir::Request::Paths(vec![p.to_string()]);
+            let g = ir::build(lib, doc, &req, &opts.build)?;
+            Ok(CompiledMaterial::compile(&g, opts.opt)?)
+        })
+        .collect()
+}
 
 /// What `mxjit check` reports for a document.
 #[derive(Clone, Debug, PartialEq)]
