@@ -101,7 +101,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             for k in 0..2 {
                 s.spawn(move || {
                     let mut buf = vec![0f32; cm.lanes()];
-                    cm.eval_into(&ShadingContext::bake(0.06 + 0.125 * k as f32, 0.06), &mut buf);
+                    cm.eval_into(
+                        &ShadingContext::bake(0.06 + 0.125 * k as f32, 0.06),
+                        &mut buf,
+                    );
                     println!("thread {k}: {buf:?}");
                 });
             }

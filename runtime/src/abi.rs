@@ -560,6 +560,8 @@ entries! {
         safe fn mxr_tan(x: R) -> R { crate::Real::tan(x) }
         /// e^x ([`Real::exp`](crate::Real::exp)).
         safe fn mxr_exp(x: R) -> R { crate::Real::exp(x) }
+        /// x^y ([`Real::powf`](crate::Real::powf)).
+        safe fn mxr_pow(x: R, y: R) -> R { crate::Real::powf(x, y) }
     }
     fixed {
         /// [`hash1`] (result bits as `u32`).

@@ -20,6 +20,20 @@ use crate::real::{glsl_max, Real};
 // Perlin building blocks
 // ---------------------------------------------------------------------------
 
+/// `a.map(f)` as a plain loop: array `map` is not reliably inlined, and these run once per
+/// lattice corner. Same values, same order.
+#[inline(always)]
+pub(crate) fn amap<A: Copy, B: Copy + Default, const N: usize>(
+    a: [A; N],
+    mut f: impl FnMut(A) -> B,
+) -> [B; N] {
+    let mut out = [B::default(); N];
+    for i in 0..N {
+        out[i] = f(a[i]);
+    }
+    out
+}
+
 /// `mx_fade`: `t*t*t*(t*(t*6 - 15) + 10)`, in exactly that order.
 #[inline(always)]
 pub fn fade<T: Real>(t: T) -> T {
@@ -150,7 +164,9 @@ pub fn perlin2<T: Real>(p: [T; 2]) -> T {
     let (c, f) = lattice2(p);
     let u = fade(f[0]);
     let v = fade(f[1]);
-    let g = corners2(c, f).map(|(k, o)| gradient2(hash2(k[0], k[1]), o[0], o[1]));
+    let g = amap(corners2(c, f), |(k, o)| {
+        gradient2(hash2(k[0], k[1]), o[0], o[1])
+    });
     scale2d(bilerp(g[0], g[1], g[2], g[3], u, v))
 }
 
@@ -160,7 +176,9 @@ pub fn perlin3<T: Real>(p: [T; 3]) -> T {
     let u = fade(f[0]);
     let v = fade(f[1]);
     let w = fade(f[2]);
-    let g = corners3(c, f).map(|(k, o)| gradient3(hash3(k[0], k[1], k[2]), o[0], o[1], o[2]));
+    let g = amap(corners3(c, f), |(k, o)| {
+        gradient3(hash3(k[0], k[1], k[2]), o[0], o[1], o[2])
+    });
     scale3d(trilerp(g, u, v, w))
 }
 
@@ -170,8 +188,12 @@ pub fn perlin2_vec3<T: Real>(p: [T; 2]) -> [T; 3] {
     let (c, f) = lattice2(p);
     let u = fade(f[0]);
     let v = fade(f[1]);
-    let g = corners2(c, f).map(|(k, o)| hash_vec3_2(k[0], k[1]).map(|h| gradient2(h, o[0], o[1])));
-    [0, 1, 2].map(|i| scale2d(bilerp(g[0][i], g[1][i], g[2][i], g[3][i], u, v)))
+    let g = amap(corners2(c, f), |(k, o)| {
+        amap(hash_vec3_2(k[0], k[1]), |h| gradient2(h, o[0], o[1]))
+    });
+    amap([0, 1, 2], |i| {
+        scale2d(bilerp(g[0][i], g[1][i], g[2][i], g[3][i], u, v))
+    })
 }
 
 /// 3D vector Perlin noise (`mx_perlin_noise_vec3(vec3)`).
@@ -180,9 +202,14 @@ pub fn perlin3_vec3<T: Real>(p: [T; 3]) -> [T; 3] {
     let u = fade(f[0]);
     let v = fade(f[1]);
     let w = fade(f[2]);
-    let g = corners3(c, f)
-        .map(|(k, o)| hash_vec3_3(k[0], k[1], k[2]).map(|h| gradient3(h, o[0], o[1], o[2])));
-    [0, 1, 2].map(|i| scale3d(trilerp(g.map(|corner| corner[i]), u, v, w)))
+    let g = amap(corners3(c, f), |(k, o)| {
+        amap(hash_vec3_3(k[0], k[1], k[2]), |h| {
+            gradient3(h, o[0], o[1], o[2])
+        })
+    });
+    amap([0, 1, 2], |i| {
+        scale3d(trilerp(amap(g, |corner| corner[i]), u, v, w))
+    })
 }
 
 // ---------------------------------------------------------------------------
@@ -234,7 +261,9 @@ pub fn cell_vec3_3<T: Real>(p: [T; 3]) -> [T; 3] {
     let mut b = s.wrapping_add(floor_i32(p[1]) as u32);
     let mut c = s.wrapping_add(floor_i32(p[2]) as u32);
     bjmix(&mut a, &mut b, &mut c);
-    [0u32, 1, 2].map(|k| bits_to_01(bjfinal(a.wrapping_add(k), b, c)))
+    amap([0u32, 1, 2], |k| {
+        bits_to_01(bjfinal(a.wrapping_add(k), b, c))
+    })
 }
 
 /// `mx_cell_noise_vec3(vec4)`: 5-key seed, one `bjmix`, `a += iw`, then
@@ -251,7 +280,7 @@ pub fn cell_hash3_4<T: Real>(p: [T; 4]) -> [u32; 3] {
     let mut c = s.wrapping_add(floor_i32(p[2]) as u32);
     bjmix(&mut a, &mut b, &mut c);
     a = a.wrapping_add(floor_i32(p[3]) as u32);
-    [0u32, 1, 2].map(|k| bjfinal(a, b.wrapping_add(k), c))
+    amap([0u32, 1, 2], |k| bjfinal(a, b.wrapping_add(k), c))
 }
 
 // ---------------------------------------------------------------------------
@@ -283,7 +312,7 @@ fn fbm_loop<T: Real, const D: usize, const C: usize>(
             result[c] = result[c] + amplitude * n[c];
         }
         amplitude = amplitude * diminish;
-        p = p.map(|x| x * lacunarity);
+        p = amap(p, |x| x * lacunarity);
         if amplitude == T::ZERO {
             break;
         }
@@ -373,7 +402,7 @@ pub const WORLEY_STYLE_SOLID: i32 = 1;
 /// `(off - 0.5) * jitter + 0.5`, per component.
 #[inline(always)]
 fn jittered<T: Real, const D: usize>(off: [T; D], jitter: T) -> [T; D] {
-    off.map(|o| (o - T::HALF) * jitter + T::HALF)
+    amap(off, |o| (o - T::HALF) * jitter + T::HALF)
 }
 
 /// Keeps the `N` smallest distances with the reference's strict-`<`
@@ -396,7 +425,7 @@ fn insert_sorted<T: Real, const N: usize>(d: &mut [T; N], dist: T) -> bool {
 #[inline(always)]
 fn finish_distances<T: Real, const N: usize>(d: [T; N], metric: i32) -> [T; N] {
     if metric == WORLEY_EUCLIDEAN {
-        d.map(|x| x.sqrt())
+        amap(d, |x| x.sqrt())
     } else {
         d
     }
@@ -477,7 +506,7 @@ pub fn worley3<T: Real, const N: usize>(p: [T; 3], jitter: T, style: i32, metric
                     T::from_i32(y) + off[1],
                     T::from_i32(z) + off[2],
                 ];
-                let diff = [0, 1, 2].map(|i| cellpos[i] - local[i]);
+                let diff = amap([0, 1, 2], |i| cellpos[i] - local[i]);
                 let dist = match metric {
                     WORLEY_MANHATTAN => diff[0].abs() + diff[1].abs() + diff[2].abs(),
                     WORLEY_CHEBYSHEV => {
@@ -492,7 +521,7 @@ pub fn worley3<T: Real, const N: usize>(p: [T; 3], jitter: T, style: i32, metric
         }
     }
     if style == WORLEY_STYLE_SOLID {
-        let q = [0, 1, 2].map(|i| minpos[i] + p[i]);
+        let q = amap([0, 1, 2], |i| minpos[i] + p[i]);
         let mut out = [T::ZERO; N];
         if N == 1 {
             out[0] = cell_float3(q);

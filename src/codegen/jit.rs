@@ -3,15 +3,14 @@
 
 use cranelift_codegen::ir::condcodes::{FloatCC, IntCC};
 use cranelift_codegen::ir::{
-    types, AbiParam, InstBuilder, MemFlagsData, StackSlot, StackSlotData,
-    StackSlotKind, Value,
+    types, AbiParam, InstBuilder, MemFlagsData, StackSlot, StackSlotData, StackSlotKind, Value,
 };
 use cranelift_codegen::settings::{self, Configurable};
 use cranelift_frontend::{FunctionBuilder, FunctionBuilderContext};
 use cranelift_jit::{JITBuilder, JITModule};
 use cranelift_module::{Linkage, Module};
 
-use super::kernel::{self, Kind, KernelNode};
+use super::kernel::{self, KernelNode, Kind};
 use super::{CodegenError, ContextLayout, OptLevel, OutputSlot};
 use crate::ir::{Expr, Geom, Graph, Handle, Space};
 use crate::ops::Op;
@@ -27,6 +26,22 @@ enum Lanes {
     Str(String),
     Shader(Vec<Value>),
     Null,
+}
+
+/// One argument of a runtime node entry: lane `i` of float argument `k`, or integer
+/// argument `k`.
+#[derive(Clone, Copy, Debug)]
+enum Arg {
+    F(usize, usize),
+    I(usize),
+}
+
+impl Arg {
+    fn index(&self) -> usize {
+        match self {
+            Arg::F(k, _) | Arg::I(k) => *k,
+        }
+    }
 }
 
 /// The lowering state passed to every lowering function.
@@ -83,13 +98,19 @@ fn kind_of(ty: &Type) -> Kind {
 const KERNEL_SYMBOL: &str = "mxjit_kernel_f32";
 
 /// The target ISA for `opt`, with the verifier on in debug builds.
-fn isa(opt: OptLevel) -> Result<std::sync::Arc<dyn cranelift_codegen::isa::TargetIsa>, CodegenError> {
+fn isa(
+    opt: OptLevel,
+) -> Result<std::sync::Arc<dyn cranelift_codegen::isa::TargetIsa>, CodegenError> {
     let mut flags = settings::builder();
     let level = match opt {
         OptLevel::None => "none",
         OptLevel::Speed => "speed",
     };
-    let verifier = if cfg!(debug_assertions) { "true" } else { "false" };
+    let verifier = if cfg!(debug_assertions) {
+        "true"
+    } else {
+        "false"
+    };
     for (k, v) in [("opt_level", level), ("enable_verifier", verifier)] {
         flags.set(k, v).map_err(|e| err(e.to_string()))?;
     }
@@ -267,11 +288,10 @@ pub(super) fn clif_text(
     let mut out = String::with_capacity(text.len());
     for line in text.lines() {
         out.push_str(line);
-        let name = l.imports.iter().find(|(f, _)| {
-            line.trim_start()
-                .strip_prefix(&format!("{f} = "))
-                .is_some()
-        });
+        let name = l
+            .imports
+            .iter()
+            .find(|(f, _)| line.trim_start().strip_prefix(&format!("{f} = ")).is_some());
         if let Some((_, n)) = name {
             out.push_str("  ; ");
             out.push_str(n);
@@ -328,7 +348,8 @@ impl cranelift_codegen::write::FuncWriter for NodeComments<'_> {
         }
         // The plain writer, without the `@srcloc` prefix the comment replaces.
         let mut line = String::new();
-        cranelift_codegen::write::PlainWriter.write_instruction(&mut line, func, aliases, inst, indent)?;
+        cranelift_codegen::write::PlainWriter
+            .write_instruction(&mut line, func, aliases, inst, indent)?;
         match line.trim_start().strip_prefix('@') {
             Some(rest) => {
                 let rest = rest.split_once(char::is_whitespace).map_or("", |r| r.1);
@@ -439,10 +460,10 @@ impl FunctionCx<'_, '_> {
                 (off * 4) as i32,
             )),
             Kind::B => {
-                let w = self
-                    .b
-                    .ins()
-                    .load(types::I32, MemFlagsData::trusted(), base, (off * 4) as i32);
+                let w =
+                    self.b
+                        .ins()
+                        .load(types::I32, MemFlagsData::trusted(), base, (off * 4) as i32);
                 Lanes::B(self.b.ins().icmp_imm_u(IntCC::NotEqual, w, 0))
             }
             Kind::S(s) => Lanes::Str(s.clone()),
@@ -483,8 +504,11 @@ impl FunctionCx<'_, '_> {
             layout.push((kind, off));
             off += w;
         }
+        let eval = crate::interp::ops::family::<f32>(op)
+            .ok_or_else(|| err(format!("{} has no interpreter implementation", op.name())))?;
         let node = KernelNode {
             op,
+            eval,
             ty: ty.clone(),
             output,
             args: layout,
@@ -664,6 +688,74 @@ impl FunctionCx<'_, '_> {
         self.map_lanes::<3>(ty, args, name, |b, [x, y, z]| f(b, x, y, z))
     }
 
+    /// Calls the runtime node entry `sym` with the arguments `recipe` picks from `args`; a
+    /// one-value result is returned, otherwise the entry writes `n` values through a final
+    /// out pointer (the frame's result buffer).
+    fn node_entry(
+        &mut self,
+        sym: &str,
+        args: &[Handle],
+        recipe: &[Arg],
+        n: usize,
+    ) -> Result<Lanes, CodegenError> {
+        let mut vals = Vec::with_capacity(recipe.len() + 1);
+        for r in recipe {
+            vals.push(match (r, self.arg(args[r.index()]).clone()) {
+                (Arg::F(_, i), Lanes::F(l)) if l.len() == 1 || *i < l.len() => {
+                    self.lane(&Lanes::F(l), *i)
+                }
+                (Arg::I(_), Lanes::I(v)) => v,
+                _ => return Err(err(format!("{sym}: unexpected argument kinds"))),
+            });
+        }
+        let entry = mxjit_runtime::lookup(sym)
+            .ok_or_else(|| err(format!("runtime symbol {sym} does not exist")))?;
+        if entry.returns.is_empty() {
+            let ptr = self.module.target_config().pointer_type();
+            let out = self.b.ins().stack_addr(ptr, self.out_slot, 0);
+            vals.push(out);
+            self.lib_call(sym, &vals)?;
+            Ok(Lanes::F(
+                (0..n).map(|k| self.load_f32(out, k * 4)).collect(),
+            ))
+        } else {
+            Ok(Lanes::F(self.lib_call(sym, &vals)?))
+        }
+    }
+
+    /// `cond ? x : y` for values of type `ty`: lane-wise for float-based values (one-lane
+    /// values broadcast), shaders lane-wise, integers and booleans as one value.
+    fn select(
+        &mut self,
+        cond: Value,
+        x: &Lanes,
+        y: &Lanes,
+        ty: &Type,
+    ) -> Result<Lanes, CodegenError> {
+        Ok(match (x, y) {
+            (Lanes::I(p), Lanes::I(q)) => Lanes::I(self.b.ins().select(cond, *p, *q)),
+            (Lanes::B(p), Lanes::B(q)) => Lanes::B(self.b.ins().select(cond, *p, *q)),
+            (Lanes::Shader(p), Lanes::Shader(q)) => Lanes::Shader(
+                p.iter()
+                    .zip(q)
+                    .map(|(a, c)| self.b.ins().select(cond, *a, *c))
+                    .collect(),
+            ),
+            (Lanes::F(_), Lanes::F(_)) => {
+                let n = ty
+                    .lanes()
+                    .ok_or_else(|| err("select of a non-float type"))?;
+                let mut out = Vec::with_capacity(n);
+                for i in 0..n {
+                    let (p, q) = (self.lane(x, i), self.lane(y, i));
+                    out.push(self.b.ins().select(cond, p, q));
+                }
+                Lanes::F(out)
+            }
+            _ => return Err(err("select of mismatched values")),
+        })
+    }
+
     /// `dot(a, b)` in the reference's order: from the last lane down.
     fn dot(&mut self, a: &[Value], c: &[Value]) -> Value {
         let n = a.len().min(c.len());
@@ -807,32 +899,151 @@ impl FunctionCx<'_, '_> {
                 let neg = b.ins().select(lt, minus, zero);
                 b.ins().select(gt, one, neg)
             }),
-            // Float-selector conditionals with data outputs: (value1 OP value2) ? in1 : in2.
-            Op::IfGreater | Op::IfGreaterEq | Op::IfEqual
-                if args.len() == 4 && ty.lanes().is_some() =>
-            {
-                let (Lanes::F(a), Lanes::F(c)) =
-                    (self.arg(args[0]).clone(), self.arg(args[1]).clone())
-                else {
-                    return Err(err(format!(
-                        "{name}: a non-float selector is not compiled yet"
-                    )));
+            // (value1 OP value2) ? in1 : in2, or the boolean itself for the boolean-output
+            // variants; floats compare IEEE (NaN false), integers signed, booleans as 0 < 1.
+            Op::IfGreater | Op::IfGreaterEq | Op::IfEqual => {
+                let (a, c) = (self.arg(args[0]).clone(), self.arg(args[1]).clone());
+                let take = match (&a, &c) {
+                    (Lanes::I(x), Lanes::I(y)) | (Lanes::B(x), Lanes::B(y)) => {
+                        let signed = matches!(a, Lanes::I(_));
+                        let cc = match (op, signed) {
+                            (Op::IfGreater, true) => IntCC::SignedGreaterThan,
+                            (Op::IfGreater, false) => IntCC::UnsignedGreaterThan,
+                            (Op::IfGreaterEq, true) => IntCC::SignedGreaterThanOrEqual,
+                            (Op::IfGreaterEq, false) => IntCC::UnsignedGreaterThanOrEqual,
+                            _ => IntCC::Equal,
+                        };
+                        self.b.ins().icmp(cc, *x, *y)
+                    }
+                    (Lanes::F(x), Lanes::F(y)) => {
+                        let cc = match op {
+                            Op::IfGreater => FloatCC::GreaterThan,
+                            Op::IfGreaterEq => FloatCC::GreaterThanOrEqual,
+                            _ => FloatCC::Equal,
+                        };
+                        self.b.ins().fcmp(cc, x[0], y[0])
+                    }
+                    _ => return Err(err(format!("{name}: mixed selector kinds"))),
                 };
-                let cc = match op {
-                    Op::IfGreater => FloatCC::GreaterThan,
-                    Op::IfGreaterEq => FloatCC::GreaterThanOrEqual,
-                    _ => FloatCC::Equal,
-                };
-                let take = self.b.ins().fcmp(cc, a[0], c[0]);
+                if args.len() < 4 {
+                    return Ok(Lanes::B(take));
+                }
+                let (x, y) = (self.arg(args[2]).clone(), self.arg(args[3]).clone());
+                self.select(take, &x, &y, ty)
+            }
+            // NG_switch: the ifgreater chain `k > which` for k = 1..10 from the outside in;
+            // `which >= 10` or NaN gives zero (float-lane outputs; others run as kernels).
+            Op::Switch if ty.lanes().is_some() && args.len() == 11 => {
                 let n = ty.lanes().unwrap_or(1);
-                let x = self.floats_of(args[2], name)?;
-                let y = self.floats_of(args[3], name)?;
+                let zero = self.f32const(0.0);
+                let mut acc = Lanes::F(vec![zero; n]);
+                let which = self.arg(args[10]).clone();
+                for k in (1..=10i32).rev() {
+                    let take = match &which {
+                        Lanes::I(w) => self.b.ins().icmp_imm_s(IntCC::SignedLessThan, *w, k as i64),
+                        Lanes::F(w) => {
+                            let kf = self.f32const(k as f32);
+                            self.b.ins().fcmp(FloatCC::GreaterThan, kf, w[0])
+                        }
+                        _ => return Err(err(format!("{name}: switch selector kind"))),
+                    };
+                    let x = self.arg(args[k as usize - 1]).clone();
+                    acc = self.select(take, &x, &acc, ty)?;
+                }
+                Ok(acc)
+            }
+            Op::And | Op::Or | Op::Xor | Op::Not => {
+                let bools: Vec<Value> = args
+                    .iter()
+                    .map(|a| match self.arg(*a) {
+                        Lanes::B(v) => Ok(*v),
+                        _ => Err(err(format!("{name}: a non-boolean operand"))),
+                    })
+                    .collect::<Result<_, _>>()?;
+                Ok(Lanes::B(match op {
+                    Op::And => self.b.ins().band(bools[0], bools[1]),
+                    Op::Or => self.b.ins().bor(bools[0], bools[1]),
+                    Op::Xor => self.b.ins().bxor(bools[0], bools[1]),
+                    _ => self.b.ins().bxor_imm_u(bools[0], 1),
+                }))
+            }
+            // Integer add and subtract wrap.
+            Op::Add | Op::Subtract if *ty == Type::Integer => {
+                match (self.arg(args[0]).clone(), self.arg(args[1]).clone()) {
+                    (Lanes::I(x), Lanes::I(y)) => Ok(Lanes::I(if op == Op::Add {
+                        self.b.ins().iadd(x, y)
+                    } else {
+                        self.b.ins().isub(x, y)
+                    })),
+                    _ => Err(err(format!("{name}: integer operands"))),
+                }
+            }
+            // floor/ceil/round to an integer: Rust `as` (saturating, NaN gives 0), which is
+            // Cranelift's saturating conversion.
+            Op::Floor | Op::Ceil | Op::Round if *ty == Type::Integer => {
+                let x = match self.arg(args[0]) {
+                    Lanes::F(l) => l[0],
+                    _ => return Err(err(format!("{name}: a non-float operand"))),
+                };
+                let r = match op {
+                    Op::Floor => self.b.ins().floor(x),
+                    Op::Ceil => self.b.ins().ceil(x),
+                    _ => self.b.ins().nearest(x),
+                };
+                Ok(Lanes::I(self.b.ins().fcvt_to_sint_sat(types::I32, r)))
+            }
+            // smoothstep as docs/semantics.md gives it: 1 at or past `high`, 0 at or below
+            // `low`, else t*(t*(3 - 2t)) of the clamped ratio (argument order: in, low, high).
+            Op::Smoothstep if ty.lanes().is_some() => self.map3(ty, args, name, |b, x, lo, hi| {
+                let zero = b.ins().f32const(0.0);
+                let one = b.ins().f32const(1.0);
+                let two = b.ins().f32const(2.0);
+                let three = b.ins().f32const(3.0);
+                let num = b.ins().fsub(x, lo);
+                let den = b.ins().fsub(hi, lo);
+                let q = b.ins().fdiv(num, den);
+                let gt1 = b.ins().fcmp(FloatCC::GreaterThan, q, one);
+                let t1 = b.ins().select(gt1, one, q);
+                let gt0 = b.ins().fcmp(FloatCC::GreaterThan, q, zero);
+                let t = b.ins().select(gt0, t1, zero);
+                let t2 = b.ins().fmul(two, t);
+                let c = b.ins().fsub(three, t2);
+                let tc = b.ins().fmul(t, c);
+                let r = b.ins().fmul(t, tc);
+                let le = b.ins().fcmp(FloatCC::LessThanOrEqual, x, lo);
+                let r = b.ins().select(le, zero, r);
+                let ge = b.ins().fcmp(FloatCC::GreaterThanOrEqual, x, hi);
+                b.ins().select(ge, one, r)
+            }),
+            // power with OIIO safe_pow guards: y == 0 gives 1, then x == 0 or a negative x
+            // with a non-integer y gives 0, else the runtime's pow.
+            Op::Power if ty.lanes().is_some() => {
+                let (x, y) = (
+                    self.floats_of(args[0], name)?,
+                    self.floats_of(args[1], name)?,
+                );
+                let n = ty.lanes().unwrap_or(1);
                 let mut out = Vec::with_capacity(n);
                 for i in 0..n {
-                    let (p, q) = (self.lane(&x, i), self.lane(&y, i));
-                    out.push(self.b.ins().select(take, p, q));
+                    let (a, e) = (self.lane(&x, i), self.lane(&y, i));
+                    let p = self.lib_call("mxr_pow_f32", &[a, e])?[0];
+                    let zero = self.f32const(0.0);
+                    let one = self.f32const(1.0);
+                    let fl = self.b.ins().floor(e);
+                    let frac = self.b.ins().fcmp(FloatCC::NotEqual, fl, e);
+                    let neg = self.b.ins().fcmp(FloatCC::LessThan, a, zero);
+                    let bad = self.b.ins().band(neg, frac);
+                    let x0 = self.b.ins().fcmp(FloatCC::Equal, a, zero);
+                    let z = self.b.ins().bor(x0, bad);
+                    let r = self.b.ins().select(z, zero, p);
+                    let y0 = self.b.ins().fcmp(FloatCC::Equal, e, zero);
+                    out.push(self.b.ins().select(y0, one, r));
                 }
                 Ok(Lanes::F(out))
+            }
+            // round: half to even (GLSL roundEven as llvmpipe evaluates round).
+            Op::Round if ty.lanes().is_some() => {
+                self.map1(ty, args, name, |b, x| b.ins().nearest(x))
             }
             // GLSL mod with safe division: a - b * floor(b == 0 ? 0 : a / b).
             Op::Modulo if ty.lanes().is_some() => self.map2(ty, args, name, |b, x, y| {
@@ -944,6 +1155,65 @@ impl FunctionCx<'_, '_> {
                     out.push(self.lib_call(sym, &[x])?[0]);
                 }
                 Ok(Lanes::F(out))
+            }
+            // The noise nodes call the runtime's node entries, the functions the interpreter
+            // calls (one source of semantics), with the arguments in the entry's order.
+            Op::Noise2d
+            | Op::Noise3d
+            | Op::Fractal2d
+            | Op::Fractal3d
+            | Op::CellNoise2d
+            | Op::CellNoise3d
+            | Op::WorleyNoise2d
+            | Op::WorleyNoise3d => {
+                let n = ty.lanes().ok_or_else(|| err("noise of a non-float type"))?;
+                let variant = match n {
+                    1 => "float",
+                    2 => "vector2",
+                    3 => "vector3",
+                    _ => "vector4",
+                };
+                let amp: Vec<Arg> = (0..n).map(|i| Arg::F(0, i)).collect();
+                let (cat, recipe): (&str, Vec<Arg>) = match op {
+                    Op::Noise2d | Op::Noise3d => {
+                        let d = if op == Op::Noise2d { 2 } else { 3 };
+                        let mut r = amp;
+                        r.push(Arg::F(1, 0));
+                        r.extend((0..d).map(|i| Arg::F(2, i)));
+                        (if d == 2 { "noise2d" } else { "noise3d" }, r)
+                    }
+                    Op::Fractal2d | Op::Fractal3d => {
+                        let d = if op == Op::Fractal2d { 2 } else { 3 };
+                        let mut r = amp;
+                        r.extend([Arg::I(1), Arg::F(2, 0), Arg::F(3, 0)]);
+                        r.extend((0..d).map(|i| Arg::F(4, i)));
+                        (if d == 2 { "fractal2d" } else { "fractal3d" }, r)
+                    }
+                    Op::CellNoise2d => ("cellnoise2d", vec![Arg::F(0, 0), Arg::F(0, 1)]),
+                    Op::CellNoise3d => (
+                        "cellnoise3d",
+                        vec![Arg::F(0, 0), Arg::F(0, 1), Arg::F(0, 2)],
+                    ),
+                    _ => {
+                        let d = if op == Op::WorleyNoise2d { 2 } else { 3 };
+                        let mut r: Vec<Arg> = (0..d).map(|i| Arg::F(0, i)).collect();
+                        r.extend([Arg::F(1, 0), Arg::I(2)]);
+                        (
+                            if d == 2 {
+                                "worleynoise2d"
+                            } else {
+                                "worleynoise3d"
+                            },
+                            r,
+                        )
+                    }
+                };
+                let variant = if matches!(op, Op::CellNoise2d | Op::CellNoise3d) {
+                    "float"
+                } else {
+                    variant
+                };
+                self.node_entry(&format!("mxr_{cat}_{variant}_f32"), args, &recipe, n)
             }
             // Extract with a constant index (it is uniform); out of range gives 0.
             Op::Extract if ty.lanes() == Some(1) => {

@@ -8,6 +8,8 @@
 //! (six f32 words); strings and no-value take no words (strings are compile-time data
 //! kept here).
 
+use std::mem::MaybeUninit;
+
 use mxjit_runtime::ShadingContext;
 
 use crate::interp::ops::{self, Cx};
@@ -64,6 +66,8 @@ impl Kind {
 #[derive(Debug)]
 pub(super) struct KernelNode {
     pub(super) op: Op,
+    /// The interpreter family's evaluator for `op`.
+    pub(super) eval: ops::EvalFn<f32>,
     pub(super) ty: Type,
     pub(super) output: u32,
     /// Argument layouts, each at a word offset of the argument buffer.
@@ -132,24 +136,36 @@ pub(super) unsafe extern "C" fn kernel_f32(
 ) {
     // SAFETY: guaranteed by the caller (the generated code passes its own buffers).
     let (node, ctx) = unsafe { (&*node, &*ctx) };
-    let total: usize = node.args.iter().map(|(k, o)| o + k.words()).max().unwrap_or(0);
+    let total: usize = node
+        .args
+        .iter()
+        .map(|(k, o)| o + k.words())
+        .max()
+        .unwrap_or(0);
     // SAFETY: the buffer holds every argument's words.
     let words = unsafe { std::slice::from_raw_parts(args, total) };
-    let mut vals = [V::<f32>::Null; MAX_ARGS];
-    let mut tys: [&Type; MAX_ARGS] = [&Type::None; MAX_ARGS];
-    let n = node.args.len();
-    for (i, (kind, off)) in node.args.iter().enumerate() {
-        vals[i] = read(kind, &words[*off..]);
-        tys[i] = &node.tys[i];
+    let n = node.args.len().min(MAX_ARGS);
+    let mut vals = [const { MaybeUninit::<V<'_, f32>>::uninit() }; MAX_ARGS];
+    let mut tys = [const { MaybeUninit::<&Type>::uninit() }; MAX_ARGS];
+    for (i, (kind, off)) in node.args.iter().take(n).enumerate() {
+        vals[i].write(read(kind, &words[*off..]));
+        tys[i].write(&node.tys[i]);
     }
+    // SAFETY: the first `n` elements were written above; `MaybeUninit<T>` has `T`'s layout.
+    let (vals, tys) = unsafe {
+        (
+            std::slice::from_raw_parts(vals.as_ptr() as *const V<'_, f32>, n),
+            std::slice::from_raw_parts(tys.as_ptr() as *const &Type, n),
+        )
+    };
     let cx = Cx {
-        args: &vals[..n],
-        tys: &tys[..n],
+        args: vals,
+        tys,
         ty: &node.ty,
         output: node.output,
         ctx,
     };
-    let v = ops::eval(node.op, &cx);
+    let v = (node.eval)(node.op, &cx);
     let kind = Kind::of_result(&node.ty);
     // SAFETY: the caller reserved the result's words.
     let out = unsafe { std::slice::from_raw_parts_mut(out, kind.words()) };

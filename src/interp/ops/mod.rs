@@ -87,6 +87,27 @@ pub(crate) fn supported(op: Op) -> bool {
         || shader::OPS.contains(&op)
 }
 
+/// A family's evaluator.
+pub(crate) type EvalFn<R> = for<'a, 'b, 'g> fn(Op, &'b Cx<'a, 'g, R>) -> V<'g, R>;
+
+/// The evaluator of the family that implements `op` (what [`eval`] dispatches to), for
+/// callers that evaluate the same op many times.
+pub(crate) fn family<R: Real>(op: Op) -> Option<EvalFn<R>> {
+    let fams: [(&[Op], EvalFn<R>); 8] = [
+        (math::OPS, math::eval),
+        (linalg::OPS, linalg::eval),
+        (adjust::OPS, adjust::eval),
+        (compositing::OPS, compositing::eval),
+        (conditional::OPS, conditional::eval),
+        (channel::OPS, channel::eval),
+        (procedural::OPS, procedural::eval),
+        (shader::OPS, shader::eval),
+    ];
+    fams.into_iter()
+        .find(|(ops, _)| ops.contains(&op))
+        .map(|(_, f)| f)
+}
+
 /// Evaluates `op`.
 pub(crate) fn eval<'g, R: Real>(op: Op, cx: &Cx<'_, 'g, R>) -> V<'g, R> {
     if math::OPS.contains(&op) {
