@@ -1,6 +1,5 @@
-//! JIT against the f32 interpreter: every probe whose graph the JIT compiles so far gives
-//! bit-identical results (NaN equals NaN) at every pixel of a 16 x 16 bake. (Work in
-//! progress, issue 4: the count of compiled probes grows as the lowering does.)
+//! JIT against the f32 interpreter: every probe compiles and gives bit-identical results
+//! (NaN equals NaN) at every pixel of a 16 x 16 bake.
 
 use std::path::Path;
 use std::sync::Arc;
@@ -77,7 +76,7 @@ fn compiled_probes_match_the_interpreter_bit_for_bit() {
         "{}",
         mismatches[..mismatches.len().min(20)].join("\n")
     );
-    assert!(compiled >= 20, "only {compiled} probes compile");
+    assert_eq!(compiled, files.len(), "every probe compiles");
 }
 
 #[test]
@@ -113,4 +112,41 @@ fn compiled_material_is_send_sync_and_evaluates_context_reads() {
     });
     out.copy_from_slice(&handle.join().unwrap());
     assert_eq!(out, [1.5, 2.5, 3.5, 0.0]);
+}
+
+/// Compiling, evaluating and dropping other materials never changes a compiled one, and a
+/// clone keeps the code alive after the original drops.
+#[test]
+fn compiled_materials_are_independent() {
+    let doc_for = |k: f32| {
+        let text = format!(
+            r#"<?xml version="1.0"?><materialx version="1.39">
+              <texcoord name="uv" type="vector2" />
+              <multiply name="m" type="vector2"><input name="in1" type="vector2" nodename="uv" /><input name="in2" type="float" value="{k}" /></multiply>
+              <noise2d name="n" type="float"><input name="texcoord" type="vector2" nodename="m" /></noise2d>
+              <output name="out" type="float" nodename="n" />
+            </materialx>"#
+        );
+        let doc = Arc::new(mxjit::front::load_str(&text, "t.mtlx", &Default::default()).unwrap());
+        let lib = Library::stdlib().for_document(&doc).unwrap();
+        let g = ir::build(&lib, &doc, &Request::All, &Default::default()).unwrap();
+        CompiledMaterial::compile(&g, OptLevel::Speed).unwrap()
+    };
+    let ctx = ShadingContext::bake(0.3, 0.7);
+    let eval = |cm: &CompiledMaterial| {
+        let mut o = [0f32; 1];
+        cm.eval_into(&ctx, &mut o);
+        o[0]
+    };
+    let a = doc_for(3.0);
+    let before = eval(&a);
+    for k in 0..20 {
+        let b = doc_for(5.0 + k as f32);
+        assert_ne!(eval(&b).to_bits(), before.to_bits());
+        drop(b);
+        assert_eq!(eval(&a).to_bits(), before.to_bits());
+    }
+    let kept = a.clone();
+    drop(a);
+    assert_eq!(eval(&kept).to_bits(), before.to_bits());
 }

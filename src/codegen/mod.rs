@@ -1,9 +1,10 @@
 //! Native code for IR graphs (Cranelift, in `jit.rs`, the only module that imports it).
 //!
-//! Work in progress (issue 4): the lowering covers constants, run-time parameters,
-//! shading-context reads and a first set of lane-wise ops; any other op is a clear
-//! [`CodegenError`], never wrong code. Results are bit-identical to the f32 interpreter for
-//! every op it compiles (tests/jit.rs).
+//! Every op the interpreter implements compiles: hot ops as native CLIF, noise as calls of
+//! the runtime's node entries, the rest as host kernels that run the interpreter's own f32
+//! code (`kernel.rs`). Results are bit-identical to the f32 interpreter (tests/jit*.rs). Ops
+//! neither evaluator implements yet (textures, convolution, bump) are a [`CodegenError`]
+//! naming the node.
 
 mod jit;
 mod kernel;
