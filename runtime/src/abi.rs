@@ -21,6 +21,7 @@
 //! Rust function of the same meaning.
 
 use crate::color::{hsvtorgb, rgbtohsv};
+use crate::fast::Fast;
 use crate::flake::{flake2d, flake3d, Flake};
 use crate::hash::{hash1, hash2, hash3, hash4, hash5};
 use crate::nodes::*;
@@ -313,23 +314,23 @@ entries! {
         }
         /// The `noise3d` float node ([`noise3d_float`]).
         safe fn mxr_noise3d_float(amplitude: R, pivot: R, x: R, y: R, z: R) -> R {
-            noise3d_float(amplitude, pivot, [x, y, z])
+            noise3d_float_with::<R, Fast>(amplitude, pivot, [x, y, z])
         }
         /// The `noise3d` vector2 node ([`noise3d_vector2`]); writes 2 values.
         unsafe fn mxr_noise3d_vector2(ax: R, ay: R, pivot: R, x: R, y: R, z: R, out: *mut R) {
-            unsafe { store(out, noise3d_vector2([ax, ay], pivot, [x, y, z])) }
+            unsafe { store(out, noise3d_vector2_with::<R, Fast>([ax, ay], pivot, [x, y, z])) }
         }
         /// The `noise3d` vector3 node ([`noise3d_vector3`]); writes 3 values.
         unsafe fn mxr_noise3d_vector3(
             ax: R, ay: R, az: R, pivot: R, x: R, y: R, z: R, out: *mut R
         ) {
-            unsafe { store(out, noise3d_vector3([ax, ay, az], pivot, [x, y, z])) }
+            unsafe { store(out, noise3d_vector3_with::<R, Fast>([ax, ay, az], pivot, [x, y, z])) }
         }
         /// The `noise3d` vector4 node ([`noise3d_vector4`]); writes 4 values.
         unsafe fn mxr_noise3d_vector4(
             ax: R, ay: R, az: R, aw: R, pivot: R, x: R, y: R, z: R, out: *mut R
         ) {
-            unsafe { store(out, noise3d_vector4([ax, ay, az, aw], pivot, [x, y, z])) }
+            unsafe { store(out, noise3d_vector4_with::<R, Fast>([ax, ay, az, aw], pivot, [x, y, z])) }
         }
 
         // --- fractal2d / fractal3d nodes ------------------------------------------
@@ -369,14 +370,14 @@ entries! {
         safe fn mxr_fractal3d_float(
             amplitude: R, octaves: i32, lacunarity: R, diminish: R, x: R, y: R, z: R
         ) -> R {
-            fractal3d_float(amplitude, octaves, lacunarity, diminish, [x, y, z])
+            fractal3d_float_with::<R, Fast>(amplitude, octaves, lacunarity, diminish, [x, y, z])
         }
         /// The `fractal3d` vector2 node ([`fractal3d_vector2`]); writes 2 values.
         unsafe fn mxr_fractal3d_vector2(
             ax: R, ay: R, octaves: i32, lacunarity: R, diminish: R, x: R, y: R, z: R, out: *mut R
         ) {
             unsafe {
-                store(out, fractal3d_vector2([ax, ay], octaves, lacunarity, diminish, [x, y, z]))
+                store(out, fractal3d_vector2_with::<R, Fast>([ax, ay], octaves, lacunarity, diminish, [x, y, z]))
             }
         }
         /// The `fractal3d` vector3 node ([`fractal3d_vector3`]); writes 3 values.
@@ -387,7 +388,7 @@ entries! {
             unsafe {
                 store(
                     out,
-                    fractal3d_vector3([ax, ay, az], octaves, lacunarity, diminish, [x, y, z]),
+                    fractal3d_vector3_with::<R, Fast>([ax, ay, az], octaves, lacunarity, diminish, [x, y, z]),
                 )
             }
         }
@@ -399,7 +400,7 @@ entries! {
             unsafe {
                 store(
                     out,
-                    fractal3d_vector4([ax, ay, az, aw], octaves, lacunarity, diminish, [x, y, z]),
+                    fractal3d_vector4_with::<R, Fast>([ax, ay, az, aw], octaves, lacunarity, diminish, [x, y, z]),
                 )
             }
         }
@@ -423,19 +424,19 @@ entries! {
         }
         /// The `worleynoise3d` float node ([`worleynoise3d_float`]).
         safe fn mxr_worleynoise3d_float(x: R, y: R, z: R, jitter: R, style: i32) -> R {
-            worleynoise3d_float([x, y, z], jitter, style)
+            worleynoise3d_float_with::<R, Fast>([x, y, z], jitter, style)
         }
         /// The `worleynoise3d` vector2 node ([`worleynoise3d_vector2`]); writes 2 values.
         unsafe fn mxr_worleynoise3d_vector2(
             x: R, y: R, z: R, jitter: R, style: i32, out: *mut R
         ) {
-            unsafe { store(out, worleynoise3d_vector2([x, y, z], jitter, style)) }
+            unsafe { store(out, worleynoise3d_vector2_with::<R, Fast>([x, y, z], jitter, style)) }
         }
         /// The `worleynoise3d` vector3 node ([`worleynoise3d_vector3`]); writes 3 values.
         unsafe fn mxr_worleynoise3d_vector3(
             x: R, y: R, z: R, jitter: R, style: i32, out: *mut R
         ) {
-            unsafe { store(out, worleynoise3d_vector3([x, y, z], jitter, style)) }
+            unsafe { store(out, worleynoise3d_vector3_with::<R, Fast>([x, y, z], jitter, style)) }
         }
 
         // --- flake nodes -------------------------------------------------------------

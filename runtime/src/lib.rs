@@ -41,6 +41,7 @@
 pub mod abi;
 pub mod color;
 pub mod context;
+pub mod fast;
 pub mod flake;
 pub mod hash;
 pub mod nodes;

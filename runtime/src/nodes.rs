@@ -9,9 +9,10 @@
 
 use crate::color::hsvtorgb;
 use crate::noise::{
-    cell_float2, cell_float3, fbm2, fbm2_vec2, fbm2_vec3, fbm2_vec4, fbm3, fbm3_vec2, fbm3_vec3,
-    fbm3_vec4, perlin2, perlin2_vec3, perlin3, perlin3_vec3, worley2, worley3, WORLEY_EUCLIDEAN,
+    cell_float2, cell_float3, fbm2, fbm2_vec2, fbm2_vec3, fbm2_vec4, perlin2, perlin2_vec3,
+    worley2, WORLEY_EUCLIDEAN,
 };
+use crate::noise::{fbm3_vec2_with, fbm3_vec3_with, fbm3_vec4_with, fbm3_with, Leaves, Scalar};
 use crate::real::{glsl_clamp, Real};
 
 /// The offset of the `w` channel of the `noise2d` vector4 output.
@@ -64,24 +65,56 @@ pub fn noise2d_vector4<T: Real>(amplitude: [T; 4], pivot: T, texcoord: [T; 2]) -
 
 /// `noise3d` float: `perlin3(position) * amplitude + pivot`.
 pub fn noise3d_float<T: Real>(amplitude: T, pivot: T, position: [T; 3]) -> T {
-    perlin3(position) * amplitude + pivot
+    noise3d_float_with::<T, Scalar>(amplitude, pivot, position)
+}
+
+/// [`noise3d_float`] with the 3D noise leaves of `L` (the same values for every `L`).
+pub fn noise3d_float_with<T: Real, L: Leaves<T>>(amplitude: T, pivot: T, position: [T; 3]) -> T {
+    L::perlin3(position) * amplitude + pivot
 }
 
 /// `noise3d` vector2: `perlin3_vec3(position).xy * amplitude + pivot`.
 pub fn noise3d_vector2<T: Real>(amplitude: [T; 2], pivot: T, position: [T; 3]) -> [T; 2] {
-    let v = perlin3_vec3(position);
+    noise3d_vector2_with::<T, Scalar>(amplitude, pivot, position)
+}
+
+/// [`noise3d_vector2`] with the 3D noise leaves of `L` (the same values for every `L`).
+pub fn noise3d_vector2_with<T: Real, L: Leaves<T>>(
+    amplitude: [T; 2],
+    pivot: T,
+    position: [T; 3],
+) -> [T; 2] {
+    let v = L::perlin3_vec3(position);
     mad([v[0], v[1]], amplitude, pivot)
 }
 
 /// `noise3d` vector3: `perlin3_vec3(position) * amplitude + pivot`.
 pub fn noise3d_vector3<T: Real>(amplitude: [T; 3], pivot: T, position: [T; 3]) -> [T; 3] {
-    mad(perlin3_vec3(position), amplitude, pivot)
+    noise3d_vector3_with::<T, Scalar>(amplitude, pivot, position)
+}
+
+/// [`noise3d_vector3`] with the 3D noise leaves of `L` (the same values for every `L`).
+pub fn noise3d_vector3_with<T: Real, L: Leaves<T>>(
+    amplitude: [T; 3],
+    pivot: T,
+    position: [T; 3],
+) -> [T; 3] {
+    mad(L::perlin3_vec3(position), amplitude, pivot)
 }
 
 /// `noise3d` vector4: `(perlin3_vec3(p), perlin3(p + (19, 73, 29))) * amplitude + pivot`.
 pub fn noise3d_vector4<T: Real>(amplitude: [T; 4], pivot: T, position: [T; 3]) -> [T; 4] {
-    let xyz = perlin3_vec3(position);
-    let w = perlin3([0, 1, 2].map(|i| position[i] + T::lit(NOISE3D_W_OFFSET[i])));
+    noise3d_vector4_with::<T, Scalar>(amplitude, pivot, position)
+}
+
+/// [`noise3d_vector4`] with the 3D noise leaves of `L` (the same values for every `L`).
+pub fn noise3d_vector4_with<T: Real, L: Leaves<T>>(
+    amplitude: [T; 4],
+    pivot: T,
+    position: [T; 3],
+) -> [T; 4] {
+    let xyz = L::perlin3_vec3(position);
+    let w = L::perlin3([0, 1, 2].map(|i| position[i] + T::lit(NOISE3D_W_OFFSET[i])));
     mad([xyz[0], xyz[1], xyz[2], w], amplitude, pivot)
 }
 
@@ -148,7 +181,18 @@ pub fn fractal3d_float<T: Real>(
     diminish: T,
     position: [T; 3],
 ) -> T {
-    fbm3(position, octaves, lacunarity, diminish) * amplitude
+    fractal3d_float_with::<T, Scalar>(amplitude, octaves, lacunarity, diminish, position)
+}
+
+/// [`fractal3d_float`] with the 3D noise leaves of `L` (the same values for every `L`).
+pub fn fractal3d_float_with<T: Real, L: Leaves<T>>(
+    amplitude: T,
+    octaves: i32,
+    lacunarity: T,
+    diminish: T,
+    position: [T; 3],
+) -> T {
+    fbm3_with::<T, L>(position, octaves, lacunarity, diminish) * amplitude
 }
 
 /// `fractal3d` vector2: `(fbm3(p), fbm3(p + (19, 193, 17))) * amplitude`.
@@ -159,8 +203,19 @@ pub fn fractal3d_vector2<T: Real>(
     diminish: T,
     position: [T; 3],
 ) -> [T; 2] {
+    fractal3d_vector2_with::<T, Scalar>(amplitude, octaves, lacunarity, diminish, position)
+}
+
+/// [`fractal3d_vector2`] with the 3D noise leaves of `L` (the same values for every `L`).
+pub fn fractal3d_vector2_with<T: Real, L: Leaves<T>>(
+    amplitude: [T; 2],
+    octaves: i32,
+    lacunarity: T,
+    diminish: T,
+    position: [T; 3],
+) -> [T; 2] {
     scale(
-        fbm3_vec2(position, octaves, lacunarity, diminish),
+        fbm3_vec2_with::<T, L>(position, octaves, lacunarity, diminish),
         amplitude,
     )
 }
@@ -173,8 +228,19 @@ pub fn fractal3d_vector3<T: Real>(
     diminish: T,
     position: [T; 3],
 ) -> [T; 3] {
+    fractal3d_vector3_with::<T, Scalar>(amplitude, octaves, lacunarity, diminish, position)
+}
+
+/// [`fractal3d_vector3`] with the 3D noise leaves of `L` (the same values for every `L`).
+pub fn fractal3d_vector3_with<T: Real, L: Leaves<T>>(
+    amplitude: [T; 3],
+    octaves: i32,
+    lacunarity: T,
+    diminish: T,
+    position: [T; 3],
+) -> [T; 3] {
     scale(
-        fbm3_vec3(position, octaves, lacunarity, diminish),
+        fbm3_vec3_with::<T, L>(position, octaves, lacunarity, diminish),
         amplitude,
     )
 }
@@ -187,8 +253,19 @@ pub fn fractal3d_vector4<T: Real>(
     diminish: T,
     position: [T; 3],
 ) -> [T; 4] {
+    fractal3d_vector4_with::<T, Scalar>(amplitude, octaves, lacunarity, diminish, position)
+}
+
+/// [`fractal3d_vector4`] with the 3D noise leaves of `L` (the same values for every `L`).
+pub fn fractal3d_vector4_with<T: Real, L: Leaves<T>>(
+    amplitude: [T; 4],
+    octaves: i32,
+    lacunarity: T,
+    diminish: T,
+    position: [T; 3],
+) -> [T; 4] {
     scale(
-        fbm3_vec4(position, octaves, lacunarity, diminish),
+        fbm3_vec4_with::<T, L>(position, octaves, lacunarity, diminish),
         amplitude,
     )
 }
@@ -222,17 +299,44 @@ pub fn worleynoise2d_vector3<T: Real>(texcoord: [T; 2], jitter: T, style: i32) -
 
 /// `worleynoise3d` float (metric 0): [`worley3`] with one feature.
 pub fn worleynoise3d_float<T: Real>(position: [T; 3], jitter: T, style: i32) -> T {
-    worley3::<T, 1>(position, jitter, style, WORLEY_EUCLIDEAN)[0]
+    worleynoise3d_float_with::<T, Scalar>(position, jitter, style)
+}
+
+/// [`worleynoise3d_float`] with the 3D noise leaves of `L` (the same values for every `L`).
+pub fn worleynoise3d_float_with<T: Real, L: Leaves<T>>(
+    position: [T; 3],
+    jitter: T,
+    style: i32,
+) -> T {
+    L::worley3::<1>(position, jitter, style, WORLEY_EUCLIDEAN)[0]
 }
 
 /// `worleynoise3d` vector2 (metric 0): [`worley3`] with two features.
 pub fn worleynoise3d_vector2<T: Real>(position: [T; 3], jitter: T, style: i32) -> [T; 2] {
-    worley3(position, jitter, style, WORLEY_EUCLIDEAN)
+    worleynoise3d_vector2_with::<T, Scalar>(position, jitter, style)
+}
+
+/// [`worleynoise3d_vector2`] with the 3D noise leaves of `L` (the same values for every `L`).
+pub fn worleynoise3d_vector2_with<T: Real, L: Leaves<T>>(
+    position: [T; 3],
+    jitter: T,
+    style: i32,
+) -> [T; 2] {
+    L::worley3(position, jitter, style, WORLEY_EUCLIDEAN)
 }
 
 /// `worleynoise3d` vector3 (metric 0): [`worley3`] with three features.
 pub fn worleynoise3d_vector3<T: Real>(position: [T; 3], jitter: T, style: i32) -> [T; 3] {
-    worley3(position, jitter, style, WORLEY_EUCLIDEAN)
+    worleynoise3d_vector3_with::<T, Scalar>(position, jitter, style)
+}
+
+/// [`worleynoise3d_vector3`] with the 3D noise leaves of `L` (the same values for every `L`).
+pub fn worleynoise3d_vector3_with<T: Real, L: Leaves<T>>(
+    position: [T; 3],
+    jitter: T,
+    style: i32,
+) -> [T; 3] {
+    L::worley3(position, jitter, style, WORLEY_EUCLIDEAN)
 }
 
 // --- pieces of the node graphs ---------------------------------------------

@@ -287,6 +287,41 @@ pub fn cell_hash3_4<T: Real>(p: [T; 4]) -> [u32; 3] {
 // Fractal Brownian motion
 // ---------------------------------------------------------------------------
 
+/// The 3D noise leaves that the fbm and node functions are built from: the scalar generic
+/// functions ([`Scalar`]), or an implementation with the same bits for every input
+/// ([`crate::fast::Fast`], which the JIT's entries use).
+pub trait Leaves<T: Real> {
+    /// [`perlin3`].
+    fn perlin3(p: [T; 3]) -> T;
+    /// [`perlin3_vec3`].
+    fn perlin3_vec3(p: [T; 3]) -> [T; 3];
+    /// [`worley3`].
+    fn worley3<const N: usize>(p: [T; 3], jitter: T, style: i32, metric: i32) -> [T; N];
+    /// [`fbm3_vec3`]: by default the fbm loop over [`Leaves::perlin3_vec3`].
+    #[inline(always)]
+    fn fbm3_vec3(p: [T; 3], octaves: i32, lacunarity: T, diminish: T) -> [T; 3] {
+        fbm_loop(p, octaves, lacunarity, diminish, Self::perlin3_vec3)
+    }
+}
+
+/// The scalar generic leaves (the reference; the interpreter's).
+pub struct Scalar;
+
+impl<T: Real> Leaves<T> for Scalar {
+    #[inline(always)]
+    fn perlin3(p: [T; 3]) -> T {
+        perlin3(p)
+    }
+    #[inline(always)]
+    fn perlin3_vec3(p: [T; 3]) -> [T; 3] {
+        perlin3_vec3(p)
+    }
+    #[inline(always)]
+    fn worley3<const N: usize>(p: [T; 3], jitter: T, style: i32, metric: i32) -> [T; N] {
+        worley3(p, jitter, style, metric)
+    }
+}
+
 /// Shared fbm loop: `Σ_{i<octaves} amp_i * noise(p_i)` with `amp_0 = 1`,
 /// `amp *= diminish` and `p *= lacunarity` after each octave.
 ///
@@ -328,7 +363,12 @@ pub fn fbm2<T: Real>(p: [T; 2], octaves: i32, lacunarity: T, diminish: T) -> T {
 
 /// `mx_fractal3d_noise_float`: scalar 3D fbm of [`perlin3`].
 pub fn fbm3<T: Real>(p: [T; 3], octaves: i32, lacunarity: T, diminish: T) -> T {
-    fbm_loop(p, octaves, lacunarity, diminish, |q| [perlin3(q)])[0]
+    fbm3_with::<T, Scalar>(p, octaves, lacunarity, diminish)
+}
+
+/// [`fbm3`] with the 3D noise leaves of `L` (the same values for every `L`).
+pub fn fbm3_with<T: Real, L: Leaves<T>>(p: [T; 3], octaves: i32, lacunarity: T, diminish: T) -> T {
+    fbm_loop(p, octaves, lacunarity, diminish, |q| [L::perlin3(q)])[0]
 }
 
 /// `mx_fractal2d_noise_vec3`: vector 2D fbm of [`perlin2_vec3`].
@@ -338,7 +378,17 @@ pub fn fbm2_vec3<T: Real>(p: [T; 2], octaves: i32, lacunarity: T, diminish: T) -
 
 /// `mx_fractal3d_noise_vec3`: vector 3D fbm of [`perlin3_vec3`].
 pub fn fbm3_vec3<T: Real>(p: [T; 3], octaves: i32, lacunarity: T, diminish: T) -> [T; 3] {
-    fbm_loop(p, octaves, lacunarity, diminish, perlin3_vec3)
+    fbm3_vec3_with::<T, Scalar>(p, octaves, lacunarity, diminish)
+}
+
+/// [`fbm3_vec3`] with the 3D noise leaves of `L` (the same values for every `L`).
+pub fn fbm3_vec3_with<T: Real, L: Leaves<T>>(
+    p: [T; 3],
+    octaves: i32,
+    lacunarity: T,
+    diminish: T,
+) -> [T; 3] {
+    L::fbm3_vec3(p, octaves, lacunarity, diminish)
 }
 
 /// The offset of the second scalar channel of the 2D fractal vector outputs.
@@ -365,18 +415,38 @@ pub fn fbm2_vec4<T: Real>(p: [T; 2], octaves: i32, lacunarity: T, diminish: T) -
 
 /// `mx_fractal3d_noise_vec2`: `(fbm3(p), fbm3(p + (19, 193, 17)))`.
 pub fn fbm3_vec2<T: Real>(p: [T; 3], octaves: i32, lacunarity: T, diminish: T) -> [T; 2] {
+    fbm3_vec2_with::<T, Scalar>(p, octaves, lacunarity, diminish)
+}
+
+/// [`fbm3_vec2`] with the 3D noise leaves of `L` (the same values for every `L`).
+pub fn fbm3_vec2_with<T: Real, L: Leaves<T>>(
+    p: [T; 3],
+    octaves: i32,
+    lacunarity: T,
+    diminish: T,
+) -> [T; 2] {
     let q = [0, 1, 2].map(|i| p[i] + T::lit(FRACTAL3D_OFFSET[i]));
     [
-        fbm3(p, octaves, lacunarity, diminish),
-        fbm3(q, octaves, lacunarity, diminish),
+        fbm3_with::<T, L>(p, octaves, lacunarity, diminish),
+        fbm3_with::<T, L>(q, octaves, lacunarity, diminish),
     ]
 }
 
 /// `mx_fractal3d_noise_vec4`: `(fbm3_vec3(p), fbm3(p + (19, 193, 17)))`.
 pub fn fbm3_vec4<T: Real>(p: [T; 3], octaves: i32, lacunarity: T, diminish: T) -> [T; 4] {
-    let c = fbm3_vec3(p, octaves, lacunarity, diminish);
+    fbm3_vec4_with::<T, Scalar>(p, octaves, lacunarity, diminish)
+}
+
+/// [`fbm3_vec4`] with the 3D noise leaves of `L` (the same values for every `L`).
+pub fn fbm3_vec4_with<T: Real, L: Leaves<T>>(
+    p: [T; 3],
+    octaves: i32,
+    lacunarity: T,
+    diminish: T,
+) -> [T; 4] {
+    let c = fbm3_vec3_with::<T, L>(p, octaves, lacunarity, diminish);
     let q = [0, 1, 2].map(|i| p[i] + T::lit(FRACTAL3D_OFFSET[i]));
-    let f = fbm3(q, octaves, lacunarity, diminish);
+    let f = fbm3_with::<T, L>(q, octaves, lacunarity, diminish);
     [c[0], c[1], c[2], f]
 }
 

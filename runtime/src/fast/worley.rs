@@ -1,0 +1,1284 @@
+//! 3D Worley noise in f32 with the 27 neighbour cells hashed and measured eight at a time
+//! (AVX2, detected at run time) or four at a time (SSE2) on x86_64; the scalar function
+//! elsewhere. Bit-identical to [`crate::noise::worley3`]`::<f32, N>`: the same integer hash,
+//! the same IEEE operations in the same order (no FMA, no reassociation), and the same
+//! strict-`<` insertion cascade run in scalar code over the lanes in scan order, so ties and
+//! `minpos` resolve as in the scalar loop.
+
+#[cfg(not(target_arch = "x86_64"))]
+use crate::noise;
+
+/// Bit-identical to `crate::noise::worley3::<f32, N>` for every input.
+///
+/// `N` (1, 2 or 3) features; `style == 1` returns cell noise of the nearest feature point,
+/// any other style the `N` smallest distances; metrics 0 Euclidean, 1 squared, 2 Manhattan,
+/// 3 Chebyshev (any other value behaves like 1). See [`crate::noise::worley3`].
+#[inline]
+pub fn worley3_f32<const N: usize>(p: [f32; 3], jitter: f32, style: i32, metric: i32) -> [f32; N] {
+    const { assert!(N >= 1 && N <= 3) };
+    #[cfg(target_arch = "x86_64")]
+    {
+        // `is_x86_feature_detected!` reads a cached bit set after the first call (one
+        // relaxed atomic load).
+        if std::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2 (checked above).
+            return unsafe { avx2::worley3::<N>(p, jitter, style, metric) };
+        }
+        sse::worley3::<N>(p, jitter, style, metric)
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        noise::worley3::<f32, N>(p, jitter, style, metric)
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+mod sse {
+    use core::arch::x86_64::*;
+
+    use crate::hash::hash_seed;
+    use crate::noise::{
+        self, WORLEY_CHEBYSHEV, WORLEY_EUCLIDEAN, WORLEY_MANHATTAN, WORLEY_STYLE_SOLID,
+    };
+
+    /// `floorfrac` ([`crate::hash::floorfrac`]) for f32 without a libm `floor` call.
+    ///
+    /// `floor(x)` lies in `[-2^31, 2^31)` exactly when `x` does, so the scalar range test is
+    /// `-2^31 <= x < 2^31`. In range, `x as i32` is `trunc(x)` exactly, and `floor(x)` is
+    /// that less one when the truncation is above `x` (negative non-integers, which have
+    /// `|x| < 2^23`, so `t - 1` cannot overflow); then the fraction is `x - float(i)` as in
+    /// the scalar code. Outside the range (and for NaN, where no comparison holds) the scalar
+    /// function returns `(floor(x) as i32, 0)`; there `x` is an integer, infinite or NaN, so
+    /// `floor(x)` is `x` itself (NaN stays NaN) and `x as i32` saturates the same way.
+    #[inline(always)]
+    pub(super) fn floorfrac_f32(x: f32) -> (i32, f32) {
+        if (-2_147_483_648.0..2_147_483_648.0).contains(&x) {
+            let t = x as i32;
+            let i = if (t as f32) > x { t - 1 } else { t };
+            (i, x - i as f32)
+        } else {
+            (x as i32, 0.0)
+        }
+    }
+
+    /// The neighbour offsets `(x, y, z)` of the 27 cells in the scalar scan order (x outer,
+    /// z inner), four per batch (`[batch][axis][lane]`); the 28th entry pads the last batch
+    /// (its lane is masked).
+    const fn scan_offsets() -> [[[i32; 4]; 3]; 7] {
+        let mut t = [[[0i32; 4]; 3]; 7];
+        let mut i = 0;
+        while i < 27 {
+            let (b, l) = (i / 4, i % 4);
+            t[b][0][l] = (i / 9) as i32 - 1;
+            t[b][1][l] = ((i / 3) % 3) as i32 - 1;
+            t[b][2][l] = (i % 3) as i32 - 1;
+            i += 1;
+        }
+        t
+    }
+
+    /// [`scan_offsets`], evaluated once.
+    static OFFSETS: [[[i32; 4]; 3]; 7] = scan_offsets();
+
+    /// `x.rotate_left(K)` per lane (`R == 32 - K`).
+    #[inline(always)]
+    fn rotl<const K: i32, const R: i32>(x: __m128i) -> __m128i {
+        // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
+        unsafe { _mm_or_si128(_mm_slli_epi32::<K>(x), _mm_srli_epi32::<R>(x)) }
+    }
+
+    /// `x.rotate_left(16)` per lane: swapping the 16-bit halves of each 32-bit lane is two
+    /// shuffles instead of two shifts and an or.
+    #[inline(always)]
+    fn rotl16(x: __m128i) -> __m128i {
+        // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
+        unsafe { _mm_shufflehi_epi16::<0b10_11_00_01>(_mm_shufflelo_epi16::<0b10_11_00_01>(x)) }
+    }
+
+    /// `bjmix(a, b, c)` ([`crate::hash::bjmix`]) per lane, wrapping like the scalar code.
+    #[inline(always)]
+    fn bjmix(a: &mut __m128i, b: &mut __m128i, c: &mut __m128i) {
+        // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
+        unsafe {
+            *a = _mm_sub_epi32(*a, *c);
+            *a = _mm_xor_si128(*a, rotl::<4, 28>(*c));
+            *c = _mm_add_epi32(*c, *b);
+            *b = _mm_sub_epi32(*b, *a);
+            *b = _mm_xor_si128(*b, rotl::<6, 26>(*a));
+            *a = _mm_add_epi32(*a, *c);
+            *c = _mm_sub_epi32(*c, *b);
+            *c = _mm_xor_si128(*c, rotl::<8, 24>(*b));
+            *b = _mm_add_epi32(*b, *a);
+            *a = _mm_sub_epi32(*a, *c);
+            *a = _mm_xor_si128(*a, rotl16(*c));
+            *c = _mm_add_epi32(*c, *b);
+            *b = _mm_sub_epi32(*b, *a);
+            *b = _mm_xor_si128(*b, rotl::<19, 13>(*a));
+            *a = _mm_add_epi32(*a, *c);
+            *c = _mm_sub_epi32(*c, *b);
+            *c = _mm_xor_si128(*c, rotl::<4, 28>(*b));
+            *b = _mm_add_epi32(*b, *a);
+        }
+    }
+
+    /// `[bjfinal(a + k, b, c) for k = 0, 1, 2]` ([`crate::hash::bjfinal`]) per lane, as
+    /// `cell_vec3_3` computes them. The first step (`c ^= b; c -= rotl(b, 14)`) does not
+    /// involve `a`, nor does `rotl(c, 11)` of the second, so the three share them.
+    #[inline(always)]
+    fn bjfinal3(a: __m128i, b: __m128i, c: __m128i) -> [__m128i; 3] {
+        // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
+        unsafe {
+            let c = _mm_sub_epi32(_mm_xor_si128(c, b), rotl::<14, 18>(b));
+            let rc = rotl::<11, 21>(c);
+            let a0 = _mm_sub_epi32(_mm_xor_si128(a, c), rc);
+            let a1 = _mm_add_epi32(a, _mm_set1_epi32(1));
+            let a1 = _mm_sub_epi32(_mm_xor_si128(a1, c), rc);
+            let a2 = _mm_add_epi32(a, _mm_set1_epi32(2));
+            let a2 = _mm_sub_epi32(_mm_xor_si128(a2, c), rc);
+            [
+                bjfinal_rest(a0, b, c),
+                bjfinal_rest(a1, b, c),
+                bjfinal_rest(a2, b, c),
+            ]
+        }
+    }
+
+    /// The steps of `bjfinal` after the second (`a ^= c; a -= rotl(c, 11)`); returns `c`.
+    #[inline(always)]
+    fn bjfinal_rest(mut a: __m128i, mut b: __m128i, mut c: __m128i) -> __m128i {
+        // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
+        unsafe {
+            b = _mm_xor_si128(b, a);
+            b = _mm_sub_epi32(b, rotl::<25, 7>(a));
+            c = _mm_xor_si128(c, b);
+            c = _mm_sub_epi32(c, rotl16(b));
+            a = _mm_xor_si128(a, c);
+            a = _mm_sub_epi32(a, rotl::<4, 28>(c));
+            b = _mm_xor_si128(b, a);
+            b = _mm_sub_epi32(b, rotl::<14, 18>(a));
+            c = _mm_xor_si128(c, b);
+            c = _mm_sub_epi32(c, rotl::<24, 8>(b));
+        }
+        c
+    }
+
+    /// `floor_i32(f32::from_i32(k))` per lane: the lattice key `cell_vec3_3` derives from
+    /// the float cell coordinate the scalar loop builds.
+    ///
+    /// `cvtdq2ps` rounds to nearest even (the default MXCSR, which Rust assumes), exactly
+    /// like `k as f32`. The result is an integer-valued float in `[-2^31, 2^31]` (rounding
+    /// is monotonic and both ends are representable), so `floor` is the identity on it and
+    /// `as i32` is exact except at `2^31`, which saturates to `i32::MAX`. `cvttps2dq` is
+    /// exact on the same range and returns `0x8000_0000` at `2^31`; xoring those lanes with
+    /// all ones turns that into `0x7fff_ffff`. (NaN and values below `-2^31` cannot occur.)
+    #[inline(always)]
+    pub(super) fn lattice_key(k: __m128i) -> __m128i {
+        // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
+        unsafe {
+            let f = _mm_cvtepi32_ps(k);
+            let t = _mm_cvttps_epi32(f);
+            let over = _mm_castps_si128(_mm_cmpge_ps(f, _mm_set1_ps(2_147_483_648.0)));
+            _mm_xor_si128(t, over)
+        }
+    }
+
+    /// `bits_to_01::<f32>(h)` per lane: `(h as f32) / 4294967296.0`.
+    ///
+    /// `h as f32` rounds the full 32-bit value to nearest even. The two 16-bit halves
+    /// convert exactly, `hi * 65536` is exact (16 significant bits), and the one rounding is
+    /// the final addition of the exact parts, whose exact sum is `h`: so the sum is
+    /// `h as f32`. `f32::from_u32(0xffff_ffff)` is `2^32`, and dividing by a power of two
+    /// is exact unless the quotient is subnormal; it is 0 or at least `2^-32`, so the
+    /// division equals the exact multiplication by `2^-32`.
+    #[inline(always)]
+    fn bits_to_01(h: __m128i) -> __m128 {
+        // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
+        unsafe {
+            let hi = _mm_cvtepi32_ps(_mm_srli_epi32::<16>(h));
+            let lo = _mm_cvtepi32_ps(_mm_and_si128(h, _mm_set1_epi32(0xffff)));
+            let f = _mm_add_ps(_mm_mul_ps(hi, _mm_set1_ps(65536.0)), lo);
+            _mm_mul_ps(f, _mm_set1_ps(1.0 / 4_294_967_296.0))
+        }
+    }
+
+    /// `glsl_max(x, y)` ([`crate::real::glsl_max`]) per lane: `y` when `x` is NaN or
+    /// `x < y`, else `x` (`maxps` differs when only `y` is NaN, so blend explicitly).
+    #[inline(always)]
+    fn glsl_max(x: __m128, y: __m128) -> __m128 {
+        // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
+        unsafe {
+            let take_y = _mm_or_ps(_mm_cmpunord_ps(x, x), _mm_cmplt_ps(x, y));
+            _mm_or_ps(_mm_and_ps(take_y, y), _mm_andnot_ps(take_y, x))
+        }
+    }
+
+    /// `f32::abs` per lane (clears the sign bit, NaN included).
+    #[inline(always)]
+    fn abs(x: __m128) -> __m128 {
+        // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
+        unsafe { _mm_and_ps(x, _mm_castsi128_ps(_mm_set1_epi32(0x7fff_ffff))) }
+    }
+
+    /// The four lanes of `v`.
+    #[inline(always)]
+    fn lanes(v: __m128) -> [f32; 4] {
+        let mut out = [0f32; 4];
+        // SAFETY: SSE2 is part of the x86_64 baseline; `out` holds four f32 (unaligned store).
+        unsafe { _mm_storeu_ps(out.as_mut_ptr(), v) };
+        out
+    }
+
+    /// Loads four offsets.
+    #[inline(always)]
+    fn load(v: &[i32; 4]) -> __m128i {
+        // SAFETY: SSE2 is part of the x86_64 baseline; `v` is 16 readable bytes (unaligned
+        // load).
+        unsafe { _mm_loadu_si128(v.as_ptr().cast()) }
+    }
+
+    /// The scalar `insert_sorted` (private in `noise`): keeps the `N` smallest distances
+    /// with the strict-`<` cascade; true when `dist` became the nearest.
+    #[inline(always)]
+    pub(super) fn insert_sorted<const N: usize>(d: &mut [f32; N], dist: f32) -> bool {
+        for k in 0..N {
+            if dist < d[k] {
+                for j in (k + 1..N).rev() {
+                    d[j] = d[j - 1];
+                }
+                d[k] = dist;
+                return k == 0;
+            }
+        }
+        false
+    }
+
+    /// One axis of the feature-point offsets of four cells from their hash `h`:
+    /// `jittered` (`(o - 0.5) * jitter + 0.5`), `cellpos = float(offset) + off` and
+    /// `diff = cellpos - local`, in the scalar order.
+    #[inline(always)]
+    fn axis_diff(h: __m128i, offset: __m128i, local: __m128, jitter: __m128) -> __m128 {
+        // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
+        unsafe {
+            let half = _mm_set1_ps(0.5);
+            let o = bits_to_01(h);
+            let off = _mm_add_ps(_mm_mul_ps(_mm_sub_ps(o, half), jitter), half);
+            // `cvtdq2ps` of -1, 0, 1 is exact, as `f32::from_i32`.
+            let cellpos = _mm_add_ps(_mm_cvtepi32_ps(offset), off);
+            _mm_sub_ps(cellpos, local)
+        }
+    }
+
+    /// The scan over the 27 cells with metric `M` (`WORLEY_MANHATTAN`, `WORLEY_CHEBYSHEV`,
+    /// or anything else for the sum of squares): the sorted distances and `minpos`.
+    ///
+    /// (Plain code rather than `array::map`, whose closures are not reliably inlined.)
+    #[inline(always)]
+    fn scan<const N: usize, const M: i32>(
+        c: [i32; 3],
+        local: [f32; 3],
+        jitter: f32,
+    ) -> ([f32; N], [f32; 3]) {
+        let mut sqdist = [1e6f32; N];
+        let mut minpos = [0f32; 3];
+        // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
+        let (seed, jit, cx, cy, cz, lx, ly, lz) = unsafe {
+            (
+                _mm_set1_epi32(hash_seed(4) as i32),
+                _mm_set1_ps(jitter),
+                _mm_set1_epi32(c[0]),
+                _mm_set1_epi32(c[1]),
+                _mm_set1_epi32(c[2]),
+                _mm_set1_ps(local[0]),
+                _mm_set1_ps(local[1]),
+                _mm_set1_ps(local[2]),
+            )
+        };
+        // Phase 1: the distances and offsets of all 28 lanes (SIMD, branch-free, so the
+        // batches overlap in the pipeline).
+        let mut dists = [[0f32; 4]; 7];
+        let mut diffs = [[[0f32; 4]; 3]; 7];
+        for (batch, offsets) in OFFSETS.iter().enumerate() {
+            let (ox, oy, oz) = (load(&offsets[0]), load(&offsets[1]), load(&offsets[2]));
+            // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
+            let (dist, dx, dy, dz) = unsafe {
+                // cell_vec3_3 of the float cell `float(offset + c)` (wrapping add): 4-key
+                // seed, one bjmix, then bjfinal(a + k, b, c) for the axes k = 0, 1, 2.
+                let mut a = _mm_add_epi32(seed, lattice_key(_mm_add_epi32(ox, cx)));
+                let mut b = _mm_add_epi32(seed, lattice_key(_mm_add_epi32(oy, cy)));
+                let mut cc = _mm_add_epi32(seed, lattice_key(_mm_add_epi32(oz, cz)));
+                bjmix(&mut a, &mut b, &mut cc);
+                let [hx, hy, hz] = bjfinal3(a, b, cc);
+                let dx = axis_diff(hx, ox, lx, jit);
+                let dy = axis_diff(hy, oy, ly, jit);
+                let dz = axis_diff(hz, oz, lz, jit);
+                let dist = match M {
+                    WORLEY_MANHATTAN => _mm_add_ps(_mm_add_ps(abs(dx), abs(dy)), abs(dz)),
+                    WORLEY_CHEBYSHEV => glsl_max(glsl_max(abs(dx), abs(dy)), abs(dz)),
+                    _ => _mm_add_ps(
+                        _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)),
+                        _mm_mul_ps(dz, dz),
+                    ),
+                };
+                (dist, dx, dy, dz)
+            };
+            dists[batch] = lanes(dist);
+            diffs[batch] = [lanes(dx), lanes(dy), lanes(dz)];
+        }
+        // Phase 2: the scalar cascade over the 27 cells in scan order, exactly as the scalar
+        // loop (the 28th lane is padding). The kept distances are sorted and never NaN, and
+        // sqdist[N - 1] only decreases, so a cell can be inserted only if its distance is
+        // below the current largest kept one: the other cells fail every `<` of the cascade
+        // (NaN included), now and later, and skipping them changes nothing.
+        for (batch, (dist, diff)) in dists.iter().zip(&diffs).enumerate() {
+            // SAFETY: SSE2 is part of the x86_64 baseline; `dist` is 16 readable bytes
+            // (unaligned load).
+            let below = unsafe {
+                let v = _mm_loadu_ps(dist.as_ptr());
+                _mm_movemask_ps(_mm_cmplt_ps(v, _mm_set1_ps(sqdist[N - 1]))) as u32
+            };
+            let mut mask = if batch == 6 { below & 0b0111 } else { below };
+            while mask != 0 {
+                let l = mask.trailing_zeros() as usize;
+                mask &= mask - 1;
+                if insert_sorted(&mut sqdist, dist[l]) {
+                    minpos = [diff[0][l], diff[1][l], diff[2][l]];
+                }
+            }
+        }
+        (sqdist, minpos)
+    }
+
+    /// [`crate::noise::worley3`] for f32 (one copy of the scan per metric kind).
+    pub(super) fn worley3<const N: usize>(
+        p: [f32; 3],
+        jitter: f32,
+        style: i32,
+        metric: i32,
+    ) -> [f32; N] {
+        let (cx, lx) = floorfrac_f32(p[0]);
+        let (cy, ly) = floorfrac_f32(p[1]);
+        let (cz, lz) = floorfrac_f32(p[2]);
+        let (c, local) = ([cx, cy, cz], [lx, ly, lz]);
+        let (sqdist, minpos) = match metric {
+            WORLEY_MANHATTAN => scan::<N, WORLEY_MANHATTAN>(c, local, jitter),
+            WORLEY_CHEBYSHEV => scan::<N, WORLEY_CHEBYSHEV>(c, local, jitter),
+            _ => scan::<N, WORLEY_EUCLIDEAN>(c, local, jitter),
+        };
+        finish(p, style, metric, sqdist, minpos)
+    }
+
+    /// The end of [`crate::noise::worley3`] after the scan: cell noise of the nearest
+    /// feature point for the solid style, else the distances (square roots for the
+    /// Euclidean metric).
+    #[inline(always)]
+    pub(super) fn finish<const N: usize>(
+        p: [f32; 3],
+        style: i32,
+        metric: i32,
+        sqdist: [f32; N],
+        minpos: [f32; 3],
+    ) -> [f32; N] {
+        if style == WORLEY_STYLE_SOLID {
+            let q = [minpos[0] + p[0], minpos[1] + p[1], minpos[2] + p[2]];
+            let mut out = [0f32; N];
+            if N == 1 {
+                out[0] = noise::cell_float3(q);
+            } else {
+                let v = noise::cell_vec3_3(q);
+                out.copy_from_slice(&v[..N]);
+            }
+            out
+        } else if metric == WORLEY_EUCLIDEAN {
+            sqdist.map(f32::sqrt)
+        } else {
+            sqdist
+        }
+    }
+
+    #[cfg(test)]
+    mod tests {
+        use super::*;
+        use crate::fast::worley::tests::{floats, ints, Rng};
+
+        fn lane_i(v: __m128i) -> [i32; 4] {
+            let mut out = [0i32; 4];
+            // SAFETY: SSE2 is part of the x86_64 baseline; `out` is 16 writable bytes.
+            unsafe { _mm_storeu_si128(out.as_mut_ptr().cast(), v) };
+            out
+        }
+
+        fn splat_i(x: i32) -> __m128i {
+            // SAFETY: SSE2 is part of the x86_64 baseline; no memory is touched.
+            unsafe { _mm_set1_epi32(x) }
+        }
+
+        fn splat_f(x: f32) -> __m128 {
+            // SAFETY: SSE2 is part of the x86_64 baseline; no memory is touched.
+            unsafe { _mm_set1_ps(x) }
+        }
+
+        #[test]
+        fn floorfrac_matches_the_scalar_one() {
+            let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+            for _ in 0..200_000 {
+                let x = rng.coord();
+                let (a, fa) = floorfrac_f32(x);
+                let (b, fb) = crate::hash::floorfrac(x);
+                assert!(
+                    a == b && fa.to_bits() == fb.to_bits(),
+                    "{x:e}: ({a}, {fa:e}) vs ({b}, {fb:e})"
+                );
+            }
+        }
+
+        #[test]
+        fn lattice_key_and_bits_to_01_match_the_scalar_ones() {
+            let mut rng = Rng(0x0bad_5eed_1234_5678);
+            for h in ints(&mut rng) {
+                let k = h as i32;
+                let key = lane_i(lattice_key(splat_i(k)))[0];
+                assert_eq!(key, crate::hash::floor_i32(k as f32), "lattice_key({k})");
+                let f = lanes(bits_to_01(splat_i(k)))[0];
+                let g = crate::hash::bits_to_01::<f32>(h);
+                assert_eq!(
+                    f.to_bits(),
+                    g.to_bits(),
+                    "bits_to_01({h:#x}): {f:e} vs {g:e}"
+                );
+            }
+        }
+
+        #[test]
+        fn hashes_match_the_scalar_ones() {
+            let mut rng = Rng(0x5151_7777_aaaa_0001);
+            for _ in 0..50_000 {
+                let [mut a, mut b, mut c] = [0, 1, 2].map(|_| (rng.next() >> 32) as u32);
+                let [mut va, mut vb, mut vc] = [a, b, c].map(|x| splat_i(x as i32));
+                bjmix(&mut va, &mut vb, &mut vc);
+                crate::hash::bjmix(&mut a, &mut b, &mut c);
+                let mixed = [va, vb, vc].map(|v| lane_i(v)[3] as u32);
+                assert_eq!(mixed, [a, b, c]);
+                for (k, h) in bjfinal3(va, vb, vc).into_iter().enumerate() {
+                    let f = lane_i(h)[2] as u32;
+                    assert_eq!(f, crate::hash::bjfinal(a.wrapping_add(k as u32), b, c));
+                }
+            }
+        }
+
+        #[test]
+        fn glsl_max_and_abs_match_the_scalar_ones() {
+            let vals = floats(&mut Rng(0x7777_1234_0000_ffff));
+            for &x in &vals {
+                let a = lanes(abs(splat_f(x)))[0];
+                assert_eq!(a.to_bits(), x.abs().to_bits(), "abs({x:e})");
+                for &y in &vals {
+                    let m = lanes(glsl_max(splat_f(x), splat_f(y)))[0];
+                    let s = crate::real::glsl_max(x, y);
+                    assert_eq!(m.to_bits(), s.to_bits(), "glsl_max({x:e}, {y:e})");
+                }
+            }
+        }
+    }
+}
+
+/// Eight cells per AVX2 instruction: the 27 cells in four batches (the last five lanes of
+/// the fourth are padding and masked). The scalar parts (`floorfrac`, the cascade, the
+/// finish) are the SSE2 path's.
+#[cfg(target_arch = "x86_64")]
+mod avx2 {
+    use core::arch::x86_64::*;
+
+    use super::sse::{self, floorfrac_f32, insert_sorted};
+    use crate::hash::hash_seed;
+    use crate::noise::{WORLEY_CHEBYSHEV, WORLEY_EUCLIDEAN, WORLEY_MANHATTAN};
+
+    /// The neighbour index (offset + 1, in `0..=2`) of each cell per axis in the scalar scan
+    /// order (x outer, z inner), eight per batch (`[batch][axis][lane]`); lanes 27..32 pad
+    /// (index 0, masked).
+    const fn scan_indices() -> [[[i32; 8]; 3]; 4] {
+        let mut t = [[[0i32; 8]; 3]; 4];
+        let mut i = 0;
+        while i < 27 {
+            let (b, l) = (i / 8, i % 8);
+            t[b][0][l] = (i / 9) as i32;
+            t[b][1][l] = ((i / 3) % 3) as i32;
+            t[b][2][l] = (i % 3) as i32;
+            i += 1;
+        }
+        t
+    }
+
+    /// The offsets `f32::from_i32(index - 1)` (exact: -1, 0 or 1) of [`scan_indices`].
+    const fn scan_offsets() -> [[[f32; 8]; 3]; 4] {
+        let idx = scan_indices();
+        let mut t = [[[0f32; 8]; 3]; 4];
+        let mut i = 0;
+        while i < 4 * 3 * 8 {
+            let (b, axis, l) = (i / 24, (i / 8) % 3, i % 8);
+            t[b][axis][l] = (idx[b][axis][l] - 1) as f32;
+            i += 1;
+        }
+        t
+    }
+
+    /// [`scan_indices`], evaluated once.
+    static INDICES: [[[i32; 8]; 3]; 4] = scan_indices();
+
+    /// [`scan_offsets`], evaluated once.
+    static OFFSETS: [[[f32; 8]; 3]; 4] = scan_offsets();
+
+    /// `x.rotate_left(K)` per lane (`R == 32 - K`).
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn rotl<const K: i32, const R: i32>(x: __m256i) -> __m256i {
+        _mm256_or_si256(_mm256_slli_epi32::<K>(x), _mm256_srli_epi32::<R>(x))
+    }
+
+    /// `x.rotate_left(8 * K)` per lane for `K` in 1..=3: one byte shuffle (`vpshufb`;
+    /// destination byte `j` of each lane takes source byte `(j - K) mod 4`).
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn rotl_bytes<const K: i8>(x: __m256i) -> __m256i {
+        let i = |j: i8| (j & !3) | ((j - K) & 3);
+        #[rustfmt::skip]
+        let ctl = _mm256_setr_epi8(
+            i(0), i(1), i(2), i(3), i(4), i(5), i(6), i(7),
+            i(8), i(9), i(10), i(11), i(12), i(13), i(14), i(15),
+            i(0), i(1), i(2), i(3), i(4), i(5), i(6), i(7),
+            i(8), i(9), i(10), i(11), i(12), i(13), i(14), i(15),
+        );
+        _mm256_shuffle_epi8(x, ctl)
+    }
+
+    /// `bjmix(a, b, c)` ([`crate::hash::bjmix`]) per lane, wrapping like the scalar code.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn bjmix(a: &mut __m256i, b: &mut __m256i, c: &mut __m256i) {
+        *a = _mm256_sub_epi32(*a, *c);
+        *a = _mm256_xor_si256(*a, rotl::<4, 28>(*c));
+        *c = _mm256_add_epi32(*c, *b);
+        *b = _mm256_sub_epi32(*b, *a);
+        *b = _mm256_xor_si256(*b, rotl::<6, 26>(*a));
+        *a = _mm256_add_epi32(*a, *c);
+        *c = _mm256_sub_epi32(*c, *b);
+        *c = _mm256_xor_si256(*c, rotl_bytes::<1>(*b));
+        *b = _mm256_add_epi32(*b, *a);
+        *a = _mm256_sub_epi32(*a, *c);
+        *a = _mm256_xor_si256(*a, rotl_bytes::<2>(*c));
+        *c = _mm256_add_epi32(*c, *b);
+        *b = _mm256_sub_epi32(*b, *a);
+        *b = _mm256_xor_si256(*b, rotl::<19, 13>(*a));
+        *a = _mm256_add_epi32(*a, *c);
+        *c = _mm256_sub_epi32(*c, *b);
+        *c = _mm256_xor_si256(*c, rotl::<4, 28>(*b));
+        *b = _mm256_add_epi32(*b, *a);
+    }
+
+    /// `[bjfinal(a + k, b, c) for k = 0, 1, 2]` ([`crate::hash::bjfinal`]) per lane, sharing
+    /// the steps that do not involve `a` (see the SSE2 `bjfinal3`).
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn bjfinal3(a: __m256i, b: __m256i, c: __m256i) -> [__m256i; 3] {
+        let c = _mm256_sub_epi32(_mm256_xor_si256(c, b), rotl::<14, 18>(b));
+        let rc = rotl::<11, 21>(c);
+        let a0 = _mm256_sub_epi32(_mm256_xor_si256(a, c), rc);
+        let a1 = _mm256_add_epi32(a, _mm256_set1_epi32(1));
+        let a1 = _mm256_sub_epi32(_mm256_xor_si256(a1, c), rc);
+        let a2 = _mm256_add_epi32(a, _mm256_set1_epi32(2));
+        let a2 = _mm256_sub_epi32(_mm256_xor_si256(a2, c), rc);
+        [
+            bjfinal_rest(a0, b, c),
+            bjfinal_rest(a1, b, c),
+            bjfinal_rest(a2, b, c),
+        ]
+    }
+
+    /// The steps of `bjfinal` after the second (`a ^= c; a -= rotl(c, 11)`); returns `c`.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn bjfinal_rest(mut a: __m256i, mut b: __m256i, mut c: __m256i) -> __m256i {
+        b = _mm256_xor_si256(b, a);
+        b = _mm256_sub_epi32(b, rotl::<25, 7>(a));
+        c = _mm256_xor_si256(c, b);
+        c = _mm256_sub_epi32(c, rotl_bytes::<2>(b));
+        a = _mm256_xor_si256(a, c);
+        a = _mm256_sub_epi32(a, rotl::<4, 28>(c));
+        b = _mm256_xor_si256(b, a);
+        b = _mm256_sub_epi32(b, rotl::<14, 18>(a));
+        c = _mm256_xor_si256(c, b);
+        _mm256_sub_epi32(c, rotl_bytes::<3>(b))
+    }
+
+    /// `bits_to_01::<f32>(h)` per lane: `(h as f32) / 4294967296.0`.
+    ///
+    /// The 16-bit halves are put in the mantissas of `2^23` (`lo`: `2^23 + h_lo`) and
+    /// `2^39` (`hi`: `2^39 + h_hi * 2^16`), both exact. `hi - (2^39 + 2^23)` is
+    /// `(h_hi - 128) * 2^16`, exact (at most 16 significant bits); adding `lo` gives the
+    /// exact sum `h` rounded once to nearest even, which is `h as f32`. The scaling by
+    /// `2^-32` is exact as in the SSE2 `bits_to_01`.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn bits_to_01(h: __m256i) -> __m256 {
+        let lo = _mm256_blend_epi16::<0b1010_1010>(h, _mm256_set1_epi32(0x4b00_0000));
+        let hi = _mm256_blend_epi16::<0b1010_1010>(
+            _mm256_srli_epi32::<16>(h),
+            _mm256_set1_epi32(0x5300_0000),
+        );
+        let hi = _mm256_sub_ps(
+            _mm256_castsi256_ps(hi),
+            _mm256_set1_ps(549_764_202_496.0), // 2^39 + 2^23
+        );
+        let f = _mm256_add_ps(hi, _mm256_castsi256_ps(lo));
+        _mm256_mul_ps(f, _mm256_set1_ps(1.0 / 4_294_967_296.0))
+    }
+
+    /// `glsl_max(x, y)` ([`crate::real::glsl_max`]) per lane: `y` when `x` is NaN or
+    /// `x < y`, else `x`.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn glsl_max(x: __m256, y: __m256) -> __m256 {
+        // The ordered `<` is false when `y` is NaN, as the scalar `<`; `blendv` selects by
+        // the sign bit of the all-ones / all-zeros mask.
+        let take_y = _mm256_or_ps(
+            _mm256_cmp_ps::<_CMP_UNORD_Q>(x, x),
+            _mm256_cmp_ps::<_CMP_LT_OQ>(x, y),
+        );
+        _mm256_blendv_ps(x, y, take_y)
+    }
+
+    /// `f32::abs` per lane (clears the sign bit, NaN included).
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn abs(x: __m256) -> __m256 {
+        _mm256_and_ps(x, _mm256_castsi256_ps(_mm256_set1_epi32(0x7fff_ffff)))
+    }
+
+    /// Loads eight i32.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn load_i(v: &[i32; 8]) -> __m256i {
+        // SAFETY: `v` is 32 readable bytes (unaligned load).
+        unsafe { _mm256_loadu_si256(v.as_ptr().cast()) }
+    }
+
+    /// Loads eight f32.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn load_f(v: &[f32; 8]) -> __m256 {
+        // SAFETY: `v` is 32 readable bytes (unaligned load).
+        unsafe { _mm256_loadu_ps(v.as_ptr()) }
+    }
+
+    /// The eight lanes of `v`.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn lanes(v: __m256) -> [f32; 8] {
+        let mut out = [0f32; 8];
+        // SAFETY: `out` is 32 writable bytes (unaligned store).
+        unsafe { _mm256_storeu_ps(out.as_mut_ptr(), v) };
+        out
+    }
+
+    /// `seed + floor_i32(f32::from_i32(ci + d))` for the neighbours `d = -1, 0, 1` in lanes
+    /// 0..3 (wrapping adds, as the scalar code): the `cell_vec3_3` inputs of one axis, for
+    /// [`_mm256_permutevar8x32_epi32`] to spread over the cells.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn neighbour_keys(ci: i32, seed: i32) -> __m256i {
+        let k = _mm_setr_epi32(ci.wrapping_sub(1), ci, ci.wrapping_add(1), ci);
+        let k = _mm_add_epi32(sse::lattice_key(k), _mm_set1_epi32(seed));
+        _mm256_castsi128_si256(k)
+    }
+
+    /// One axis of the feature-point offsets of eight cells from their hash `h`:
+    /// `jittered` (`(o - 0.5) * jitter + 0.5`), `cellpos = float(offset) + off` and
+    /// `diff = cellpos - local`, in the scalar order.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn axis_diff(h: __m256i, offset: __m256, local: __m256, jitter: __m256) -> __m256 {
+        let half = _mm256_set1_ps(0.5);
+        let o = bits_to_01(h);
+        let off = _mm256_add_ps(_mm256_mul_ps(_mm256_sub_ps(o, half), jitter), half);
+        _mm256_sub_ps(_mm256_add_ps(offset, off), local)
+    }
+
+    /// The scan over the 27 cells with metric `M` (as the SSE2 `scan`).
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn scan<const N: usize, const M: i32>(
+        c: [i32; 3],
+        local: [f32; 3],
+        jitter: f32,
+    ) -> ([f32; N], [f32; 3]) {
+        let seed = hash_seed(4) as i32;
+        let (kx, ky, kz) = (
+            neighbour_keys(c[0], seed),
+            neighbour_keys(c[1], seed),
+            neighbour_keys(c[2], seed),
+        );
+        let jit = _mm256_set1_ps(jitter);
+        let (lx, ly, lz) = (
+            _mm256_set1_ps(local[0]),
+            _mm256_set1_ps(local[1]),
+            _mm256_set1_ps(local[2]),
+        );
+        // Phase 1: the distances and offsets of all 32 lanes (branch-free).
+        let mut dists = [[0f32; 8]; 4];
+        let mut diffs = [[[0f32; 8]; 3]; 4];
+        for batch in 0..4 {
+            let (idx, off) = (&INDICES[batch], &OFFSETS[batch]);
+            // cell_vec3_3 of the float cell `float(offset + c)`: 4-key seed, one bjmix,
+            // then bjfinal(a + k, b, c) for the axes k = 0, 1, 2.
+            let mut a = _mm256_permutevar8x32_epi32(kx, load_i(&idx[0]));
+            let mut b = _mm256_permutevar8x32_epi32(ky, load_i(&idx[1]));
+            let mut cc = _mm256_permutevar8x32_epi32(kz, load_i(&idx[2]));
+            bjmix(&mut a, &mut b, &mut cc);
+            let [hx, hy, hz] = bjfinal3(a, b, cc);
+            let dx = axis_diff(hx, load_f(&off[0]), lx, jit);
+            let dy = axis_diff(hy, load_f(&off[1]), ly, jit);
+            let dz = axis_diff(hz, load_f(&off[2]), lz, jit);
+            let dist = match M {
+                WORLEY_MANHATTAN => _mm256_add_ps(_mm256_add_ps(abs(dx), abs(dy)), abs(dz)),
+                WORLEY_CHEBYSHEV => glsl_max(glsl_max(abs(dx), abs(dy)), abs(dz)),
+                _ => _mm256_add_ps(
+                    _mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy)),
+                    _mm256_mul_ps(dz, dz),
+                ),
+            };
+            dists[batch] = lanes(dist);
+            diffs[batch] = [lanes(dx), lanes(dy), lanes(dz)];
+        }
+        // Phase 2: the scalar cascade in scan order, skipping the cells that cannot be
+        // inserted (see the SSE2 `scan`); the last five lanes are padding.
+        let mut sqdist = [1e6f32; N];
+        let mut minpos = [0f32; 3];
+        for (batch, (dist, diff)) in dists.iter().zip(&diffs).enumerate() {
+            let v = load_f(dist);
+            let limit = _mm256_set1_ps(sqdist[N - 1]);
+            let below = _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_LT_OQ>(v, limit)) as u32;
+            let mut mask = if batch == 3 { below & 0b111 } else { below };
+            while mask != 0 {
+                let l = mask.trailing_zeros() as usize;
+                mask &= mask - 1;
+                if insert_sorted(&mut sqdist, dist[l]) {
+                    minpos = [diff[0][l], diff[1][l], diff[2][l]];
+                }
+            }
+        }
+        (sqdist, minpos)
+    }
+
+    /// [`crate::noise::worley3`] for f32, eight cells per instruction.
+    ///
+    /// # Safety
+    ///
+    /// The CPU must support AVX2.
+    #[target_feature(enable = "avx2")]
+    pub(super) unsafe fn worley3<const N: usize>(
+        p: [f32; 3],
+        jitter: f32,
+        style: i32,
+        metric: i32,
+    ) -> [f32; N] {
+        let (cx, lx) = floorfrac_f32(p[0]);
+        let (cy, ly) = floorfrac_f32(p[1]);
+        let (cz, lz) = floorfrac_f32(p[2]);
+        let (c, local) = ([cx, cy, cz], [lx, ly, lz]);
+        let (sqdist, minpos) = match metric {
+            WORLEY_MANHATTAN => scan::<N, WORLEY_MANHATTAN>(c, local, jitter),
+            WORLEY_CHEBYSHEV => scan::<N, WORLEY_CHEBYSHEV>(c, local, jitter),
+            _ => scan::<N, WORLEY_EUCLIDEAN>(c, local, jitter),
+        };
+        sse::finish(p, style, metric, sqdist, minpos)
+    }
+
+    #[cfg(test)]
+    mod tests {
+        use super::*;
+        use crate::fast::worley::tests::{floats, has_avx2, ints, Rng};
+
+        #[target_feature(enable = "avx2")]
+        fn lane_i(v: __m256i) -> [i32; 8] {
+            let mut out = [0i32; 8];
+            // SAFETY: `out` is 32 writable bytes (unaligned store).
+            unsafe { _mm256_storeu_si256(out.as_mut_ptr().cast(), v) };
+            out
+        }
+
+        /// Eight different values, so a lane mix-up shows.
+        #[target_feature(enable = "avx2")]
+        fn load_u(v: [u32; 8]) -> __m256i {
+            load_i(&v.map(|x| x as i32))
+        }
+
+        #[target_feature(enable = "avx2")]
+        fn rotations_bits_to_01_and_keys() -> usize {
+            let mut rng = Rng(0x0bad_5eed_8765_4321);
+            let vals = ints(&mut rng);
+            let mut n = 0;
+            for chunk in vals.chunks_exact(8) {
+                let h: [u32; 8] = chunk.try_into().unwrap();
+                let v = load_u(h);
+                let f = lanes(bits_to_01(v));
+                let r = [
+                    lane_i(rotl_bytes::<1>(v)),
+                    lane_i(rotl_bytes::<2>(v)),
+                    lane_i(rotl_bytes::<3>(v)),
+                ];
+                for l in 0..8 {
+                    let g = crate::hash::bits_to_01::<f32>(h[l]);
+                    assert_eq!(f[l].to_bits(), g.to_bits(), "bits_to_01({:#x})", h[l]);
+                    for (k, r) in r.iter().enumerate() {
+                        let want = h[l].rotate_left(8 * (k as u32 + 1));
+                        assert_eq!(r[l] as u32, want, "rotl({:#x}, {})", h[l], 8 * (k + 1));
+                    }
+                    n += 1;
+                }
+            }
+            for &h in &vals {
+                let ci = h as i32;
+                let seed = hash_seed(4);
+                let k = lane_i(neighbour_keys(ci, seed as i32));
+                for d in 0..3 {
+                    let cell = ci.wrapping_add(d - 1) as f32;
+                    let want = seed.wrapping_add(crate::hash::floor_i32(cell) as u32);
+                    assert_eq!(k[d as usize] as u32, want, "neighbour_keys({ci})[{d}]");
+                }
+            }
+            n
+        }
+
+        #[test]
+        fn rotations_bits_to_01_and_keys_match_the_scalar_ones() {
+            if has_avx2("rotations_bits_to_01_and_keys_match_the_scalar_ones") {
+                // SAFETY: the CPU has AVX2.
+                let n = unsafe { rotations_bits_to_01_and_keys() };
+                println!("avx2 bits_to_01 / rotations: {n} values");
+            }
+        }
+
+        #[target_feature(enable = "avx2")]
+        fn hashes() {
+            let mut rng = Rng(0x5151_7777_aaaa_0002);
+            for _ in 0..10_000 {
+                let mut abc = [[0u32; 8]; 3];
+                for x in abc.iter_mut().flatten() {
+                    *x = (rng.next() >> 32) as u32;
+                }
+                let [mut va, mut vb, mut vc] = abc.map(load_u);
+                bjmix(&mut va, &mut vb, &mut vc);
+                let h = bjfinal3(va, vb, vc).map(lane_i);
+                let [va, vb, vc] = [va, vb, vc].map(lane_i);
+                for l in 0..8 {
+                    let [mut a, mut b, mut c] = [abc[0][l], abc[1][l], abc[2][l]];
+                    crate::hash::bjmix(&mut a, &mut b, &mut c);
+                    assert_eq!([va[l], vb[l], vc[l]].map(|x| x as u32), [a, b, c]);
+                    for (k, h) in h.iter().enumerate() {
+                        let want = crate::hash::bjfinal(a.wrapping_add(k as u32), b, c);
+                        assert_eq!(h[l] as u32, want);
+                    }
+                }
+            }
+        }
+
+        #[test]
+        fn hashes_match_the_scalar_ones() {
+            if has_avx2("avx2 hashes_match_the_scalar_ones") {
+                // SAFETY: the CPU has AVX2.
+                unsafe { hashes() };
+            }
+        }
+
+        #[target_feature(enable = "avx2")]
+        fn glsl_max_and_abs() {
+            let vals = floats(&mut Rng(0x7777_1234_0000_fffe));
+            for &x in &vals {
+                let a = lanes(abs(_mm256_set1_ps(x)))[5];
+                assert_eq!(a.to_bits(), x.abs().to_bits(), "abs({x:e})");
+                for &y in &vals {
+                    let m = lanes(glsl_max(_mm256_set1_ps(x), _mm256_set1_ps(y)))[6];
+                    let s = crate::real::glsl_max(x, y);
+                    assert_eq!(m.to_bits(), s.to_bits(), "glsl_max({x:e}, {y:e})");
+                }
+            }
+        }
+
+        #[test]
+        fn glsl_max_and_abs_match_the_scalar_ones() {
+            if has_avx2("avx2 glsl_max_and_abs_match_the_scalar_ones") {
+                // SAFETY: the CPU has AVX2.
+                unsafe { glsl_max_and_abs() };
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::noise;
+    use std::hint::black_box;
+    use std::time::Instant;
+
+    /// Same bits, or both NaN.
+    fn same(a: f32, b: f32) -> bool {
+        a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
+    }
+
+    /// xorshift64*: deterministic, no dependency.
+    pub(crate) struct Rng(pub(crate) u64);
+
+    impl Rng {
+        pub(crate) fn next(&mut self) -> u64 {
+            self.0 ^= self.0 >> 12;
+            self.0 ^= self.0 << 25;
+            self.0 ^= self.0 >> 27;
+            self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
+        }
+
+        fn pick<T: Copy>(&mut self, xs: &[T]) -> T {
+            xs[(self.next() >> 33) as usize % xs.len()]
+        }
+
+        /// Uniform in `[-scale, scale)`.
+        fn uniform(&mut self, scale: f32) -> f32 {
+            ((self.next() >> 40) as f32 / 16_777_216.0 - 0.5) * 2.0 * scale
+        }
+
+        /// A coordinate: special values, integers and half-integers (distance ties), the
+        /// edges of the i32 lattice, random bit patterns, and uniform values at several
+        /// scales.
+        pub(crate) fn coord(&mut self) -> f32 {
+            const SPECIAL: [f32; 22] = [
+                0.0,
+                -0.0,
+                0.5,
+                -0.5,
+                1.0,
+                -1.0,
+                1e-45,
+                -1e-45,
+                1.1e-38,
+                -3e-39,
+                f32::INFINITY,
+                f32::NEG_INFINITY,
+                f32::NAN,
+                f32::MAX,
+                f32::MIN,
+                2_147_483_648.0,
+                -2_147_483_648.0,
+                2_147_483_520.0,
+                -2_147_483_904.0,
+                4_294_967_296.0,
+                16_777_217.0,
+                -8_388_607.5,
+            ];
+            let r = self.next();
+            match r % 10 {
+                0 => SPECIAL[(r >> 8) as usize % SPECIAL.len()],
+                1 => f32::from_bits((r >> 16) as u32),
+                // Integers and half-integers: with jitter 0 many cells tie exactly.
+                2 => ((r >> 20) % 64) as f32 * 0.5 - 16.0,
+                // Within a few hundred ulps of +-2^31 (the saturation edge).
+                3 => {
+                    let e = f32::from_bits(0x4f00_0000 + ((r >> 20) % 512) as u32 - 256);
+                    if r & (1 << 10) != 0 {
+                        -e
+                    } else {
+                        e
+                    }
+                }
+                _ => {
+                    let scale = [1e-3f32, 1.0, 10.0, 1e3, 1e5, 1e7][(r >> 8) as usize % 6];
+                    self.uniform(scale)
+                }
+            }
+        }
+
+        fn jitter(&mut self) -> f32 {
+            let r = self.next();
+            match r % 12 {
+                0 => 0.0,
+                1 | 2 => 1.0,
+                3 => 0.5,
+                4 => 10.0,
+                5 => -1.0,
+                6 => f32::NAN,
+                7 => f32::INFINITY,
+                8 => f32::NEG_INFINITY,
+                9 => f32::from_bits((r >> 16) as u32),
+                10 => self.pick(&[-0.0, 1e-45, 3e38, -1e30, 1e-30]),
+                _ => self.uniform(2.0),
+            }
+        }
+    }
+
+    /// The integer values the helpers are checked on: the ends of the range, around
+    /// 0, 2^24 (where f32 rounding starts) and 2^31, and random ones.
+    pub(crate) fn ints(rng: &mut Rng) -> Vec<u32> {
+        let mut v = Vec::new();
+        for centre in [
+            0u32,
+            1 << 24,
+            1 << 31,
+            3 << 30,
+            1 << 30,
+            0u32.wrapping_sub(1 << 24),
+        ] {
+            for d in 0..600u32 {
+                v.push(centre.wrapping_add(d).wrapping_sub(300));
+            }
+        }
+        v.extend((0..100_000).map(|_| (rng.next() >> 32) as u32));
+        v
+    }
+
+    /// The float values the lane helpers are checked on: signed zeros, subnormals,
+    /// infinities, NaNs (both signs and a signalling one), and random coordinates.
+    pub(crate) fn floats(rng: &mut Rng) -> Vec<f32> {
+        let mut vals = vec![
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            1e-45,
+            -1e-45,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
+            -f32::NAN,
+            f32::from_bits(0x7f80_0001),
+            f32::MAX,
+        ];
+        vals.extend((0..200).map(|_| rng.coord()));
+        vals
+    }
+
+    /// Whether the AVX2 path can be run here (printed once per test that needs it).
+    pub(crate) fn has_avx2(test: &str) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        let yes = std::is_x86_feature_detected!("avx2");
+        #[cfg(not(target_arch = "x86_64"))]
+        let yes = false;
+        if !yes {
+            println!("{test}: this CPU has no AVX2, the AVX2 path is NOT compared");
+        }
+        yes
+    }
+
+    /// Comparisons made: through the dispatcher ([`worley3_f32`]), the SSE2 path and the
+    /// AVX2 path, each against the scalar function.
+    #[derive(Default)]
+    struct Counts {
+        dispatch: usize,
+        sse2: usize,
+        avx2: usize,
+    }
+
+    impl Counts {
+        fn report(&self) -> String {
+            format!(
+                "{} via the dispatcher, {} via SSE2, {} via AVX2",
+                self.dispatch, self.sse2, self.avx2
+            )
+        }
+    }
+
+    /// Compares one input for `N` features through every path.
+    fn check<const N: usize>(
+        n: &mut Counts,
+        avx2: bool,
+        p: [f32; 3],
+        jitter: f32,
+        style: i32,
+        metric: i32,
+    ) {
+        let b = noise::worley3::<f32, N>(p, jitter, style, metric);
+        let cmp = |path: &str, a: [f32; N]| {
+            assert!(
+                a.iter().zip(&b).all(|(x, y)| same(*x, *y)),
+                "worley3::<{N}>({p:?}, jitter {jitter:e}, style {style}, metric {metric}): \
+                 {path} {a:?}, scalar {b:?}"
+            );
+        };
+        cmp("dispatch", worley3_f32::<N>(p, jitter, style, metric));
+        n.dispatch += 1;
+        #[cfg(target_arch = "x86_64")]
+        {
+            cmp("SSE2", sse::worley3::<N>(p, jitter, style, metric));
+            n.sse2 += 1;
+            if avx2 {
+                // SAFETY: the caller checked that the CPU has AVX2.
+                cmp("AVX2", unsafe {
+                    avx2::worley3::<N>(p, jitter, style, metric)
+                });
+                n.avx2 += 1;
+            }
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        let _ = avx2;
+    }
+
+    fn check_all_n(n: &mut Counts, avx2: bool, p: [f32; 3], jitter: f32, style: i32, metric: i32) {
+        check::<1>(n, avx2, p, jitter, style, metric);
+        check::<2>(n, avx2, p, jitter, style, metric);
+        check::<3>(n, avx2, p, jitter, style, metric);
+    }
+
+    const STYLES: [i32; 4] = [0, 1, 2, -1];
+    const METRICS: [i32; 7] = [0, 1, 2, 3, 7, -1, i32::MIN];
+
+    #[test]
+    fn worley3_matches_the_scalar_one_on_random_inputs() {
+        let avx2 = has_avx2("worley3_matches_the_scalar_one_on_random_inputs");
+        let mut rng = Rng(0x1234_5678_9abc_def1);
+        let inputs = 200_000;
+        let mut n = Counts::default();
+        for _ in 0..inputs {
+            let p = [rng.coord(), rng.coord(), rng.coord()];
+            let jitter = rng.jitter();
+            let style = rng.pick(&STYLES);
+            let metric = rng.pick(&METRICS);
+            check_all_n(&mut n, avx2, p, jitter, style, metric);
+        }
+        println!(
+            "worley3_f32: {inputs} random inputs, comparisons (N = 1, 2, 3): {}",
+            n.report()
+        );
+    }
+
+    /// Every jitter / style / metric combination on points where distances tie (lattice
+    /// points and half-points with jitter 0 put the feature points at the cell centres), so
+    /// the first cell in scan order must win, and on points near the lattice edges.
+    #[test]
+    fn worley3_matches_the_scalar_one_on_ties_and_edges() {
+        const JITTERS: [f32; 9] = [
+            0.0,
+            1.0,
+            0.5,
+            10.0,
+            -1.0,
+            f32::NAN,
+            f32::INFINITY,
+            -0.0,
+            0.75,
+        ];
+        let coords = [
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.0,
+            -3.0,
+            2.5,
+            1e-45,
+            2_147_483_520.0,
+            -2_147_483_648.0,
+            2_147_483_648.0,
+            f32::NAN,
+            f32::NEG_INFINITY,
+        ];
+        let avx2 = has_avx2("worley3_matches_the_scalar_one_on_ties_and_edges");
+        let mut n = Counts::default();
+        for &x in &coords {
+            for &y in &coords[..7] {
+                for &z in &coords[..5] {
+                    for &jitter in &JITTERS {
+                        for &style in &STYLES[..2] {
+                            for &metric in &METRICS[..5] {
+                                check_all_n(&mut n, avx2, [x, y, z], jitter, style, metric);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        println!("worley3_f32: tie/edge comparisons: {}", n.report());
+    }
+
+    /// A rough timing print (not an assertion). Run in release:
+    /// `cargo test -p mxjit-runtime --release fast -- --ignored --nocapture`.
+    #[test]
+    #[ignore]
+    fn worley3_timing() {
+        let mut rng = Rng(0xdead_beef_cafe_f00d);
+        let pts: Vec<[f32; 3]> = (0..20_000)
+            .map(|_| [rng.uniform(100.0), rng.uniform(100.0), rng.uniform(100.0)])
+            .collect();
+        /// The best of `reps` passes over `pts`, in ns per call.
+        fn time(pts: &[[f32; 3]], reps: usize, f: impl Fn([f32; 3]) -> f32) -> f64 {
+            let mut best = f64::INFINITY;
+            for _ in 0..reps {
+                let t = Instant::now();
+                let mut acc = 0f32;
+                for &p in pts {
+                    acc += f(black_box(p));
+                }
+                black_box(acc);
+                best = best.min(t.elapsed().as_nanos() as f64 / pts.len() as f64);
+            }
+            best
+        }
+        let reps = 7;
+        #[cfg(target_arch = "x86_64")]
+        let avx2 = has_avx2("worley3_timing");
+        /// Scalar, SSE2, AVX2 (NaN when not run) and dispatcher times for `N` features.
+        fn row<const N: usize>(
+            pts: &[[f32; 3]],
+            reps: usize,
+            avx2: bool,
+            style: i32,
+            metric: i32,
+        ) -> [f64; 4] {
+            let s = time(pts, reps, |p| {
+                noise::worley3::<f32, N>(p, 1.0, style, metric)[N - 1]
+            });
+            let d = time(pts, reps, |p| {
+                worley3_f32::<N>(p, 1.0, style, metric)[N - 1]
+            });
+            #[cfg(target_arch = "x86_64")]
+            {
+                let f = time(pts, reps, |p| {
+                    sse::worley3::<N>(p, 1.0, style, metric)[N - 1]
+                });
+                let a = if avx2 {
+                    // SAFETY: the CPU has AVX2 (checked by the caller).
+                    time(
+                        pts,
+                        reps,
+                        |p| unsafe { avx2::worley3::<N>(p, 1.0, style, metric) }[N - 1],
+                    )
+                } else {
+                    f64::NAN
+                };
+                [s, f, a, d]
+            }
+            #[cfg(not(target_arch = "x86_64"))]
+            {
+                let _ = avx2;
+                [s, f64::NAN, f64::NAN, d]
+            }
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        let avx2 = false;
+        for (name, style, metric) in [
+            ("euclidean", 0, 0),
+            ("solid", 1, 0),
+            ("manhattan", 0, 2),
+            ("chebyshev", 0, 3),
+        ] {
+            for (n, [s, f, a, d]) in [
+                (1, row::<1>(&pts, reps, avx2, style, metric)),
+                (3, row::<3>(&pts, reps, avx2, style, metric)),
+            ] {
+                println!(
+                    "worley3 {name} N={n}: scalar {s:.1} ns, SSE2 {f:.1} ns ({:.2}x), \
+                     AVX2 {a:.1} ns ({:.2}x, {:.2}x over SSE2), dispatcher {d:.1} ns",
+                    s / f,
+                    s / a,
+                    f / a
+                );
+            }
+        }
+    }
+}
