@@ -83,6 +83,59 @@ impl Drop for Code {
     }
 }
 
+/// The value of `v` when it is an `f32const` (so that guards a constant cannot need are not
+/// emitted).
+fn known_f32(b: &FunctionBuilder, v: Value) -> Option<f32> {
+    use cranelift_codegen::ir::{InstructionData, Opcode, ValueDef};
+    match b.func.dfg.value_def(v) {
+        ValueDef::Result(inst, 0) => match b.func.dfg.insts[inst] {
+            InstructionData::UnaryIeee32 {
+                opcode: Opcode::F32const,
+                imm,
+            } => Some(f32::from_bits(imm.bits())),
+            _ => None,
+        },
+        _ => None,
+    }
+}
+
+/// True when `v` is a constant that is not NaN.
+fn known_number(b: &FunctionBuilder, v: Value) -> bool {
+    known_f32(b, v).is_some_and(|x| !x.is_nan())
+}
+
+/// `x / y` with a zero divisor giving 0; no guard for a constant divisor.
+fn safe_div(b: &mut FunctionBuilder, x: Value, y: Value) -> Value {
+    match known_f32(b, y) {
+        Some(c) if c == 0.0 => b.ins().f32const(0.0),
+        Some(_) => b.ins().fdiv(x, y),
+        None => {
+            let q = b.ins().fdiv(x, y);
+            let zero = b.ins().f32const(0.0);
+            let is_zero = b.ins().fcmp(FloatCC::Equal, y, zero);
+            b.ins().select(is_zero, zero, q)
+        }
+    }
+}
+
+/// minNum/maxNum, the non-NaN operand as llvmpipe gives it: `y` when
+/// `isnan(x) | (y < x)` (min) or `isnan(x) | (x < y)` (max), else `x`; the NaN test is left
+/// out when `x` is a constant number.
+fn min_max(b: &mut FunctionBuilder, x: Value, y: Value, min: bool) -> Value {
+    let lt = if min {
+        b.ins().fcmp(FloatCC::LessThan, y, x)
+    } else {
+        b.ins().fcmp(FloatCC::LessThan, x, y)
+    };
+    let take_y = if known_number(b, x) {
+        lt
+    } else {
+        let x_nan = b.ins().fcmp(FloatCC::Unordered, x, x);
+        b.ins().bor(x_nan, lt)
+    };
+    b.ins().select(take_y, y, x)
+}
+
 fn err(msg: impl Into<String>) -> CodegenError {
     CodegenError {
         message: msg.into(),
@@ -817,25 +870,14 @@ impl FunctionCx<'_, '_> {
                 self.map2(ty, args, name, |b, x, y| b.ins().fmul(x, y))
             }
             // docs/semantics.md: a zero divisor lane gives 0 (never IEEE inf/NaN).
-            Op::Divide if ty.lanes().is_some() => self.map2(ty, args, name, |b, x, y| {
-                let q = b.ins().fdiv(x, y);
-                let zero = b.ins().f32const(0.0);
-                let is_zero = b.ins().fcmp(FloatCC::Equal, y, zero);
-                b.ins().select(is_zero, zero, q)
-            }),
+            Op::Divide if ty.lanes().is_some() => self.map2(ty, args, name, safe_div),
             // min/max: the non-NaN operand (IEEE minNum/maxNum), as the interpreter.
-            Op::Min if ty.lanes().is_some() => self.map2(ty, args, name, |b, x, y| {
-                let x_nan = b.ins().fcmp(FloatCC::Unordered, x, x);
-                let y_lt = b.ins().fcmp(FloatCC::LessThan, y, x);
-                let take_y = b.ins().bor(x_nan, y_lt);
-                b.ins().select(take_y, y, x)
-            }),
-            Op::Max if ty.lanes().is_some() => self.map2(ty, args, name, |b, x, y| {
-                let x_nan = b.ins().fcmp(FloatCC::Unordered, x, x);
-                let x_lt = b.ins().fcmp(FloatCC::LessThan, x, y);
-                let take_y = b.ins().bor(x_nan, x_lt);
-                b.ins().select(take_y, y, x)
-            }),
+            Op::Min if ty.lanes().is_some() => {
+                self.map2(ty, args, name, |b, x, y| min_max(b, x, y, true))
+            }
+            Op::Max if ty.lanes().is_some() => {
+                self.map2(ty, args, name, |b, x, y| min_max(b, x, y, false))
+            }
             Op::AbsVal if ty.lanes().is_some() => self.map1(ty, args, name, |b, x| b.ins().fabs(x)),
             Op::Floor if ty.lanes().is_some() => self.map1(ty, args, name, |b, x| b.ins().floor(x)),
             Op::Ceil if ty.lanes().is_some() => self.map1(ty, args, name, |b, x| b.ins().ceil(x)),
@@ -1047,24 +1089,21 @@ impl FunctionCx<'_, '_> {
             }
             // GLSL mod with safe division: a - b * floor(b == 0 ? 0 : a / b).
             Op::Modulo if ty.lanes().is_some() => self.map2(ty, args, name, |b, x, y| {
-                let zero = b.ins().f32const(0.0);
-                let q = b.ins().fdiv(x, y);
-                let is_zero = b.ins().fcmp(FloatCC::Equal, y, zero);
-                let q = b.ins().select(is_zero, zero, q);
+                let q = safe_div(b, x, y);
                 let f = b.ins().floor(q);
                 let p = b.ins().fmul(y, f);
                 b.ins().fsub(x, p)
             }),
             // clamp = min(max(x, low), high) with the NaN rule of min/max (NaN gives low).
+            // (m is NaN only when both x and low are: never for a constant low.)
             Op::Clamp if ty.lanes().is_some() => self.map3(ty, args, name, |b, x, lo, hi| {
-                let x_nan = b.ins().fcmp(FloatCC::Unordered, x, x);
-                let x_lt = b.ins().fcmp(FloatCC::LessThan, x, lo);
-                let take_lo = b.ins().bor(x_nan, x_lt);
-                let m = b.ins().select(take_lo, lo, x);
-                let m_nan = b.ins().fcmp(FloatCC::Unordered, m, m);
-                let hi_lt = b.ins().fcmp(FloatCC::LessThan, hi, m);
-                let take_hi = b.ins().bor(m_nan, hi_lt);
-                b.ins().select(take_hi, hi, m)
+                let m = min_max(b, x, lo, false);
+                if known_number(b, lo) {
+                    let hi_lt = b.ins().fcmp(FloatCC::LessThan, hi, m);
+                    b.ins().select(hi_lt, hi, m)
+                } else {
+                    min_max(b, m, hi, true)
+                }
             }),
             // Float-to-float conversions: a scalar broadcasts; otherwise leading channels are
             // kept and missing ones are 0, except the fourth, which is 1.
