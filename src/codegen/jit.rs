@@ -107,7 +107,8 @@ fn known_number(b: &FunctionBuilder, v: Value) -> bool {
 /// `x / y` with a zero divisor giving 0; no guard for a constant divisor.
 fn safe_div(b: &mut FunctionBuilder, x: Value, y: Value) -> Value {
     match known_f32(b, y) {
-        Some(c) if c == 0.0 => b.ins().f32const(0.0),
+        // (0.0 also matches -0.0.)
+        Some(0.0) => b.ins().f32const(0.0),
         Some(_) => b.ins().fdiv(x, y),
         None => {
             let q = b.ins().fdiv(x, y);

@@ -1,9 +1,16 @@
 //! 3D Worley noise in f32 with the 27 neighbour cells hashed and measured eight at a time
 //! (AVX2, detected at run time) or four at a time (SSE2) on x86_64; the scalar function
 //! elsewhere. Bit-identical to [`crate::noise::worley3`]`::<f32, N>`: the same integer hash,
-//! the same IEEE operations in the same order (no FMA, no reassociation), and the same
-//! strict-`<` insertion cascade run in scalar code over the lanes in scan order, so ties and
-//! `minpos` resolve as in the scalar loop.
+//! the same IEEE operations in the same order (no FMA, no reassociation).
+//!
+//! The scalar loop keeps the `N` smallest distances with a strict-`<` insertion cascade
+//! and takes `minpos` from the cell that last lowered the minimum. Here the distances are
+//! all computed first; a branch-free min/max network keeps the `N` smallest per lane and
+//! then merges the lanes, and `minpos` comes from the first cell in scan order with the
+//! smallest distance. That is the same result: the cascade keeps the `N` smallest of the
+//! non-NaN distances and the initial `1e6` values (distances are never `-0`, so values
+//! that compare equal have equal bits), and a strict `<` against the running minimum
+//! holds last at the first cell reaching the overall minimum, if that is below `1e6`.
 
 #[cfg(not(target_arch = "x86_64"))]
 use crate::noise;
@@ -36,10 +43,8 @@ pub fn worley3_f32<const N: usize>(p: [f32; 3], jitter: f32, style: i32, metric:
 mod sse {
     use core::arch::x86_64::*;
 
-    use crate::hash::hash_seed;
-    use crate::noise::{
-        self, WORLEY_CHEBYSHEV, WORLEY_EUCLIDEAN, WORLEY_MANHATTAN, WORLEY_STYLE_SOLID,
-    };
+    use crate::hash::{self, hash3, hash_seed};
+    use crate::noise::{WORLEY_CHEBYSHEV, WORLEY_EUCLIDEAN, WORLEY_MANHATTAN, WORLEY_STYLE_SOLID};
 
     /// `floorfrac` ([`crate::hash::floorfrac`]) for f32 without a libm `floor` call.
     ///
@@ -236,22 +241,6 @@ mod sse {
         unsafe { _mm_loadu_si128(v.as_ptr().cast()) }
     }
 
-    /// The scalar `insert_sorted` (private in `noise`): keeps the `N` smallest distances
-    /// with the strict-`<` cascade; true when `dist` became the nearest.
-    #[inline(always)]
-    pub(super) fn insert_sorted<const N: usize>(d: &mut [f32; N], dist: f32) -> bool {
-        for k in 0..N {
-            if dist < d[k] {
-                for j in (k + 1..N).rev() {
-                    d[j] = d[j - 1];
-                }
-                d[k] = dist;
-                return k == 0;
-            }
-        }
-        false
-    }
-
     /// One axis of the feature-point offsets of four cells from their hash `h`:
     /// `jittered` (`(o - 0.5) * jitter + 0.5`), `cellpos = float(offset) + off` and
     /// `diff = cellpos - local`, in the scalar order.
@@ -278,8 +267,6 @@ mod sse {
         local: [f32; 3],
         jitter: f32,
     ) -> ([f32; N], [f32; 3]) {
-        let mut sqdist = [1e6f32; N];
-        let mut minpos = [0f32; 3];
         // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
         let (seed, jit, cx, cy, cz, lx, ly, lz) = unsafe {
             (
@@ -293,9 +280,13 @@ mod sse {
                 _mm_set1_ps(local[2]),
             )
         };
-        // Phase 1: the distances and offsets of all 28 lanes (SIMD, branch-free, so the
-        // batches overlap in the pipeline).
-        let mut dists = [[0f32; 4]; 7];
+        // The distances and offsets of all 28 lanes, and per lane position the `N` smallest
+        // distances over the batches, with NaN, padding and everything above `1e6` replaced
+        // by `1e6` (branch-free, so the batches overlap in the pipeline).
+        // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
+        let big = unsafe { _mm_set1_ps(1e6) };
+        let mut small = [big; N];
+        let mut dists = [big; 7];
         let mut diffs = [[[0f32; 4]; 3]; 7];
         for (batch, offsets) in OFFSETS.iter().enumerate() {
             let (ox, oy, oz) = (load(&offsets[0]), load(&offsets[1]), load(&offsets[2]));
@@ -321,31 +312,91 @@ mod sse {
                 };
                 (dist, dx, dy, dz)
             };
-            dists[batch] = lanes(dist);
+            // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
+            let clamped = unsafe {
+                // `minps` returns its second operand when either is NaN.
+                let clamped = _mm_min_ps(dist, big);
+                if batch == 6 {
+                    // Lanes 0..3 from `clamped`, the padding lane from `big`.
+                    let keep = _mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0));
+                    _mm_or_ps(_mm_and_ps(keep, clamped), _mm_andnot_ps(keep, big))
+                } else {
+                    clamped
+                }
+            };
+            keep_smallest(&mut small, clamped);
+            dists[batch] = dist;
             diffs[batch] = [lanes(dx), lanes(dy), lanes(dz)];
         }
-        // Phase 2: the scalar cascade over the 27 cells in scan order, exactly as the scalar
-        // loop (the 28th lane is padding). The kept distances are sorted and never NaN, and
-        // sqdist[N - 1] only decreases, so a cell can be inserted only if its distance is
-        // below the current largest kept one: the other cells fail every `<` of the cascade
-        // (NaN included), now and later, and skipping them changes nothing.
-        for (batch, (dist, diff)) in dists.iter().zip(&diffs).enumerate() {
-            // SAFETY: SSE2 is part of the x86_64 baseline; `dist` is 16 readable bytes
-            // (unaligned load).
-            let below = unsafe {
-                let v = _mm_loadu_ps(dist.as_ptr());
-                _mm_movemask_ps(_mm_cmplt_ps(v, _mm_set1_ps(sqdist[N - 1]))) as u32
-            };
-            let mut mask = if batch == 6 { below & 0b0111 } else { below };
-            while mask != 0 {
-                let l = mask.trailing_zeros() as usize;
-                mask &= mask - 1;
-                if insert_sorted(&mut sqdist, dist[l]) {
-                    minpos = [diff[0][l], diff[1][l], diff[2][l]];
-                }
+        // Merge the lane positions (pairs, then neighbours): every lane then holds the `N`
+        // smallest of all 27 cells.
+        let mut other = [big; N];
+        for k in 0..N {
+            // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
+            other[k] = unsafe { _mm_shuffle_ps::<0b01_00_11_10>(small[k], small[k]) };
+        }
+        for &o in &other {
+            keep_smallest(&mut small, o);
+        }
+        for k in 0..N {
+            // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
+            other[k] = unsafe { _mm_shuffle_ps::<0b10_11_00_01>(small[k], small[k]) };
+        }
+        for &o in &other {
+            keep_smallest(&mut small, o);
+        }
+        let mut sqdist = [1e6f32; N];
+        for k in 0..N {
+            // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
+            sqdist[k] = unsafe { _mm_cvtss_f32(small[k]) };
+        }
+        let minpos = first_nearest(&dists, small[0], sqdist[0], &diffs);
+        (sqdist, minpos)
+    }
+
+    /// `minpos` of the scalar cascade, which sets it whenever a distance is strictly below
+    /// the running minimum (which starts at 1e6): the offset of the first cell in scan
+    /// order whose distance (in `dists`) equals the smallest one `min` (`nearest` in every
+    /// lane), if that is below 1e6, else zero. (The padding lane is ignored.)
+    #[inline(always)]
+    fn first_nearest(
+        dists: &[__m128; 7],
+        nearest: __m128,
+        min: f32,
+        diffs: &[[[f32; 4]; 3]; 7],
+    ) -> [f32; 3] {
+        if min < 1e6 {
+            let mut first = 0u32;
+            for (batch, &dist) in dists.iter().enumerate() {
+                // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no
+                // memory.
+                let eq = unsafe { _mm_movemask_ps(_mm_cmpeq_ps(dist, nearest)) } as u32;
+                first |= eq << (4 * batch);
+            }
+            let cell = (first & 0x07ff_ffff).trailing_zeros() as usize;
+            let diff = &diffs[cell / 4];
+            let l = cell % 4;
+            [diff[0][l], diff[1][l], diff[2][l]]
+        } else {
+            [0.0; 3]
+        }
+    }
+
+    /// Per lane, inserts `x` into the ascending `small` and drops the largest: `small`
+    /// keeps the `N` smallest values seen, as the scalar cascade. No lane is NaN and
+    /// distances are never `-0` (they are sums of squares or absolute values, or maxima
+    /// of absolute values), so `minps` / `maxps` only select, and equal values have equal
+    /// bits.
+    #[inline(always)]
+    fn keep_smallest<const N: usize>(small: &mut [__m128; N], mut x: __m128) {
+        for s in small.iter_mut() {
+            // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
+            unsafe {
+                let lo = _mm_min_ps(*s, x);
+                x = _mm_max_ps(*s, x);
+                *s = lo;
             }
         }
-        (sqdist, minpos)
     }
 
     /// [`crate::noise::worley3`] for f32 (one copy of the scan per metric kind).
@@ -379,13 +430,24 @@ mod sse {
         minpos: [f32; 3],
     ) -> [f32; N] {
         if style == WORLEY_STYLE_SOLID {
+            // `noise::cell_float3(q)` / `noise::cell_vec3_3(q)`, with `floor_i32` as the
+            // integer part of `floorfrac_f32` (equal for every f32, and no libm `floor`).
             let q = [minpos[0] + p[0], minpos[1] + p[1], minpos[2] + p[2]];
+            let [x, y, z] = q.map(|v| floorfrac_f32(v).0);
             let mut out = [0f32; N];
             if N == 1 {
-                out[0] = noise::cell_float3(q);
+                out[0] = hash::bits_to_01::<f32>(hash3(x, y, z));
             } else {
-                let v = noise::cell_vec3_3(q);
-                out.copy_from_slice(&v[..N]);
+                let s = hash_seed(4);
+                let (mut a, mut b, mut c) = (
+                    s.wrapping_add(x as u32),
+                    s.wrapping_add(y as u32),
+                    s.wrapping_add(z as u32),
+                );
+                hash::bjmix(&mut a, &mut b, &mut c);
+                for (k, o) in out.iter_mut().enumerate() {
+                    *o = hash::bits_to_01::<f32>(hash::bjfinal(a.wrapping_add(k as u32), b, c));
+                }
             }
             out
         } else if metric == WORLEY_EUCLIDEAN {
@@ -482,13 +544,13 @@ mod sse {
 }
 
 /// Eight cells per AVX2 instruction: the 27 cells in four batches (the last five lanes of
-/// the fourth are padding and masked). The scalar parts (`floorfrac`, the cascade, the
+/// the fourth are padding and masked). The scalar parts (`floorfrac`, the
 /// finish) are the SSE2 path's.
 #[cfg(target_arch = "x86_64")]
 mod avx2 {
     use core::arch::x86_64::*;
 
-    use super::sse::{self, floorfrac_f32, insert_sorted};
+    use super::sse::{self, floorfrac_f32};
     use crate::hash::hash_seed;
     use crate::noise::{WORLEY_CHEBYSHEV, WORLEY_EUCLIDEAN, WORLEY_MANHATTAN};
 
@@ -722,8 +784,12 @@ mod avx2 {
             _mm256_set1_ps(local[1]),
             _mm256_set1_ps(local[2]),
         );
-        // Phase 1: the distances and offsets of all 32 lanes (branch-free).
-        let mut dists = [[0f32; 8]; 4];
+        // The distances and offsets of all 32 lanes, and per lane position the `N` smallest
+        // distances over the batches, with NaN, padding and everything above `1e6` replaced
+        // by `1e6` (branch-free).
+        let big = _mm256_set1_ps(1e6);
+        let mut small = [big; N];
+        let mut dists = [big; 4];
         let mut diffs = [[[0f32; 8]; 3]; 4];
         for batch in 0..4 {
             let (idx, off) = (&INDICES[batch], &OFFSETS[batch]);
@@ -745,27 +811,67 @@ mod avx2 {
                     _mm256_mul_ps(dz, dz),
                 ),
             };
-            dists[batch] = lanes(dist);
+            // `minps` returns its second operand when either is NaN.
+            let mut clamped = _mm256_min_ps(dist, big);
+            if batch == 3 {
+                clamped = _mm256_blend_ps::<0b0000_0111>(big, clamped);
+            }
+            keep_smallest(&mut small, clamped);
+            dists[batch] = dist;
             diffs[batch] = [lanes(dx), lanes(dy), lanes(dz)];
         }
-        // Phase 2: the scalar cascade in scan order, skipping the cells that cannot be
-        // inserted (see the SSE2 `scan`); the last five lanes are padding.
+        // Merge the lane positions (halves, then pairs, then neighbours): every lane then
+        // holds the `N` smallest of all 27 cells.
+        let mut other = [big; N];
+        for k in 0..N {
+            other[k] = _mm256_permute2f128_ps::<0x01>(small[k], small[k]);
+        }
+        for &o in &other {
+            keep_smallest(&mut small, o);
+        }
+        for k in 0..N {
+            other[k] = _mm256_permute_ps::<0b01_00_11_10>(small[k]);
+        }
+        for &o in &other {
+            keep_smallest(&mut small, o);
+        }
+        for k in 0..N {
+            other[k] = _mm256_permute_ps::<0b10_11_00_01>(small[k]);
+        }
+        for &o in &other {
+            keep_smallest(&mut small, o);
+        }
         let mut sqdist = [1e6f32; N];
+        for k in 0..N {
+            sqdist[k] = _mm256_cvtss_f32(small[k]);
+        }
+        // The scalar cascade sets `minpos` whenever a distance is strictly below the
+        // running minimum (which starts at 1e6): at the first cell in scan order with the
+        // smallest distance, if that is below 1e6.
         let mut minpos = [0f32; 3];
-        for (batch, (dist, diff)) in dists.iter().zip(&diffs).enumerate() {
-            let v = load_f(dist);
-            let limit = _mm256_set1_ps(sqdist[N - 1]);
-            let below = _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_LT_OQ>(v, limit)) as u32;
-            let mut mask = if batch == 3 { below & 0b111 } else { below };
-            while mask != 0 {
-                let l = mask.trailing_zeros() as usize;
-                mask &= mask - 1;
-                if insert_sorted(&mut sqdist, dist[l]) {
-                    minpos = [diff[0][l], diff[1][l], diff[2][l]];
-                }
+        if sqdist[0] < 1e6 {
+            let mut first = 0u32;
+            for (batch, &dist) in dists.iter().enumerate() {
+                let eq = _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_EQ_OQ>(dist, small[0])) as u32;
+                first |= eq << (8 * batch);
             }
+            let cell = (first & 0x07ff_ffff).trailing_zeros() as usize;
+            let (batch, l) = (cell / 8, cell % 8);
+            let diff = &diffs[batch];
+            minpos = [diff[0][l], diff[1][l], diff[2][l]];
         }
         (sqdist, minpos)
+    }
+
+    /// The SSE2 `keep_smallest` for eight lanes.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn keep_smallest<const N: usize>(small: &mut [__m256; N], mut x: __m256) {
+        for s in small.iter_mut() {
+            let lo = _mm256_min_ps(*s, x);
+            x = _mm256_max_ps(*s, x);
+            *s = lo;
+        }
     }
 
     /// [`crate::noise::worley3`] for f32, eight cells per instruction.
@@ -865,10 +971,10 @@ mod avx2 {
                 for x in abc.iter_mut().flatten() {
                     *x = (rng.next() >> 32) as u32;
                 }
-                let [mut va, mut vb, mut vc] = abc.map(load_u);
+                let [mut va, mut vb, mut vc] = abc.map(|v| load_u(v));
                 bjmix(&mut va, &mut vb, &mut vc);
-                let h = bjfinal3(va, vb, vc).map(lane_i);
-                let [va, vb, vc] = [va, vb, vc].map(lane_i);
+                let h = bjfinal3(va, vb, vc).map(|v| lane_i(v));
+                let [va, vb, vc] = [va, vb, vc].map(|v| lane_i(v));
                 for l in 0..8 {
                     let [mut a, mut b, mut c] = [abc[0][l], abc[1][l], abc[2][l]];
                     crate::hash::bjmix(&mut a, &mut b, &mut c);
