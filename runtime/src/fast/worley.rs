@@ -46,25 +46,7 @@ mod sse {
     use crate::hash::{self, hash3, hash_seed};
     use crate::noise::{WORLEY_CHEBYSHEV, WORLEY_EUCLIDEAN, WORLEY_MANHATTAN, WORLEY_STYLE_SOLID};
 
-    /// `floorfrac` ([`crate::hash::floorfrac`]) for f32 without a libm `floor` call.
-    ///
-    /// `floor(x)` lies in `[-2^31, 2^31)` exactly when `x` does, so the scalar range test is
-    /// `-2^31 <= x < 2^31`. In range, `x as i32` is `trunc(x)` exactly, and `floor(x)` is
-    /// that less one when the truncation is above `x` (negative non-integers, which have
-    /// `|x| < 2^23`, so `t - 1` cannot overflow); then the fraction is `x - float(i)` as in
-    /// the scalar code. Outside the range (and for NaN, where no comparison holds) the scalar
-    /// function returns `(floor(x) as i32, 0)`; there `x` is an integer, infinite or NaN, so
-    /// `floor(x)` is `x` itself (NaN stays NaN) and `x as i32` saturates the same way.
-    #[inline(always)]
-    pub(super) fn floorfrac_f32(x: f32) -> (i32, f32) {
-        if (-2_147_483_648.0..2_147_483_648.0).contains(&x) {
-            let t = x as i32;
-            let i = if (t as f32) > x { t - 1 } else { t };
-            (i, x - i as f32)
-        } else {
-            (x as i32, 0.0)
-        }
-    }
+    pub(super) use crate::fast::perlin::floorfrac_f32;
 
     /// The neighbour offsets `(x, y, z)` of the 27 cells in the scalar scan order (x outer,
     /// z inner), four per batch (`[batch][axis][lane]`); the 28th entry pads the last batch
