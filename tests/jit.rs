@@ -5,7 +5,7 @@ use std::path::Path;
 use std::sync::Arc;
 
 use mxjit::codegen::{CompiledMaterial, OptLevel};
-use mxjit::interp::{Interp, V};
+use mxjit::interp::Interp;
 use mxjit::ir::{self, Request};
 use mxjit::library::Library;
 use mxjit_runtime::ShadingContext;
@@ -44,15 +44,8 @@ fn compiled_probes_match_the_interpreter_bit_for_bit() {
                 cm.eval_into(&ctx, &mut buf);
                 let want = it.eval(&ctx);
                 for (slot, w) in cm.outputs().iter().zip(&want) {
-                    let w: Vec<f32> = match w {
-                        V::F { .. } => w.lanes().to_vec(),
-                        V::I(i) => vec![f32::from_bits(*i as u32)],
-                        V::B(b) => vec![*b as u8 as f32],
-                        V::Shader {
-                            color,
-                            transparency,
-                        } => color.iter().chain(transparency).copied().collect(),
-                        _ => continue,
+                    let Some(w) = w.output_words() else {
+                        continue;
                     };
                     let got = &buf[slot.offset..slot.offset + slot.lanes];
                     if !got.iter().zip(&w).all(|(a, b)| same(*a, *b)) {

@@ -198,20 +198,6 @@ fn same(a: f32, b: f32) -> bool {
     (a.is_nan() && b.is_nan()) || a.to_bits() == b.to_bits()
 }
 
-/// The interpreter's output in the JIT's word layout (None: no lanes).
-fn words(v: &V<f32>) -> Option<Vec<f32>> {
-    Some(match v {
-        V::F { .. } => v.lanes().to_vec(),
-        V::I(i) => vec![f32::from_bits(*i as u32)],
-        V::B(b) => vec![*b as u8 as f32],
-        V::Shader {
-            color,
-            transparency,
-        } => color.iter().chain(transparency).copied().collect(),
-        _ => return None,
-    })
-}
-
 /// The outputs where the JIT's words (`buf`) and the interpreter's values differ, as
 /// messages with every lane's bits.
 fn compare(
@@ -222,7 +208,7 @@ fn compare(
 ) -> Vec<String> {
     let mut out = vec![];
     for (slot, w) in cm.outputs().iter().zip(want) {
-        let Some(w) = words(w) else { continue };
+        let Some(w) = w.output_words() else { continue };
         let got = &buf[slot.offset..slot.offset + slot.lanes];
         if got.len() != w.len() || !got.iter().zip(&w).all(|(a, b)| same(*a, *b)) {
             let mut m = format!("{}: {}: jit", what(), slot.name);

@@ -27,7 +27,7 @@ use std::fmt::Write as _;
 use std::sync::{Arc, OnceLock};
 
 use mxjit::codegen::{CompiledMaterial, OptLevel};
-use mxjit::interp::{Interp, V};
+use mxjit::interp::Interp;
 use mxjit::ir::{self, Request};
 use mxjit::library::nodedef::NodeDef;
 use mxjit::library::{is_closure, Impl, Library};
@@ -830,20 +830,6 @@ fn same(a: f32, b: f32) -> bool {
     (a.is_nan() && b.is_nan()) || a.to_bits() == b.to_bits()
 }
 
-/// The words the JIT writes for an interpreter value (`None`: types without lanes).
-fn words(v: &V<f32>) -> Option<Vec<f32>> {
-    Some(match v {
-        V::F { .. } => v.lanes().to_vec(),
-        V::I(i) => vec![f32::from_bits(*i as u32)],
-        V::B(b) => vec![*b as u8 as f32],
-        V::Shader {
-            color,
-            transparency,
-        } => color.iter().chain(transparency).copied().collect(),
-        _ => return None,
-    })
-}
-
 /// A different value of the same type, for changing run-time parameters.
 fn other_value(v: &Value) -> Value {
     match v {
@@ -955,7 +941,7 @@ fn run_case(case: &Case, stats: &RefCell<Stats>) -> Result<(), TestCaseError> {
                 let mut st = stats.borrow_mut();
                 st.evaluations += 1;
                 for (slot, w) in cm.outputs().iter().zip(&want) {
-                    let Some(w) = words(w) else { continue };
+                    let Some(w) = w.output_words() else { continue };
                     st.outputs_compared += 1;
                     let got = &buf[slot.offset..slot.offset + slot.lanes];
                     if got.len() != w.len() || !got.iter().zip(&w).all(|(a, b)| same(*a, *b)) {

@@ -86,17 +86,10 @@ fn same(a: f32, b: f32) -> bool {
 /// The words the JIT must write for an interpreter value in a slot of `lanes` words; `None`
 /// for a value that has no words (a string).
 fn expected_words(v: &V<'_, f32>, lanes: usize, shader_typed: bool) -> Option<Vec<f32>> {
-    Some(match v {
-        V::F { .. } => v.lanes().to_vec(),
-        V::I(i) => vec![f32::from_bits(*i as u32)],
-        V::B(b) => vec![*b as u8 as f32],
-        V::Shader {
-            color,
-            transparency,
-        } => color.iter().chain(transparency).copied().collect(),
-        V::Null if shader_typed => vec![0.0; lanes],
-        V::Null | V::S(_) => return None,
-    })
+    match v {
+        V::Null if shader_typed => Some(vec![0.0; lanes]),
+        _ => v.output_words(),
+    }
 }
 
 #[derive(Default)]

@@ -157,6 +157,27 @@ impl<'g, R: Real> V<'g, R> {
         })
     }
 
+    /// The value in the word layout of a compiled material's result buffer
+    /// ([`crate::codegen::OutputSlot`]): lanes rounded to f32, an integer's i32 bits
+    /// (`f32::from_bits`), a boolean 1.0 or 0.0, a shader's color then transparency; `None`
+    /// for values with no lanes (strings, no value).
+    pub fn output_words(&self) -> Option<Vec<f32>> {
+        Some(match self {
+            V::F { .. } => self.lanes().iter().map(|x| x.to_f64() as f32).collect(),
+            V::I(i) => vec![f32::from_bits(*i as u32)],
+            V::B(b) => vec![*b as u8 as f32],
+            V::Shader {
+                color,
+                transparency,
+            } => color
+                .iter()
+                .chain(transparency)
+                .map(|x| x.to_f64() as f32)
+                .collect(),
+            V::S(_) | V::Null => return None,
+        })
+    }
+
     /// Converts a document value that borrows nothing (not a string).
     pub fn from_owned(v: &Value) -> Option<V<'static, R>> {
         Some(match v {

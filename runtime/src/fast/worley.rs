@@ -1005,8 +1005,6 @@ mod avx2 {
 mod tests {
     use super::*;
     use crate::noise;
-    use std::hint::black_box;
-    use std::time::Instant;
 
     /// Same bits, or both NaN.
     fn same(a: f32, b: f32) -> bool {
@@ -1282,91 +1280,5 @@ mod tests {
             }
         }
         println!("worley3_f32: tie/edge comparisons: {}", n.report());
-    }
-
-    /// A rough timing print (not an assertion). Run in release:
-    /// `cargo test -p mxjit-runtime --release fast -- --ignored --nocapture`.
-    #[test]
-    #[ignore]
-    fn worley3_timing() {
-        let mut rng = Rng(0xdead_beef_cafe_f00d);
-        let pts: Vec<[f32; 3]> = (0..20_000)
-            .map(|_| [rng.uniform(100.0), rng.uniform(100.0), rng.uniform(100.0)])
-            .collect();
-        /// The best of `reps` passes over `pts`, in ns per call.
-        fn time(pts: &[[f32; 3]], reps: usize, f: impl Fn([f32; 3]) -> f32) -> f64 {
-            let mut best = f64::INFINITY;
-            for _ in 0..reps {
-                let t = Instant::now();
-                let mut acc = 0f32;
-                for &p in pts {
-                    acc += f(black_box(p));
-                }
-                black_box(acc);
-                best = best.min(t.elapsed().as_nanos() as f64 / pts.len() as f64);
-            }
-            best
-        }
-        let reps = 7;
-        #[cfg(target_arch = "x86_64")]
-        let avx2 = has_avx2("worley3_timing");
-        /// Scalar, SSE2, AVX2 (NaN when not run) and dispatcher times for `N` features.
-        fn row<const N: usize>(
-            pts: &[[f32; 3]],
-            reps: usize,
-            avx2: bool,
-            style: i32,
-            metric: i32,
-        ) -> [f64; 4] {
-            let s = time(pts, reps, |p| {
-                noise::worley3::<f32, N>(p, 1.0, style, metric)[N - 1]
-            });
-            let d = time(pts, reps, |p| {
-                worley3_f32::<N>(p, 1.0, style, metric)[N - 1]
-            });
-            #[cfg(target_arch = "x86_64")]
-            {
-                let f = time(pts, reps, |p| {
-                    sse::worley3::<N>(p, 1.0, style, metric)[N - 1]
-                });
-                let a = if avx2 {
-                    // SAFETY: the CPU has AVX2 (checked by the caller).
-                    time(
-                        pts,
-                        reps,
-                        |p| unsafe { avx2::worley3::<N>(p, 1.0, style, metric) }[N - 1],
-                    )
-                } else {
-                    f64::NAN
-                };
-                [s, f, a, d]
-            }
-            #[cfg(not(target_arch = "x86_64"))]
-            {
-                let _ = avx2;
-                [s, f64::NAN, f64::NAN, d]
-            }
-        }
-        #[cfg(not(target_arch = "x86_64"))]
-        let avx2 = false;
-        for (name, style, metric) in [
-            ("euclidean", 0, 0),
-            ("solid", 1, 0),
-            ("manhattan", 0, 2),
-            ("chebyshev", 0, 3),
-        ] {
-            for (n, [s, f, a, d]) in [
-                (1, row::<1>(&pts, reps, avx2, style, metric)),
-                (3, row::<3>(&pts, reps, avx2, style, metric)),
-            ] {
-                println!(
-                    "worley3 {name} N={n}: scalar {s:.1} ns, SSE2 {f:.1} ns ({:.2}x), \
-                     AVX2 {a:.1} ns ({:.2}x, {:.2}x over SSE2), dispatcher {d:.1} ns",
-                    s / f,
-                    s / a,
-                    f / a
-                );
-            }
-        }
     }
 }
