@@ -143,3 +143,41 @@ fn compiled_materials_are_independent() {
     drop(a);
     assert_eq!(eval(&kept).to_bits(), before.to_bits());
 }
+
+/// A parameter value of the wrong type or lane count is an error, never a write past the
+/// parameter.
+#[test]
+fn set_param_checks_type_and_lanes() {
+    use mxjit::types::{Type, Value};
+    let text = r#"<?xml version="1.0"?><materialx version="1.39">
+      <multiply name="m" type="color3"><input name="in1" type="color3" value="1, 2, 3" /><input name="in2" type="float" value="2" /></multiply>
+      <output name="out" type="color3" nodename="m" />
+    </materialx>"#;
+    let doc = Arc::new(mxjit::front::load_str(text, "t.mtlx", &Default::default()).unwrap());
+    let lib = Library::stdlib().for_document(&doc).unwrap();
+    let opts = ir::BuildOptions {
+        params: vec!["m/in1".into(), "m/in2".into()],
+        ..Default::default()
+    };
+    let g = ir::build(&lib, &doc, &Request::All, &opts).unwrap();
+    let mut cm = CompiledMaterial::compile(&g, OptLevel::Speed).unwrap();
+    let i1 = g.params.iter().position(|p| p.name == "m/in1").unwrap();
+    let i2 = g.params.iter().position(|p| p.name == "m/in2").unwrap();
+    assert!(cm
+        .set_param(i1, &Value::Floats(Type::Color3, vec![1.0]))
+        .is_err());
+    assert!(cm
+        .set_param(i1, &Value::Floats(Type::Float, vec![1.0]))
+        .is_err());
+    assert!(cm.set_param(i2, &Value::Integer(3)).is_err());
+    assert!(cm
+        .set_param(9, &Value::Floats(Type::Float, vec![1.0]))
+        .is_err());
+    cm.set_param(i1, &Value::Floats(Type::Color3, vec![0.5, 1.0, 1.5]))
+        .unwrap();
+    cm.set_param(i2, &Value::Floats(Type::Float, vec![4.0]))
+        .unwrap();
+    let mut out = [0f32; 3];
+    cm.eval_into(&ShadingContext::default(), &mut out);
+    assert_eq!(out, [2.0, 4.0, 6.0]);
+}

@@ -145,10 +145,18 @@ impl CompiledMaterial {
                 ),
             });
         }
-        let off = self.param_offsets[index];
-        for (k, w) in param_words(value).into_iter().enumerate() {
-            self.params[off + k] = w;
+        let words = param_words(value);
+        let want = kernel::Kind::of_result(ty).words();
+        if words.len() != want {
+            return Err(CodegenError {
+                message: format!(
+                    "parameter {index} is {ty} ({want} lanes); the value has {}",
+                    words.len()
+                ),
+            });
         }
+        let off = self.param_offsets[index];
+        self.params[off..off + want].copy_from_slice(&words);
         Ok(())
     }
 
@@ -176,6 +184,9 @@ impl CompiledMaterial {
 
     /// Evaluates at every point of `ctxs`; the results of point `i` go to
     /// `out[i * lanes()..(i + 1) * lanes()]`. Does not allocate.
+    ///
+    /// # Panics
+    /// If `out` is shorter than `ctxs.len() * lanes()`.
     pub fn eval_batch(&self, ctxs: &[ShadingContext], out: &mut [f32]) {
         assert!(
             out.len() >= ctxs.len() * self.lanes,
@@ -198,6 +209,9 @@ impl CompiledMaterial {
 
     /// Evaluates at `ctx` into `out` (at least [`CompiledMaterial::lanes`] long); does not
     /// allocate.
+    ///
+    /// # Panics
+    /// If `out` is shorter than [`CompiledMaterial::lanes`].
     pub fn eval_into(&self, ctx: &ShadingContext, out: &mut [f32]) {
         assert!(out.len() >= self.lanes, "result buffer too short");
         // SAFETY: `entry` has the `Entry` signature (built in jit.rs); it reads the context's
