@@ -570,7 +570,10 @@ impl FunctionCx<'_, '_> {
                 .iter()
                 .map(|a| self.graph.nodes[a.0 as usize].ty.clone())
                 .collect(),
+            arg_words: off,
+            result: Kind::of_result(ty),
         };
+        let result = node.result.clone();
         let at = self.kernels.len() * std::mem::size_of::<KernelNode>();
         let node_addr = self.b.ins().iadd_imm_u(self.kernels_ptr, at as i64);
         self.kernels.push(node);
@@ -580,7 +583,7 @@ impl FunctionCx<'_, '_> {
         self.b
             .ins()
             .call(callee, &[node_addr, ctx, args_addr, out_addr]);
-        Ok(self.load_words(&Kind::of_result(ty), out_addr, 0))
+        Ok(self.load_words(&result, out_addr, 0))
     }
 
     /// Lane `i` of a float value; one-lane values broadcast (FA variants).

@@ -73,6 +73,10 @@ pub(super) struct KernelNode {
     /// Argument layouts, each at a word offset of the argument buffer.
     pub(super) args: Vec<(Kind, usize)>,
     pub(super) tys: Vec<Type>,
+    /// Words of the argument buffer the layouts cover.
+    pub(super) arg_words: usize,
+    /// The result's layout (`Kind::of_result(ty)`).
+    pub(super) result: Kind,
 }
 
 /// Reads a value of layout `kind` from `words`.
@@ -136,14 +140,8 @@ pub(super) unsafe extern "C" fn kernel_f32(
 ) {
     // SAFETY: guaranteed by the caller (the generated code passes its own buffers).
     let (node, ctx) = unsafe { (&*node, &*ctx) };
-    let total: usize = node
-        .args
-        .iter()
-        .map(|(k, o)| o + k.words())
-        .max()
-        .unwrap_or(0);
     // SAFETY: the buffer holds every argument's words.
-    let words = unsafe { std::slice::from_raw_parts(args, total) };
+    let words = unsafe { std::slice::from_raw_parts(args, node.arg_words) };
     let n = node.args.len().min(MAX_ARGS);
     let mut vals = [const { MaybeUninit::<V<'_, f32>>::uninit() }; MAX_ARGS];
     let mut tys = [const { MaybeUninit::<&Type>::uninit() }; MAX_ARGS];
@@ -166,8 +164,7 @@ pub(super) unsafe extern "C" fn kernel_f32(
         ctx,
     };
     let v = (node.eval)(node.op, &cx);
-    let kind = Kind::of_result(&node.ty);
     // SAFETY: the caller reserved the result's words.
-    let out = unsafe { std::slice::from_raw_parts_mut(out, kind.words()) };
-    write(&kind, &v, out);
+    let out = unsafe { std::slice::from_raw_parts_mut(out, node.result.words()) };
+    write(&node.result, &v, out);
 }
