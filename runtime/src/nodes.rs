@@ -297,7 +297,7 @@ pub fn worleynoise2d_vector3<T: Real>(texcoord: [T; 2], jitter: T, style: i32) -
     worley2(texcoord, jitter, style, WORLEY_EUCLIDEAN)
 }
 
-/// `worleynoise3d` float (metric 0): [`worley3`] with one feature.
+/// `worleynoise3d` float (metric 0): [`crate::noise::worley3`] with one feature.
 pub fn worleynoise3d_float<T: Real>(position: [T; 3], jitter: T, style: i32) -> T {
     worleynoise3d_float_with::<T, Scalar>(position, jitter, style)
 }
@@ -311,7 +311,7 @@ pub fn worleynoise3d_float_with<T: Real, L: Leaves<T>>(
     L::worley3::<1>(position, jitter, style, WORLEY_EUCLIDEAN)[0]
 }
 
-/// `worleynoise3d` vector2 (metric 0): [`worley3`] with two features.
+/// `worleynoise3d` vector2 (metric 0): [`crate::noise::worley3`] with two features.
 pub fn worleynoise3d_vector2<T: Real>(position: [T; 3], jitter: T, style: i32) -> [T; 2] {
     worleynoise3d_vector2_with::<T, Scalar>(position, jitter, style)
 }
@@ -325,7 +325,7 @@ pub fn worleynoise3d_vector2_with<T: Real, L: Leaves<T>>(
     L::worley3(position, jitter, style, WORLEY_EUCLIDEAN)
 }
 
-/// `worleynoise3d` vector3 (metric 0): [`worley3`] with three features.
+/// `worleynoise3d` vector3 (metric 0): [`crate::noise::worley3`] with three features.
 pub fn worleynoise3d_vector3<T: Real>(position: [T; 3], jitter: T, style: i32) -> [T; 3] {
     worleynoise3d_vector3_with::<T, Scalar>(position, jitter, style)
 }

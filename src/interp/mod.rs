@@ -2,7 +2,7 @@
 //!
 //! One forward pass over the graph's nodes (arguments precede users). Constants are
 //! converted once; run-time parameters can change between evaluations without a rebuild.
-//! Node semantics live in `ops/`, one file per node family, behind [`ops::eval`]; the JIT
+//! Node semantics live in `ops/`, one file per node family, behind `ops::eval`; the JIT
 //! reproduces the f32 results exactly.
 
 pub(crate) mod ops;

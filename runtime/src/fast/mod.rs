@@ -1,8 +1,9 @@
-//! Fast f32 paths of the noise functions: SSE2 versions of Perlin and Worley noise that
-//! compute several lattice corners or cells per instruction. Each is bit-identical to the
+//! Fast f32 paths of the noise functions: SSE2 Perlin (four lattice corners per
+//! instruction), AVX2 fbm (eight octaves per instruction) and SSE2/AVX2 Worley (four or eight
+//! cells per instruction), AVX2 chosen at run time. Each is bit-identical to the
 //! scalar generic function it replaces (tested here over random and extreme inputs, and
 //! end to end by the JIT's differential tests). The JIT's node entries (abi.rs) use them
-//! through [`FastNoise`]; the interpreter keeps the scalar functions as the reference.
+//! through [`Fast`]; the interpreter keeps the scalar functions as the reference.
 
 pub mod perlin;
 pub mod worley;
