@@ -129,19 +129,7 @@ fn testsuite_items(limit: usize) -> Option<(Vec<Item>, usize)> {
     let mut pbr = Library::stdlib();
     pbr.add_folder(&shared.join("reference/pbr"), &LoadOptions::default())
         .expect("reference/pbr");
-    let mut files = vec![];
-    let mut stack = vec![suite.clone()];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(&d).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                stack.push(p);
-            } else if p.extension().is_some_and(|x| x == "mtlx") {
-                files.push(p);
-            }
-        }
-    }
-    files.sort();
+    let files = mxjit::front::mtlx_files(&suite).unwrap();
     let (mut items, mut rejected) = (vec![], 0);
     for f in files {
         let rel = f.strip_prefix(&suite).unwrap().display().to_string();

@@ -100,6 +100,22 @@ ops! {
     VolumeMaterial = "volumematerial",
 }
 
+impl Op {
+    /// The texture, convolution and bump ops: neither evaluator implements them yet
+    /// (issue 5), so graphs that use them are left out of the evaluation tests.
+    pub const TEXTURE_AND_CONVOLUTION: &'static [Op] = &[
+        Op::Image,
+        Op::TiledImage,
+        Op::LatLongImage,
+        Op::HexTiledImage,
+        Op::TriplanarProjection,
+        Op::HexTiledNormalMap,
+        Op::Blur,
+        Op::HeightToNormal,
+        Op::Bump,
+    ];
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

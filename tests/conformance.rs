@@ -44,17 +44,7 @@ use mxjit_runtime::ShadingContext;
 const N: usize = 32;
 
 /// Ops the interpreter leaves to a later issue: outputs that use them are out of scope here.
-const TEXTURE_AND_CONVOLUTION: &[Op] = &[
-    Op::Image,
-    Op::TiledImage,
-    Op::LatLongImage,
-    Op::HexTiledImage,
-    Op::TriplanarProjection,
-    Op::HexTiledNormalMap,
-    Op::Blur,
-    Op::HeightToNormal,
-    Op::Bump,
-];
+const TEXTURE_AND_CONVOLUTION: &[Op] = Op::TEXTURE_AND_CONVOLUTION;
 
 /// Reference bugs: outputs whose reference bake is wrong, with the evidence. Each entry is
 /// (document relative to testsuite/stdlib without .mtlx, output path). Empty: no reference

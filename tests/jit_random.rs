@@ -50,17 +50,7 @@ const MAX_NODES: usize = 60;
 // ------------------------------------------------------------------------------------------
 
 /// Texture, convolution and bump nodes: not part of the random graphs.
-const EXCLUDED: &[Op] = &[
-    Op::Image,
-    Op::TiledImage,
-    Op::LatLongImage,
-    Op::HexTiledImage,
-    Op::TriplanarProjection,
-    Op::HexTiledNormalMap,
-    Op::Blur,
-    Op::HeightToNormal,
-    Op::Bump,
-];
+const EXCLUDED: &[Op] = Op::TEXTURE_AND_CONVOLUTION;
 
 struct Pool {
     lib: Library,

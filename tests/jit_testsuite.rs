@@ -37,18 +37,8 @@ use mxjit_runtime::ShadingContext;
 
 const N: usize = 32;
 
-/// Ops the interpreter leaves to a later issue (as in tests/conformance.rs).
-const TEXTURE_AND_CONVOLUTION: &[Op] = &[
-    Op::Image,
-    Op::TiledImage,
-    Op::LatLongImage,
-    Op::HexTiledImage,
-    Op::TriplanarProjection,
-    Op::HexTiledNormalMap,
-    Op::Blur,
-    Op::HeightToNormal,
-    Op::Bump,
-];
+/// Ops the interpreter leaves to a later issue.
+const TEXTURE_AND_CONVOLUTION: &[Op] = Op::TEXTURE_AND_CONVOLUTION;
 
 fn shared() -> Option<PathBuf> {
     let p = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../shared"));
@@ -63,20 +53,7 @@ fn shared() -> Option<PathBuf> {
 }
 
 fn documents(dir: &Path) -> Vec<PathBuf> {
-    let mut files = vec![];
-    let mut stack = vec![dir.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(&d).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                stack.push(p);
-            } else if p.extension().is_some_and(|x| x == "mtlx") {
-                files.push(p);
-            }
-        }
-    }
-    files.sort();
-    files
+    mxjit::front::mtlx_files(dir).unwrap()
 }
 
 fn same(a: f32, b: f32) -> bool {

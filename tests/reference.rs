@@ -74,19 +74,7 @@ fn every_testsuite_document_checks() {
     let opts = LoadOptions::default();
     let base = library(&shared, &opts);
     let stdlib_only = Library::stdlib();
-    let mut files = vec![];
-    let mut stack = vec![shared.join("testsuite/stdlib")];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(d).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                stack.push(p);
-            } else if p.extension().is_some_and(|x| x == "mtlx") {
-                files.push(p);
-            }
-        }
-    }
-    files.sort();
+    let files = mxjit::front::mtlx_files(&shared.join("testsuite/stdlib")).unwrap();
     let (mut ok_plain, mut ok_pbr, mut rejected) = (0, 0, 0);
     let mut failures = vec![];
     for f in &files {

@@ -37,6 +37,24 @@ impl Default for LoadOptions {
 /// File names that name the built-in library: including them is a no-op (it is always loaded).
 const BUILTIN_INCLUDES: &[&str] = &["stdlib_defs.mtlx", "stdlib_ng.mtlx"];
 
+/// Every `.mtlx` file below `dir` (recursively), sorted by path.
+pub fn mtlx_files(dir: &Path) -> std::io::Result<Vec<PathBuf>> {
+    let mut files = vec![];
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for entry in std::fs::read_dir(&d)? {
+            let p = entry?.path();
+            if p.is_dir() {
+                stack.push(p);
+            } else if p.extension().and_then(|s| s.to_str()) == Some("mtlx") {
+                files.push(p);
+            }
+        }
+    }
+    files.sort();
+    Ok(files)
+}
+
 /// Loads a document from a file, merging its includes and upgrading it to 1.39.
 pub fn load_file(path: &Path, opts: &LoadOptions) -> Result<Document> {
     let mut chain = vec![];

@@ -272,30 +272,17 @@ impl Library {
 
     /// Loads every `.mtlx` file below `dir` (sorted by path) as library definitions.
     pub fn add_folder(&mut self, dir: &Path, opts: &LoadOptions) -> Result<()> {
-        let mut files = vec![];
-        let mut stack = vec![dir.to_path_buf()];
-        while let Some(d) = stack.pop() {
-            let rd = std::fs::read_dir(&d).map_err(|e| {
-                Diagnostic::new(
-                    crate::diag::Span {
-                        file: Arc::from(d.display().to_string()),
-                        line: 0,
-                        col: 0,
-                    },
-                    "",
-                    format!("cannot read library folder {}: {e}", d.display()),
-                )
-            })?;
-            for entry in rd.flatten() {
-                let p = entry.path();
-                if p.is_dir() {
-                    stack.push(p);
-                } else if p.extension().and_then(|s| s.to_str()) == Some("mtlx") {
-                    files.push(p);
-                }
-            }
-        }
-        files.sort();
+        let mut files = front::mtlx_files(dir).map_err(|e| {
+            Diagnostic::new(
+                crate::diag::Span {
+                    file: Arc::from(dir.display().to_string()),
+                    line: 0,
+                    col: 0,
+                },
+                "",
+                format!("cannot read library folder {}: {e}", dir.display()),
+            )
+        })?;
         // Definition files first, then nodegraph files, as MaterialX libraries are laid out.
         files.sort_by_key(|p| !p.to_string_lossy().ends_with("_defs.mtlx"));
         for f in files {
