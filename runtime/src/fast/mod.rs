@@ -6,6 +6,7 @@
 //! through [`Fast`]; the interpreter keeps the scalar functions as the reference.
 
 pub mod perlin;
+mod simd;
 pub mod worley;
 
 use crate::noise::{self, Leaves};

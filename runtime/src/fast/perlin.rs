@@ -90,37 +90,11 @@ pub fn fbm3_vec3_by_octave(p: [f32; 3], octaves: i32, lacunarity: f32, diminish:
 pub mod avx2 {
     use core::arch::x86_64::*;
 
+    use crate::fast::simd::avx2::bjfinal;
     use crate::hash::hash_seed;
 
     /// The scalar normalisation factor (`T::lit(0.9820)`).
     const SCALE3D: f32 = 0.9820f64 as f32;
-
-    /// `x.rotate_left(K)` per lane.
-    #[inline]
-    #[target_feature(enable = "avx2")]
-    fn rotl<const K: i32, const R: i32>(x: __m256i) -> __m256i {
-        _mm256_or_si256(_mm256_slli_epi32::<K>(x), _mm256_srli_epi32::<R>(x))
-    }
-
-    /// [`crate::hash::bjfinal`] per lane.
-    #[inline]
-    #[target_feature(enable = "avx2")]
-    fn bjfinal(mut a: __m256i, mut b: __m256i, mut c: __m256i) -> __m256i {
-        c = _mm256_xor_si256(c, b);
-        c = _mm256_sub_epi32(c, rotl::<14, 18>(b));
-        a = _mm256_xor_si256(a, c);
-        a = _mm256_sub_epi32(a, rotl::<11, 21>(c));
-        b = _mm256_xor_si256(b, a);
-        b = _mm256_sub_epi32(b, rotl::<25, 7>(a));
-        c = _mm256_xor_si256(c, b);
-        c = _mm256_sub_epi32(c, rotl::<16, 16>(b));
-        a = _mm256_xor_si256(a, c);
-        a = _mm256_sub_epi32(a, rotl::<4, 28>(c));
-        b = _mm256_xor_si256(b, a);
-        b = _mm256_sub_epi32(b, rotl::<14, 18>(a));
-        c = _mm256_xor_si256(c, b);
-        _mm256_sub_epi32(c, rotl::<24, 8>(b))
-    }
 
     /// `mask ? b : a` bitwise.
     #[inline]
@@ -320,38 +294,9 @@ mod sse {
     use core::arch::x86_64::*;
 
     use super::floorfrac_f32;
+    use crate::fast::simd::sse::bjfinal;
     use crate::hash::hash_seed;
     use crate::noise::{fade, trilerp};
-
-    /// `x.rotate_left(K)` per lane.
-    #[inline(always)]
-    fn rotl<const K: i32, const R: i32>(x: __m128i) -> __m128i {
-        // SAFETY: SSE2 is part of the x86_64 baseline.
-        unsafe { _mm_or_si128(_mm_slli_epi32::<K>(x), _mm_srli_epi32::<R>(x)) }
-    }
-
-    /// `bjfinal(a, b, c)` ([`crate::hash::bjfinal`]) per lane.
-    #[inline(always)]
-    fn bjfinal(mut a: __m128i, mut b: __m128i, mut c: __m128i) -> __m128i {
-        // SAFETY: SSE2 is part of the x86_64 baseline; the ops are the scalar ones, wrapping.
-        unsafe {
-            c = _mm_xor_si128(c, b);
-            c = _mm_sub_epi32(c, rotl::<14, 18>(b));
-            a = _mm_xor_si128(a, c);
-            a = _mm_sub_epi32(a, rotl::<11, 21>(c));
-            b = _mm_xor_si128(b, a);
-            b = _mm_sub_epi32(b, rotl::<25, 7>(a));
-            c = _mm_xor_si128(c, b);
-            c = _mm_sub_epi32(c, rotl::<16, 16>(b));
-            a = _mm_xor_si128(a, c);
-            a = _mm_sub_epi32(a, rotl::<4, 28>(c));
-            b = _mm_xor_si128(b, a);
-            b = _mm_sub_epi32(b, rotl::<14, 18>(a));
-            c = _mm_xor_si128(c, b);
-            c = _mm_sub_epi32(c, rotl::<24, 8>(b));
-        }
-        c
-    }
 
     /// `mask ? b : a` bitwise.
     #[inline(always)]

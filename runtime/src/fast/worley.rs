@@ -47,6 +47,7 @@ mod sse {
     use crate::noise::{WORLEY_CHEBYSHEV, WORLEY_EUCLIDEAN, WORLEY_MANHATTAN, WORLEY_STYLE_SOLID};
 
     pub(super) use crate::fast::perlin::floorfrac_f32;
+    use crate::fast::simd::sse::{bjfinal_rest, rotl, rotl16};
 
     /// The neighbour offsets `(x, y, z)` of the 27 cells in the scalar scan order (x outer,
     /// z inner), four per batch (`[batch][axis][lane]`); the 28th entry pads the last batch
@@ -66,21 +67,6 @@ mod sse {
 
     /// [`scan_offsets`], evaluated once.
     static OFFSETS: [[[i32; 4]; 3]; 7] = scan_offsets();
-
-    /// `x.rotate_left(K)` per lane (`R == 32 - K`).
-    #[inline(always)]
-    fn rotl<const K: i32, const R: i32>(x: __m128i) -> __m128i {
-        // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
-        unsafe { _mm_or_si128(_mm_slli_epi32::<K>(x), _mm_srli_epi32::<R>(x)) }
-    }
-
-    /// `x.rotate_left(16)` per lane: swapping the 16-bit halves of each 32-bit lane is two
-    /// shuffles instead of two shifts and an or.
-    #[inline(always)]
-    fn rotl16(x: __m128i) -> __m128i {
-        // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
-        unsafe { _mm_shufflehi_epi16::<0b10_11_00_01>(_mm_shufflelo_epi16::<0b10_11_00_01>(x)) }
-    }
 
     /// `bjmix(a, b, c)` ([`crate::hash::bjmix`]) per lane, wrapping like the scalar code.
     #[inline(always)]
@@ -128,25 +114,6 @@ mod sse {
                 bjfinal_rest(a2, b, c),
             ]
         }
-    }
-
-    /// The steps of `bjfinal` after the second (`a ^= c; a -= rotl(c, 11)`); returns `c`.
-    #[inline(always)]
-    fn bjfinal_rest(mut a: __m128i, mut b: __m128i, mut c: __m128i) -> __m128i {
-        // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
-        unsafe {
-            b = _mm_xor_si128(b, a);
-            b = _mm_sub_epi32(b, rotl::<25, 7>(a));
-            c = _mm_xor_si128(c, b);
-            c = _mm_sub_epi32(c, rotl16(b));
-            a = _mm_xor_si128(a, c);
-            a = _mm_sub_epi32(a, rotl::<4, 28>(c));
-            b = _mm_xor_si128(b, a);
-            b = _mm_sub_epi32(b, rotl::<14, 18>(a));
-            c = _mm_xor_si128(c, b);
-            c = _mm_sub_epi32(c, rotl::<24, 8>(b));
-        }
-        c
     }
 
     /// `floor_i32(f32::from_i32(k))` per lane: the lattice key `cell_vec3_3` derives from
@@ -533,6 +500,7 @@ mod avx2 {
     use core::arch::x86_64::*;
 
     use super::sse::{self, floorfrac_f32};
+    use crate::fast::simd::avx2::{bjfinal_rest, rotl, rotl_bytes};
     use crate::hash::hash_seed;
     use crate::noise::{WORLEY_CHEBYSHEV, WORLEY_EUCLIDEAN, WORLEY_MANHATTAN};
 
@@ -570,29 +538,6 @@ mod avx2 {
 
     /// [`scan_offsets`], evaluated once.
     static OFFSETS: [[[f32; 8]; 3]; 4] = scan_offsets();
-
-    /// `x.rotate_left(K)` per lane (`R == 32 - K`).
-    #[inline]
-    #[target_feature(enable = "avx2")]
-    fn rotl<const K: i32, const R: i32>(x: __m256i) -> __m256i {
-        _mm256_or_si256(_mm256_slli_epi32::<K>(x), _mm256_srli_epi32::<R>(x))
-    }
-
-    /// `x.rotate_left(8 * K)` per lane for `K` in 1..=3: one byte shuffle (`vpshufb`;
-    /// destination byte `j` of each lane takes source byte `(j - K) mod 4`).
-    #[inline]
-    #[target_feature(enable = "avx2")]
-    fn rotl_bytes<const K: i8>(x: __m256i) -> __m256i {
-        let i = |j: i8| (j & !3) | ((j - K) & 3);
-        #[rustfmt::skip]
-        let ctl = _mm256_setr_epi8(
-            i(0), i(1), i(2), i(3), i(4), i(5), i(6), i(7),
-            i(8), i(9), i(10), i(11), i(12), i(13), i(14), i(15),
-            i(0), i(1), i(2), i(3), i(4), i(5), i(6), i(7),
-            i(8), i(9), i(10), i(11), i(12), i(13), i(14), i(15),
-        );
-        _mm256_shuffle_epi8(x, ctl)
-    }
 
     /// `bjmix(a, b, c)` ([`crate::hash::bjmix`]) per lane, wrapping like the scalar code.
     #[inline]
@@ -635,22 +580,6 @@ mod avx2 {
             bjfinal_rest(a1, b, c),
             bjfinal_rest(a2, b, c),
         ]
-    }
-
-    /// The steps of `bjfinal` after the second (`a ^= c; a -= rotl(c, 11)`); returns `c`.
-    #[inline]
-    #[target_feature(enable = "avx2")]
-    fn bjfinal_rest(mut a: __m256i, mut b: __m256i, mut c: __m256i) -> __m256i {
-        b = _mm256_xor_si256(b, a);
-        b = _mm256_sub_epi32(b, rotl::<25, 7>(a));
-        c = _mm256_xor_si256(c, b);
-        c = _mm256_sub_epi32(c, rotl_bytes::<2>(b));
-        a = _mm256_xor_si256(a, c);
-        a = _mm256_sub_epi32(a, rotl::<4, 28>(c));
-        b = _mm256_xor_si256(b, a);
-        b = _mm256_sub_epi32(b, rotl::<14, 18>(a));
-        c = _mm256_xor_si256(c, b);
-        _mm256_sub_epi32(c, rotl_bytes::<3>(b))
     }
 
     /// `bits_to_01::<f32>(h)` per lane: `(h as f32) / 4294967296.0`.

@@ -1,0 +1,111 @@
+//! The SIMD hash steps (Bob Jenkins' lookup3 `bjfinal`, rotations) shared by the fast
+//! Perlin and Worley paths: the scalar integer operations of [`crate::hash`], lane for lane.
+
+/// SSE2 (the x86_64 baseline).
+#[cfg(target_arch = "x86_64")]
+pub(crate) mod sse {
+    use core::arch::x86_64::*;
+
+    /// `x.rotate_left(K)` per lane (`R == 32 - K`).
+    #[inline(always)]
+    pub(crate) fn rotl<const K: i32, const R: i32>(x: __m128i) -> __m128i {
+        // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
+        unsafe { _mm_or_si128(_mm_slli_epi32::<K>(x), _mm_srli_epi32::<R>(x)) }
+    }
+
+    /// `x.rotate_left(16)` per lane: swapping the 16-bit halves of each 32-bit lane is two
+    /// shuffles instead of two shifts and an or.
+    #[inline(always)]
+    pub(crate) fn rotl16(x: __m128i) -> __m128i {
+        // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
+        unsafe { _mm_shufflehi_epi16::<0b10_11_00_01>(_mm_shufflelo_epi16::<0b10_11_00_01>(x)) }
+    }
+
+    /// [`crate::hash::bjfinal`] per lane.
+    #[inline(always)]
+    pub(crate) fn bjfinal(mut a: __m128i, b: __m128i, mut c: __m128i) -> __m128i {
+        // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
+        unsafe {
+            c = _mm_xor_si128(c, b);
+            c = _mm_sub_epi32(c, rotl::<14, 18>(b));
+            a = _mm_xor_si128(a, c);
+            a = _mm_sub_epi32(a, rotl::<11, 21>(c));
+        }
+        bjfinal_rest(a, b, c)
+    }
+
+    /// The steps of `bjfinal` after the second (`a ^= c; a -= rotl(c, 11)`); returns `c`.
+    #[inline(always)]
+    pub(crate) fn bjfinal_rest(mut a: __m128i, mut b: __m128i, mut c: __m128i) -> __m128i {
+        // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
+        unsafe {
+            b = _mm_xor_si128(b, a);
+            b = _mm_sub_epi32(b, rotl::<25, 7>(a));
+            c = _mm_xor_si128(c, b);
+            c = _mm_sub_epi32(c, rotl16(b));
+            a = _mm_xor_si128(a, c);
+            a = _mm_sub_epi32(a, rotl::<4, 28>(c));
+            b = _mm_xor_si128(b, a);
+            b = _mm_sub_epi32(b, rotl::<14, 18>(a));
+            c = _mm_xor_si128(c, b);
+            c = _mm_sub_epi32(c, rotl::<24, 8>(b));
+        }
+        c
+    }
+}
+
+/// AVX2 (detected at run time by the callers).
+#[cfg(target_arch = "x86_64")]
+pub(crate) mod avx2 {
+    use core::arch::x86_64::*;
+
+    /// `x.rotate_left(K)` per lane (`R == 32 - K`).
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub(crate) fn rotl<const K: i32, const R: i32>(x: __m256i) -> __m256i {
+        _mm256_or_si256(_mm256_slli_epi32::<K>(x), _mm256_srli_epi32::<R>(x))
+    }
+
+    /// `x.rotate_left(8 * K)` per lane for `K` in 1..=3: one byte shuffle (`vpshufb`;
+    /// destination byte `j` of each lane takes source byte `(j - K) mod 4`).
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub(crate) fn rotl_bytes<const K: i8>(x: __m256i) -> __m256i {
+        let i = |j: i8| (j & !3) | ((j - K) & 3);
+        #[rustfmt::skip]
+        let ctl = _mm256_setr_epi8(
+            i(0), i(1), i(2), i(3), i(4), i(5), i(6), i(7),
+            i(8), i(9), i(10), i(11), i(12), i(13), i(14), i(15),
+            i(0), i(1), i(2), i(3), i(4), i(5), i(6), i(7),
+            i(8), i(9), i(10), i(11), i(12), i(13), i(14), i(15),
+        );
+        _mm256_shuffle_epi8(x, ctl)
+    }
+
+    /// [`crate::hash::bjfinal`] per lane.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub(crate) fn bjfinal(mut a: __m256i, b: __m256i, mut c: __m256i) -> __m256i {
+        c = _mm256_xor_si256(c, b);
+        c = _mm256_sub_epi32(c, rotl::<14, 18>(b));
+        a = _mm256_xor_si256(a, c);
+        a = _mm256_sub_epi32(a, rotl::<11, 21>(c));
+        bjfinal_rest(a, b, c)
+    }
+
+    /// The steps of `bjfinal` after the second (`a ^= c; a -= rotl(c, 11)`); returns `c`.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub(crate) fn bjfinal_rest(mut a: __m256i, mut b: __m256i, mut c: __m256i) -> __m256i {
+        b = _mm256_xor_si256(b, a);
+        b = _mm256_sub_epi32(b, rotl::<25, 7>(a));
+        c = _mm256_xor_si256(c, b);
+        c = _mm256_sub_epi32(c, rotl_bytes::<2>(b));
+        a = _mm256_xor_si256(a, c);
+        a = _mm256_sub_epi32(a, rotl::<4, 28>(c));
+        b = _mm256_xor_si256(b, a);
+        b = _mm256_sub_epi32(b, rotl::<14, 18>(a));
+        c = _mm256_xor_si256(c, b);
+        _mm256_sub_epi32(c, rotl_bytes::<3>(b))
+    }
+}
