@@ -70,6 +70,7 @@ pub mod library;
 pub mod ops;
 pub mod resolve;
 pub mod synth;
+pub mod texture;
 pub mod types;
 
 pub use codegen::{CompiledMaterial, OptLevel};

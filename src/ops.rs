@@ -96,6 +96,8 @@ ops! {
     // convolution
     Blur = "blur", HeightToNormal = "heighttonormal",
     // shader
+    // color management (inserted by the IR builder for `colorspace`; not a document category)
+    ColorTransform = "mxjit:colortransform",
     SurfaceUnlit = "surface_unlit", SurfaceMaterial = "surfacematerial",
     VolumeMaterial = "volumematerial",
 }
@@ -125,6 +127,6 @@ mod tests {
         for op in Op::ALL {
             assert_eq!(Op::from_category(op.name()), Some(*op));
         }
-        assert_eq!(Op::ALL.len(), 147);
+        assert_eq!(Op::ALL.len(), 148);
     }
 }

@@ -38,18 +38,55 @@ use mxjit::interp::Interp;
 use mxjit::ir::{build, BuildOptions, Expr, Graph, Request};
 use mxjit::library::Library;
 use mxjit::ops::Op;
+use mxjit::texture::{StoreOptions, TextureStore};
 use mxjit::types::Type;
 use mxjit_runtime::ShadingContext;
 
 const N: usize = 32;
 
-/// Ops the interpreter leaves to a later issue: outputs that use them are out of scope here.
-const TEXTURE_AND_CONVOLUTION: &[Op] = Op::TEXTURE_AND_CONVOLUTION;
-
 /// Reference bugs: outputs whose reference bake is wrong, with the evidence. Each entry is
 /// (document relative to testsuite/stdlib without .mtlx, output path). Empty: no reference
 /// bug has been established.
 const REFERENCE_BUGS: &[(&str, &str)] = &[];
+
+/// Outputs whose graphs amplify texel differences past the texture tolerance, with the
+/// tolerance that follows: (document, output, tolerance, reason).
+const AMPLIFIED: &[(&str, &str, f64, &str)] = &[(
+    "color_management/color3_vec3_cm_test",
+    "normalmap_cm/out",
+    4.8e-2,
+    "normalmap decodes 2 x - 1 and scales x and y by 1.5: a texel difference grows 3x (3 x 1.6e-2)",
+)];
+
+/// Outputs where mxjit deliberately differs from the reference, with the evidence; they are
+/// compared and reported but do not fail the test. (document, output prefix, reason)
+const DIVERGENCES: &[(&str, &str, &str)] = &[
+    (
+        "convolution/blur",
+        "blur_",
+        "the reference's blur is a pass-through: 1.39.5 has no GLSL blur and NG_blur_* is a constant of `in` (its bake of blur_float equals image_float exactly); mxjit blurs (docs/semantics.md)",
+    ),
+    (
+        "texture/hextiled",
+        "hextiled",
+        "llvmpipe's anisotropic path ignores textureGrad's gradients and takes the footprint from the 2 x 2 quad's differences of the tile coordinates, which jump where the quad's pixels fall in different hex tiles: the reference blurs those lookups to coarse mip levels (pixels in quads across a seam are left out of the comparison; the blur spreads past them). mxjit uses the gradients the shader passes",
+    ),
+    (
+        "units/tiledimage_unit",
+        "tiled_unit_image2v_output",
+        "filtertype closest: with anisotropy on, llvmpipe filters every lookup by EWA whatever the filter (lp_build_sample_general); mxjit reads the nearest texel",
+    ),
+    (
+        "units/tiledimage_unit",
+        "tiled_unit_image3_output",
+        "filtertype closest (see tiled_unit_image2v_output)",
+    ),
+    (
+        "units/tiledimage_unit",
+        "tiled_unit_image4v_output",
+        "filtertype closest (see tiled_unit_image2v_output)",
+    ),
+];
 
 fn shared() -> Option<PathBuf> {
     let p = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../shared"));
@@ -203,7 +240,8 @@ fn index_files(dir: &Path, out: &mut Vec<PathBuf>) {
 
 enum Verdict {
     Skip(String),
-    Match(f64, f64),
+    /// Max error, tolerance, RMS error, a note.
+    Match(f64, f64, f64, String),
     Mismatch(String),
 }
 
@@ -218,18 +256,54 @@ fn graph_tolerance(g: &Graph, tols: &HashMap<String, f64>) -> f64 {
         .fold(1e-5, f64::max)
 }
 
+/// Whether pixel (col, row) of a 32 x 32 bake of a hextiled node with default inputs
+/// shares its 2 x 2 quad with a pixel in another hex tile. There the reference's lookups
+/// see the tile coordinates jump across the quad: llvmpipe's anisotropic path takes the
+/// footprint from the quad's coordinate differences and ignores textureGrad's gradients,
+/// so it samples a coarse mip level; mxjit uses the gradients the shader passes.
+fn straddles_hex_seam(col: usize, row: usize) -> bool {
+    use mxjit_runtime::texture::hextile::hextile_coord;
+    let tiles = |c: usize, r: usize| {
+        let u = (c as f32 + 0.5) / N as f32;
+        let v = 1.0 - (r as f32 + 0.5) / N as f32;
+        let z = [0.0f32; 2];
+        let t = hextile_coord(
+            [u, 1.0 - v],
+            z,
+            z,
+            1.0,
+            [0.0, 360.0],
+            1.0,
+            [0.5, 2.0],
+            1.0,
+            [0.0, 1.0],
+        );
+        t.rotations.map(f32::to_bits)
+    };
+    let me = tiles(col, row);
+    [(col ^ 1, row), (col, row ^ 1), (col ^ 1, row ^ 1)]
+        .iter()
+        .any(|&(c, r)| tiles(c, r) != me)
+}
+
 fn check_output(
     lib: &Library,
     doc: &Arc<mxjit::document::Document>,
     key: &str,
     exr: &Path,
     tols: &HashMap<String, f64>,
+    store: &Arc<TextureStore>,
 ) -> Verdict {
     let g = match build(
         lib,
         doc,
         &Request::Paths(vec![key.to_string()]),
-        &BuildOptions::default(),
+        // The reference bakes come from a generator without a color management system:
+        // compare untransformed texture values (the transforms are tested in runtime/tests/cm.rs).
+        &BuildOptions {
+            color_management: false,
+            ..BuildOptions::default()
+        },
     ) {
         Ok(g) => g,
         Err(e) => return Verdict::Mismatch(format!("build: {e}")),
@@ -244,19 +318,15 @@ fn check_output(
     ) {
         return Verdict::Skip(format!("{ty} output"));
     }
-    for n in &g.nodes {
-        if let Expr::Op { op, .. } = &n.expr {
-            if TEXTURE_AND_CONVOLUTION.contains(op) {
-                return Verdict::Skip(format!("{} node (texture/convolution)", op.name()));
-            }
-        }
-    }
     let opaque = g.nodes.iter().find_map(|n| match &n.expr {
         Expr::Opaque { nodedef, .. } => Some(nodedef.to_string()),
         _ => None,
     });
-    let tol = graph_tolerance(&g, tols);
-    let mut it = match Interp::<f32>::new(&g) {
+    let tol = AMPLIFIED
+        .iter()
+        .find(|(d, o, _, _)| exr.parent().is_some_and(|p| p.ends_with(d)) && *o == key)
+        .map_or_else(|| graph_tolerance(&g, tols), |a| a.2);
+    let mut it = match Interp::<f32>::with_store(&g, store) {
         Ok(i) => i,
         Err(e) => return Verdict::Mismatch(format!("interp: {e}")),
     };
@@ -268,10 +338,26 @@ fn check_output(
         return Verdict::Mismatch(format!("reference image is not {N} x {N}"));
     }
     let mut max = 0.0f64;
+    let mut sq = 0.0f64;
     let mut first = None;
+    let hextiled = g.nodes.iter().any(|n| {
+        matches!(
+            n.expr,
+            Expr::Op {
+                op: Op::HexTiledImage | Op::HexTiledNormalMap,
+                ..
+            }
+        )
+    });
+    let mut seams = 0;
     for row in 0..N {
         for col in 0..N {
-            let ctx = ShadingContext::bake_pixel(col, row, N, N);
+            if hextiled && straddles_hex_seam(col, row) {
+                seams += 1;
+                continue;
+            }
+            // The GPU's coarse quad derivatives (heighttonormal sees the difference).
+            let ctx = ShadingContext::bake_pixel_quad(col, row, N, N);
             let out = it.eval(&ctx);
             let got = match (out[0].bake_rgba(), &opaque) {
                 (Some(px), _) => px,
@@ -291,10 +377,20 @@ fn check_output(
                 first = Some((col, row, got, want));
             }
             max = max.max(e);
+            sq += e * e;
         }
     }
     match first {
-        None => Verdict::Match(max, tol),
+        None => Verdict::Match(
+            max,
+            tol,
+            (sq / (N * N - seams) as f64).sqrt(),
+            if seams > 0 {
+                format!(" ({seams} pixels in quads across a hex-tile seam left out)")
+            } else {
+                String::new()
+            },
+        ),
         Some((col, row, got, want)) => Verdict::Mismatch(format!(
             "max err {max:.3e} (tol {tol:e}); first at pixel ({col},{row}) uv=({}, {}): got {got:?} ref {want:?}",
             (col as f32 + 0.5) / N as f32,
@@ -317,6 +413,12 @@ fn testsuite_bakes_match_the_interpreter() {
     let mut base = Library::stdlib();
     base.add_folder(&shared.join("reference/pbr"), &opts)
         .expect("reference/pbr library");
+    // Image paths in the testsuite resolve against testsuite/ (as MXREF_IMAGE_PATH does for
+    // the oracle); one store for every document, so each file is decoded once.
+    let store = TextureStore::new(StoreOptions {
+        search_paths: vec![shared.join("testsuite")],
+        ..Default::default()
+    });
     let mut files = vec![];
     index_files(&bakes, &mut files);
     assert!(!files.is_empty(), "no index.json under {}", bakes.display());
@@ -326,6 +428,8 @@ fn testsuite_bakes_match_the_interpreter() {
     let mut mismatches: Vec<String> = vec![];
     let mut allowed: Vec<String> = vec![];
     let mut skipped: Vec<String> = vec![];
+    let mut textured: Vec<String> = vec![];
+    let mut diverged: Vec<String> = vec![];
     let mut worst: (f64, String) = (0.0, String::new());
     for idx in &files {
         let dir = idx.parent().unwrap();
@@ -358,21 +462,31 @@ fn testsuite_bakes_match_the_interpreter() {
             }
             let exr = dir.join(format!("{}.exr", key.replace('/', "__")));
             let verdict = match &loaded {
-                Ok((doc, lib)) => check_output(lib, doc, key, &exr, &tols),
+                Ok((doc, lib)) => check_output(lib, doc, key, &exr, &tols, &store),
                 Err(e) => Verdict::Mismatch(format!("load: {e}")),
             };
             match verdict {
                 Verdict::Skip(why) => skipped.push(format!("{name}: {why}")),
-                Verdict::Match(err, tol) => {
+                Verdict::Match(err, tol, rms, note) => {
                     total += 1;
                     matched += 1;
+                    if tol > 1e-3 {
+                        textured.push(format!(
+                            "{name}: max {err:.2e}, rms {rms:.2e} (tol {tol:e}){note}"
+                        ));
+                    }
                     if err / tol > worst.0 {
                         worst = (err / tol, format!("{name} ({err:.2e} of tol {tol:e})"));
                     }
                 }
                 Verdict::Mismatch(why) => {
                     total += 1;
-                    if REFERENCE_BUGS.contains(&(rel.as_str(), key.as_str())) {
+                    let divergence = DIVERGENCES
+                        .iter()
+                        .find(|(d, o, _)| *d == rel && key.starts_with(o));
+                    if let Some((_, _, reason)) = divergence {
+                        diverged.push(format!("{name}: {why}\n      because {reason}"));
+                    } else if REFERENCE_BUGS.contains(&(rel.as_str(), key.as_str())) {
                         allowed.push(format!("{name}: {why}"));
                     } else {
                         mismatches.push(format!("{name}: {why}"));
@@ -390,6 +504,14 @@ fn testsuite_bakes_match_the_interpreter() {
         for s in &allowed {
             println!("  {s}");
         }
+    }
+    println!("texture outputs ({}):", textured.len());
+    for s in &textured {
+        println!("  {s}");
+    }
+    println!("documented divergences ({}):", diverged.len());
+    for s in &diverged {
+        println!("  {s}");
     }
     if !mismatches.is_empty() {
         println!("mismatches:");

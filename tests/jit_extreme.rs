@@ -129,6 +129,7 @@ fn extreme_context(x: f32) -> ShadingContext {
         object_to_world: [x; 16],
         world_to_object: [x; 16],
         footprint: [x; 4],
+        position_derivs: [[x; 3]; 4],
         geomprops: geomprops(x),
     }
 }

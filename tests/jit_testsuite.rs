@@ -71,6 +71,10 @@ fn expected_words(v: &V<'_, f32>, lanes: usize, shader_typed: bool) -> Option<Ve
 
 #[derive(Default)]
 struct Tally {
+    /// The texture store every graph reads through (each file decoded once).
+    store: Option<std::sync::Arc<mxjit::texture::TextureStore>>,
+    /// Graphs with texture or convolution nodes among those compared.
+    textured: usize,
     /// Graphs compiled and compared.
     graphs: usize,
     /// Output comparisons done (one per output of each compiled graph, the inputs handed to
@@ -100,24 +104,28 @@ impl Tally {
 
 /// Compiles `g` and compares every output with the interpreter over the bake.
 fn compare(g: &Graph, label: &str, t: &mut Tally) {
-    if let Some(op) = g.nodes.iter().find_map(|n| match &n.expr {
-        Expr::Op { op, .. } if TEXTURE_AND_CONVOLUTION.contains(op) => Some(*op),
-        _ => None,
-    }) {
-        t.skip(
-            format!("texture/convolution node in the graph ({})", op.name()),
-            g.outputs.len(),
-        );
-        return;
+    if g.nodes
+        .iter()
+        .any(|n| matches!(&n.expr, Expr::Op { op, .. } if TEXTURE_AND_CONVOLUTION.contains(op)))
+    {
+        t.textured += 1;
     }
-    let mut it = match Interp::<f32>::new(g) {
+    let store = t.store.clone().expect("a store");
+    let mut it = match Interp::<f32>::with_store(g, &store) {
         Ok(i) => i,
         Err(e) => {
             t.failures.push(format!("{label}: interpreter: {e}"));
             return;
         }
     };
-    let cm = match CompiledMaterial::compile(g, OptLevel::Speed) {
+    let bound = match mxjit::texture::bind(g, &store) {
+        Ok(b) => b,
+        Err(e) => {
+            t.failures.push(format!("{label}: bind: {e}"));
+            return;
+        }
+    };
+    let cm = match CompiledMaterial::compile_bound(g, OptLevel::Speed, &bound) {
         Ok(c) => c,
         Err(e) => {
             t.failures.push(format!("{label}: codegen: {e}"));
@@ -226,8 +234,19 @@ fn every_testsuite_output_jit_matches_the_interpreter() {
     let files = documents(&suite);
     assert!(!files.is_empty(), "no documents under {}", suite.display());
 
-    let mut per_output = Tally::default();
-    let mut whole = Tally::default();
+    // Image paths in the testsuite resolve against testsuite/; one store for every graph.
+    let store = mxjit::texture::TextureStore::new(mxjit::texture::StoreOptions {
+        search_paths: vec![shared.join("testsuite")],
+        ..Default::default()
+    });
+    let mut per_output = Tally {
+        store: Some(store.clone()),
+        ..Default::default()
+    };
+    let mut whole = Tally {
+        store: Some(store.clone()),
+        ..Default::default()
+    };
     let (mut docs_compared, mut docs_pbr, mut docs_skipped) = (0, 0, 0);
     let mut renderable_total = 0;
     for f in &files {
@@ -280,8 +299,9 @@ fn every_testsuite_output_jit_matches_the_interpreter() {
 
     let print_tally = |name: &str, t: &Tally| {
         println!(
-            "{name}: {} graphs compiled, {} outputs compared bit for bit ({} output-pixels, {} words), {} mismatching, {} failures",
+            "{name}: {} graphs compiled ({} with texture or convolution nodes), {} outputs compared bit for bit ({} output-pixels, {} words), {} mismatching, {} failures",
             t.graphs,
+            t.textured,
             t.compared,
             t.pixels,
             t.words,
@@ -301,6 +321,7 @@ fn every_testsuite_output_jit_matches_the_interpreter() {
         t0.elapsed().as_secs_f64()
     );
     print_tally("one graph per output", &per_output);
+    println!("texture store: {:?}", store.stats());
     print_tally("one graph per document (Request::All)", &whole);
     let failures: Vec<&String> = per_output.failures.iter().chain(&whole.failures).collect();
     for f in failures.iter().take(40) {

@@ -76,6 +76,10 @@ pub struct ShadingContext {
     /// Texture-coordinate derivatives of set 0 along the screen x and y axes (a path
     /// tracer's ray differentials): (du/dx, dv/dx, du/dy, dv/dy). All zero: no footprint.
     pub footprint: [f32; 4],
+    /// Position derivatives along the screen x and y axes: dP/dx and dP/dy in object space,
+    /// then in world space. All zero: no footprint (coordinates derived from position,
+    /// such as triplanar projection's, then sample level 0).
+    pub position_derivs: [[f32; 3]; 4],
     /// Named geometric properties.
     pub geomprops: Vec<GeomProp>,
 }
@@ -98,6 +102,7 @@ impl Default for ShadingContext {
             object_to_world: IDENTITY44,
             world_to_object: IDENTITY44,
             footprint: [0.0; 4],
+            position_derivs: [[0.0; 3]; 4],
             geomprops: Vec::new(),
         }
     }
@@ -120,13 +125,34 @@ impl ShadingContext {
     /// The context of pixel (`col`, `row`) of a `width` x `height` bake: uv at the pixel
     /// center, (u, v) = ((col + 0.5) / width, 1 - (row + 0.5) / height) (row 0 is the top),
     /// as [`ShadingContext::bake`], with a footprint of one pixel (du/dx = 1/width,
-    /// dv/dy = -1/height).
+    /// dv/dy = -1/height, and the matching position derivatives dP/dx = (2/width, 0, 0),
+    /// dP/dy = (0, -2/height, 0)).
     pub fn bake_pixel(col: usize, row: usize, width: usize, height: usize) -> ShadingContext {
         let (w, h) = (width.max(1) as f32, height.max(1) as f32);
         let u = (col as f32 + 0.5) / w;
         let v = 1.0 - (row as f32 + 0.5) / h;
         let mut ctx = ShadingContext::bake(u, v);
         ctx.footprint = [1.0 / w, 0.0, 0.0, -1.0 / h];
+        let (dx, dy) = ([2.0 / w, 0.0, 0.0], [0.0, -2.0 / h, 0.0]);
+        ctx.position_derivs = [dx, dy, dx, dy];
+        ctx
+    }
+
+    /// [`ShadingContext::bake_pixel`] with the footprint pointing at the pixel's partner in
+    /// its 2 x 2 quad (column `col ^ 1`, row `row ^ 1`): finite differences across it are
+    /// then the coarse derivatives a GPU computes for the quad (`dFdx`, `dFdy`), up to a
+    /// sign that every footprint use cancels (the derivative and the coordinate step flip
+    /// together). For comparing with GPU bakes, such as the reference's.
+    pub fn bake_pixel_quad(col: usize, row: usize, width: usize, height: usize) -> ShadingContext {
+        let mut ctx = ShadingContext::bake_pixel(col, row, width, height);
+        let sx = if col % 2 == 1 { -1.0 } else { 1.0 };
+        let sy = if row % 2 == 1 { -1.0 } else { 1.0 };
+        let f = ctx.footprint;
+        ctx.footprint = [f[0] * sx, f[1] * sx, f[2] * sy, f[3] * sy];
+        for (i, d) in ctx.position_derivs.iter_mut().enumerate() {
+            let s = if i % 2 == 0 { sx } else { sy };
+            *d = d.map(|x| x * s);
+        }
         ctx
     }
 

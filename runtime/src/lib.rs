@@ -39,6 +39,7 @@
 #![deny(missing_docs)]
 
 pub mod abi;
+pub mod cm;
 pub mod color;
 pub mod context;
 pub mod fast;
@@ -47,6 +48,7 @@ pub mod hash;
 pub mod nodes;
 pub mod noise;
 pub mod real;
+pub mod texture;
 
 pub use abi::{lookup, AbiType, Symbol, SYMBOLS};
 pub use context::ShadingContext;

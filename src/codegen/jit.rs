@@ -14,6 +14,7 @@ use super::kernel::{self, KernelNode, Kind};
 use super::{CodegenError, ContextLayout, OptLevel, OutputSlot};
 use crate::ir::{Expr, Geom, Graph, Handle, Space};
 use crate::ops::Op;
+use crate::texture::Bindings;
 use crate::types::{Type, Value as MxValue};
 
 /// How an IR value lives in CLIF: one SSA value per lane (f32 lanes, an i32, a boolean as
@@ -60,6 +61,8 @@ struct FunctionCx<'a, 'b> {
     layout: &'a ContextLayout,
     /// Host-kernel call sites (their addresses are baked into the code).
     kernels: &'a mut Vec<KernelNode>,
+    /// The graph's bound texture files, handed to texture nodes' kernels.
+    textures: &'a Bindings,
     /// The argument and result word buffers of kernel calls.
     arg_slot: StackSlot,
     out_slot: StackSlot,
@@ -203,6 +206,7 @@ fn lower(
     slots: &[OutputSlot],
     param_offsets: &[usize],
     layout: &ContextLayout,
+    textures: &Bindings,
 ) -> Result<Lowered, CodegenError> {
     // The kernel buffers: room for the largest call site.
     let (mut arg_words, mut out_words) = (1usize, 6usize);
@@ -259,6 +263,7 @@ fn lower(
         param_offsets,
         layout,
         kernels: &mut kernels,
+        textures,
         arg_slot,
         out_slot,
     };
@@ -298,11 +303,12 @@ pub(super) fn compile(
     param_offsets: &[usize],
     layout: &ContextLayout,
     opt: OptLevel,
+    textures: &Bindings,
 ) -> Result<Code, CodegenError> {
     let mut module = new_module(opt)?;
     let Lowered {
         mut ctx, kernels, ..
-    } = lower(&mut module, graph, slots, param_offsets, layout)?;
+    } = lower(&mut module, graph, slots, param_offsets, layout, textures)?;
     let id = module
         .declare_function("mxjit_graph", Linkage::Export, &ctx.func.signature)
         .map_err(|e| err(e.to_string()))?;
@@ -330,7 +336,15 @@ pub(super) fn clif_text(
     layout: &ContextLayout,
 ) -> Result<String, CodegenError> {
     let mut module = new_module(OptLevel::None)?;
-    let l = lower(&mut module, graph, slots, param_offsets, layout)?;
+    // Bindings only reach the kernels' data, never the code: none are needed for the text.
+    let l = lower(
+        &mut module,
+        graph,
+        slots,
+        param_offsets,
+        layout,
+        &Bindings::default(),
+    )?;
     let mut w = NodeComments {
         graph,
         last: std::cell::Cell::new(None),
@@ -545,6 +559,7 @@ impl FunctionCx<'_, '_> {
         ty: &Type,
         args: &[Handle],
         output: u32,
+        tex: Option<std::sync::Arc<crate::texture::NodeTextures>>,
     ) -> Result<Lanes, CodegenError> {
         let ptr = self.module.target_config().pointer_type();
         let args_addr = self.b.ins().stack_addr(ptr, self.arg_slot, 0);
@@ -572,6 +587,7 @@ impl FunctionCx<'_, '_> {
                 .collect(),
             arg_words: off,
             result: Kind::of_result(ty),
+            tex,
         };
         let result = node.result.clone();
         let at = self.kernels.len() * std::mem::size_of::<KernelNode>();
@@ -617,7 +633,8 @@ impl FunctionCx<'_, '_> {
             } => match self.op(*op, &ty, args, *output, &node.name)? {
                 Some(v) => Ok(v),
                 None if crate::interp::ops::supported(*op) => {
-                    self.kernel_call(*op, &ty, args, *output)
+                    let tex = self.textures.get(h.0 as usize).cloned();
+                    self.kernel_call(*op, &ty, args, *output, tex)
                 }
                 None => Err(err(format!(
                     "{}: {} is not implemented yet",
@@ -661,6 +678,21 @@ impl FunctionCx<'_, '_> {
             }
             Geom::Frame => (l.frame, 1),
             Geom::Time => (l.time, 1),
+            Geom::TexcoordDeriv(a) => {
+                // (du, dv) of the footprint; a vector3 reads (du, dv, 0).
+                let off = l.footprint + (*a as usize & 1) * 8;
+                let ctx = self.ctx_ptr;
+                let mut lanes: Vec<Value> =
+                    (0..2).map(|k| self.load_f32(ctx, off + k * 4)).collect();
+                if ty.lanes() == Some(3) {
+                    lanes.push(self.f32const(0.0));
+                }
+                return Lanes::F(lanes);
+            }
+            Geom::PositionDeriv(s, a) => {
+                let w = matches!(s, Space::World) as usize;
+                (l.position_derivs + (2 * w + (*a as usize & 1)) * 12, 3)
+            }
         };
         // Sets past the context's arrays read as zeros, as the interpreter does.
         let out_of_range = match g {

@@ -77,6 +77,8 @@ pub(super) struct KernelNode {
     pub(super) arg_words: usize,
     /// The result's layout (`Kind::of_result(ty)`).
     pub(super) result: Kind,
+    /// The node's bound texture files (texture nodes only).
+    pub(super) tex: Option<std::sync::Arc<crate::texture::NodeTextures>>,
 }
 
 /// Reads a value of layout `kind` from `words`.
@@ -162,6 +164,7 @@ pub(super) unsafe extern "C" fn kernel_f32(
         ty: &node.ty,
         output: node.output,
         ctx,
+        tex: node.tex.as_deref(),
     };
     let v = (node.eval)(node.op, &cx);
     // SAFETY: the caller reserved the result's words.

@@ -50,6 +50,8 @@ pub(crate) struct ContextLayout {
     geomcolor: usize,
     frame: usize,
     time: usize,
+    footprint: usize,
+    position_derivs: usize,
 }
 
 impl ContextLayout {
@@ -67,6 +69,8 @@ impl ContextLayout {
             geomcolor: offset_of!(ShadingContext, geomcolor),
             frame: offset_of!(ShadingContext, frame),
             time: offset_of!(ShadingContext, time),
+            footprint: offset_of!(ShadingContext, footprint),
+            position_derivs: offset_of!(ShadingContext, position_derivs),
         }
     }
 }
@@ -113,6 +117,20 @@ unsafe impl Sync for jit::Code {}
 impl CompiledMaterial {
     /// Compiles every output of `graph`.
     pub fn compile(graph: &Graph, opt: OptLevel) -> Result<CompiledMaterial, CodegenError> {
+        let store = crate::texture::TextureStore::new(Default::default());
+        let textures = crate::texture::bind(graph, &store).map_err(|e| CodegenError {
+            message: e.to_string(),
+        })?;
+        Self::compile_bound(graph, opt, &textures)
+    }
+
+    /// Compiles `graph` with its texture nodes bound to files of a shared store
+    /// ([`crate::texture::bind`]).
+    pub fn compile_bound(
+        graph: &Graph,
+        opt: OptLevel,
+        textures: &crate::texture::Bindings,
+    ) -> Result<CompiledMaterial, CodegenError> {
         let l = Layout::of(graph);
         let code = jit::compile(
             graph,
@@ -120,6 +138,7 @@ impl CompiledMaterial {
             &l.param_offsets,
             &ContextLayout::of_shading_context(),
             opt,
+            textures,
         )?;
         Ok(CompiledMaterial {
             code: Arc::new(code),

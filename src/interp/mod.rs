@@ -22,6 +22,7 @@ pub struct Interp<'g, R: Real> {
     params: Vec<V<'g, R>>,
     args: Vec<V<'g, R>>,
     tys: Vec<&'g Type>,
+    textures: crate::texture::Bindings,
 }
 
 /// Why an interpreter cannot be made for a graph.
@@ -35,9 +36,28 @@ pub struct InterpError {
 }
 
 impl<'g, R: Real> Interp<'g, R> {
-    /// An interpreter for `graph`. Fails when the graph has a node the interpreter does not
-    /// implement (the texture and convolution nodes until they are implemented).
+    /// An interpreter for `graph`, with a texture store of its own that allows the
+    /// document's folder only (see [`Interp::with_store`]). Fails when the graph has a
+    /// node the interpreter does not implement or a texture file that cannot be bound.
     pub fn new(graph: &'g Graph) -> Result<Self, InterpError> {
+        let store = crate::texture::TextureStore::new(Default::default());
+        Self::with_store(graph, &store)
+    }
+
+    /// An interpreter for `graph` whose texture nodes read through `store` (shared with
+    /// other interpreters and compiled materials: each file is decoded once).
+    pub fn with_store(
+        graph: &'g Graph,
+        store: &std::sync::Arc<crate::texture::TextureStore>,
+    ) -> Result<Self, InterpError> {
+        let textures = crate::texture::bind(graph, store).map_err(|e| InterpError {
+            node: e
+                .diagnostics
+                .first()
+                .map(|d| d.path.clone())
+                .unwrap_or_default(),
+            message: e.to_string(),
+        })?;
         let mut slots = Vec::with_capacity(graph.nodes.len());
         for n in &graph.nodes {
             if let Expr::Op { op, nodedef, .. } = &n.expr {
@@ -64,6 +84,7 @@ impl<'g, R: Real> Interp<'g, R> {
             params,
             args: Vec::with_capacity(32),
             tys: Vec::with_capacity(32),
+            textures,
         })
     }
 
@@ -112,6 +133,7 @@ impl<'g, R: Real> Interp<'g, R> {
                         ty: &n.ty,
                         output: *output,
                         ctx,
+                        tex: self.textures.get(i).map(|t| &**t),
                     };
                     ops::eval(*op, &cx)
                 }
@@ -154,6 +176,20 @@ fn read_geom<'g, R: Real>(geom: &Geom, ty: &Type, ctx: &ShadingContext) -> V<'g,
             let c = ctx.geomcolor.get(*i as usize).copied().unwrap_or([0.0; 4]);
             let n = ty.lanes().unwrap_or(3).min(4);
             V::from_fn(n, |k| R::lit(c[k] as f64))
+        }
+        Geom::TexcoordDeriv(a) => {
+            let f = ctx.footprint;
+            let d = if *a == 0 {
+                [f[0], f[1], 0.0]
+            } else {
+                [f[2], f[3], 0.0]
+            };
+            let n = ty.lanes().unwrap_or(2).min(3);
+            V::from_fn(n, |k| R::lit(d[k] as f64))
+        }
+        Geom::PositionDeriv(s, a) => {
+            let w = matches!(s, Space::World) as usize;
+            v3(&ctx.position_derivs[2 * w + (*a as usize & 1)])
         }
         Geom::Frame => V::scalar(R::lit(ctx.frame as f64)),
         Geom::Time => V::scalar(R::lit(ctx.time as f64)),

@@ -8,6 +8,10 @@
 use std::collections::{HashMap, HashSet};
 use std::sync::Arc;
 
+mod derive;
+
+pub(crate) use derive::file_args as texture_file_args;
+
 use super::fold::{self, Folded};
 use super::{Expr, Geom, Graph, Handle, Node, Output, Param, Space};
 use crate::diag::{Diagnostic, Error, Result};
@@ -37,6 +41,10 @@ pub struct BuildOptions {
     pub max_nesting: usize,
     /// Most IR nodes created.
     pub max_nodes: usize,
+    /// Convert color textures from their file's `colorspace` to the document's working
+    /// color space (default true). Off, color textures give their files' values, as a
+    /// shader generator without a color management system does (the reference oracle).
+    pub color_management: bool,
 }
 
 impl Default for BuildOptions {
@@ -46,6 +54,7 @@ impl Default for BuildOptions {
             fold: true,
             max_nesting: 10_000,
             max_nodes: 10_000_000,
+            color_management: true,
         }
     }
 }
@@ -68,6 +77,8 @@ struct Scope {
     doc: Arc<Document>,
     graph: ElemId,
     parent: Option<ScopeId>,
+    /// For an instance scope: the node instance (in `parent`) it implements.
+    instance: Option<ElemId>,
     kind: ScopeKind,
     prefix: String,
     depth: usize,
@@ -121,6 +132,7 @@ pub fn build(
             doc: doc.clone(),
             graph: Document::ROOT,
             parent: None,
+            instance: None,
             kind: ScopeKind::Document,
             prefix: String::new(),
             depth: 0,
@@ -255,6 +267,7 @@ impl<'a> Builder<'a> {
             doc,
             graph,
             parent: Some(0),
+            instance: None,
             kind: ScopeKind::Compound,
             depth: 1,
         });
@@ -697,6 +710,11 @@ impl<'a> Builder<'a> {
                     }
                 }
             }
+            if let Value::Str(Type::Filename, s) = &v {
+                if s.contains('[') {
+                    v = Value::Str(Type::Filename, self.substitute_tokens(scope, elem, s));
+                }
+            }
             let path = doc.path(elem);
             let name = self.name_of(scope, elem);
             let in_doc = !matches!(self.scopes[scope as usize].kind, ScopeKind::Instance { .. });
@@ -847,8 +865,7 @@ impl<'a> Builder<'a> {
                 if let Some(h) = self.lower_geometric(op, &nd, &args, &out_ty, &name)? {
                     return Ok(Ok(h));
                 }
-                let expr = Expr::Op { op, nodedef: Arc::from(nd.name.as_str()), output: out_index as u32, args };
-                Ok(Ok(self.add(expr, out_ty, &name)?))
+                Ok(Ok(self.native(scope, elem, op, &nd, args, out_index as u32, &out_ty, &name)?))
             }
             Some(Impl::Opaque) => {
                 let names: Arc<[String]> = nd.inputs.iter().map(|p| p.name.clone()).collect();
@@ -936,6 +953,7 @@ impl<'a> Builder<'a> {
             doc: gdoc,
             graph: gelem,
             parent: Some(scope),
+            instance: Some(elem),
             kind: ScopeKind::Instance {
                 bindings,
                 def: def_id,

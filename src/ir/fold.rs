@@ -110,7 +110,9 @@ fn reads_context(op: Op) -> bool {
 /// own implementation of it, so the folded value is exactly what evaluation would give.
 fn evaluate(op: Op, output: u32, ty: &Type, args: &[Handle], g: &Graph) -> Option<Value> {
     use crate::interp::{ops, V};
-    if reads_context(op) || !ops::supported(op) || ty.is_shader() {
+    // Texture lookups read files (and image frames the context): never folded.
+    if reads_context(op) || crate::texture::reads_files(op) || !ops::supported(op) || ty.is_shader()
+    {
         return None;
     }
     let mut vals: Vec<V<'_, f32>> = Vec::with_capacity(args.len());
@@ -133,6 +135,7 @@ fn evaluate(op: Op, output: u32, ty: &Type, args: &[Handle], g: &Graph) -> Optio
         ty,
         output,
         ctx: &ctx,
+        tex: None,
     };
     let v = ops::eval(op, &cx);
     match v {

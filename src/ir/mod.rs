@@ -8,6 +8,7 @@ mod build;
 mod fold;
 mod print;
 
+pub(crate) use build::texture_file_args;
 pub use build::{build, BuildOptions, Request};
 pub use print::print;
 
@@ -59,6 +60,12 @@ pub enum Geom {
     Texcoord(u32),
     /// Geometric color of set `index`.
     GeomColor(u32),
+    /// The screen derivative (axis 0: x, 1: y) of texture-coordinate set 0, from the
+    /// context's footprint: (du, dv) for vector2, (du, dv, 0) for vector3. It is read by
+    /// the shifted instances that derivatives and convolutions build.
+    TexcoordDeriv(u8),
+    /// The screen derivative (axis 0: x, 1: y) of the position in a space.
+    PositionDeriv(Space, u8),
     /// The frame number.
     Frame,
     /// The time in seconds.
@@ -255,6 +262,20 @@ pub struct Param {
     pub default: Value,
 }
 
+/// A node that reads texture files, and where it came from: evaluators bind its files
+/// (see `texture::bind`) and name this element in errors.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TextureSite {
+    /// The node.
+    pub node: Handle,
+    /// The document element's position.
+    pub span: crate::diag::Span,
+    /// The element path.
+    pub element: String,
+    /// The folder that relative file names resolve against (the main document's).
+    pub base_dir: Option<std::path::PathBuf>,
+}
+
 /// A typed graph, its outputs and run-time parameters.
 #[derive(Clone, Debug, Default)]
 pub struct Graph {
@@ -264,6 +285,8 @@ pub struct Graph {
     pub outputs: Vec<Output>,
     /// Run-time parameters.
     pub params: Vec<Param>,
+    /// The nodes that read texture files, in node order.
+    pub textures: Vec<TextureSite>,
 }
 
 impl Graph {
@@ -301,6 +324,10 @@ impl Graph {
         for o in &mut self.outputs {
             o.value = Handle(remap[o.value.0 as usize]);
         }
+        self.textures.retain_mut(|t| {
+            t.node = Handle(remap[t.node.0 as usize]);
+            t.node.0 != u32::MAX
+        });
     }
 
     /// Checks the architecture invariant (arguments precede users, outputs in range).
@@ -323,6 +350,11 @@ impl Graph {
         for o in &self.outputs {
             if o.value.0 as usize >= self.nodes.len() {
                 return Err(format!("output {} is out of range", o.name));
+            }
+        }
+        for t in &self.textures {
+            if t.node.0 as usize >= self.nodes.len() {
+                return Err(format!("texture site {} is out of range", t.element));
             }
         }
         Ok(())

@@ -20,6 +20,10 @@ fn geom(g: &Geom) -> String {
         Geom::Bitangent(s, i) => format!("bitangent({}, {i})", space(*s)),
         Geom::Texcoord(i) => format!("texcoord({i})"),
         Geom::GeomColor(i) => format!("geomcolor({i})"),
+        Geom::TexcoordDeriv(a) => format!("d_texcoord/d{}", ["x", "y"][*a as usize & 1]),
+        Geom::PositionDeriv(s, a) => {
+            format!("d_position({})/d{}", space(*s), ["x", "y"][*a as usize & 1])
+        }
         Geom::Frame => "frame".into(),
         Geom::Time => "time".into(),
     }

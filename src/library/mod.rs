@@ -63,6 +63,18 @@ impl Library {
         for g in stdlib::geompropdefs() {
             lib.geompropdefs.insert(g.name.clone(), g);
         }
+        // The stdlib nodes implemented as nodegraphs (tiledimage, triplanarprojection,
+        // latlongimage): parsed once per process.
+        static GRAPHS: std::sync::OnceLock<Arc<Document>> = std::sync::OnceLock::new();
+        let doc = GRAPHS.get_or_init(|| {
+            let text = stdlib::graphs::document_text();
+            let doc =
+                crate::front::load_str(&text, "<builtin texture graphs>", &Default::default())
+                    .expect("the built-in texture graphs parse");
+            Arc::new(doc)
+        });
+        lib.add_document(doc)
+            .expect("the built-in texture graphs are valid");
         lib
     }
 
@@ -416,12 +428,21 @@ mod tests {
     use super::*;
 
     /// The implementation coverage list: every embedded nodedef has exactly one
-    /// implementation kind, chosen by `Library::implementation`.
+    /// implementation kind, chosen by `Library::implementation`: a native op, or one of the
+    /// built-in nodegraphs (tiledimage, triplanarprojection, latlongimage).
     #[test]
     fn every_stdlib_nodedef_has_an_implementation() {
         let lib = Library::stdlib();
+        let graphs = ["tiledimage", "triplanarprojection", "latlongimage"];
         let missing: Vec<&str> = (0..lib.nodedefs().len() as u32)
-            .filter(|i| !matches!(lib.implementation(DefId(*i)), Some(Impl::Native(_))))
+            .filter(|i| {
+                let nd = lib.get(DefId(*i));
+                match lib.implementation(DefId(*i)) {
+                    Some(Impl::Native(_)) => graphs.contains(&nd.node.as_str()),
+                    Some(Impl::Graph { .. }) => !graphs.contains(&nd.node.as_str()),
+                    _ => true,
+                }
+            })
             .map(|i| lib.get(DefId(i)).name.as_str())
             .collect();
         assert!(

@@ -21,6 +21,7 @@
 
 mod docs;
 mod families;
+pub(crate) mod graphs;
 
 use crate::library::nodedef::{DefOrigin, NodeDef, PortDef};
 use crate::types::{Type, Value};

@@ -12,6 +12,7 @@ mod linalg;
 mod math;
 mod procedural;
 mod shader;
+mod texture;
 
 use mxjit_runtime::{Real, ShadingContext};
 
@@ -32,6 +33,8 @@ pub(crate) struct Cx<'a, 'g, R: Real> {
     pub output: u32,
     /// The shading point.
     pub ctx: &'a ShadingContext,
+    /// The node's bound texture files (texture nodes only).
+    pub tex: Option<&'a crate::texture::NodeTextures>,
 }
 
 impl<'a, 'g, R: Real> Cx<'a, 'g, R> {
@@ -85,6 +88,7 @@ pub(crate) fn supported(op: Op) -> bool {
         || channel::OPS.contains(&op)
         || procedural::OPS.contains(&op)
         || shader::OPS.contains(&op)
+        || texture::OPS.contains(&op)
 }
 
 /// A family's evaluator.
@@ -93,7 +97,7 @@ pub(crate) type EvalFn<R> = for<'a, 'b, 'g> fn(Op, &'b Cx<'a, 'g, R>) -> V<'g, R
 /// The evaluator of the family that implements `op` (what [`eval`] dispatches to), for
 /// callers that evaluate the same op many times.
 pub(crate) fn family<R: Real>(op: Op) -> Option<EvalFn<R>> {
-    let fams: [(&[Op], EvalFn<R>); 8] = [
+    let fams: [(&[Op], EvalFn<R>); 9] = [
         (math::OPS, math::eval),
         (linalg::OPS, linalg::eval),
         (adjust::OPS, adjust::eval),
@@ -102,6 +106,7 @@ pub(crate) fn family<R: Real>(op: Op) -> Option<EvalFn<R>> {
         (channel::OPS, channel::eval),
         (procedural::OPS, procedural::eval),
         (shader::OPS, shader::eval),
+        (texture::OPS, texture::eval),
     ];
     fams.into_iter()
         .find(|(ops, _)| ops.contains(&op))
@@ -126,6 +131,8 @@ pub(crate) fn eval<'g, R: Real>(op: Op, cx: &Cx<'_, 'g, R>) -> V<'g, R> {
         procedural::eval(op, cx)
     } else if shader::OPS.contains(&op) {
         shader::eval(op, cx)
+    } else if texture::OPS.contains(&op) {
+        texture::eval(op, cx)
     } else {
         V::Null
     }

@@ -722,6 +722,7 @@ mod tests {
             ty,
             output: 0,
             ctx,
+            tex: None,
         };
         eval(op, &cx)
     }

@@ -1,0 +1,743 @@
+//! Mip chains and filtered lookups with the reference's OpenGL sampling semantics.
+//!
+//! The reference renders textures through OpenGL (Mesa llvmpipe): the image is uploaded top
+//! row first, the shader reads `texture(sampler, (u, 1 - v))` (MaterialX's vertical flip),
+//! mipmaps come from `glGenerateMipmap`, and the sampler state follows the node's inputs
+//! (`uaddressmode`/`vaddressmode` and `filtertype`). [`Texture::sample`] reproduces that:
+//!
+//! * **Coordinates**: `s = u`, `t = 1 - v`; texel row 0 is the top row of the file.
+//! * **Address modes** (GL wrap modes): `periodic` REPEAT, `clamp` CLAMP_TO_EDGE, `mirror`
+//!   MIRRORED_REPEAT, `constant` CLAMP_TO_BORDER with the node's `default` as the border.
+//! * **Filters**: `closest` is NEAREST (NEAREST_MIPMAP_NEAREST with a footprint), `linear`
+//!   is bilinear (trilinear with a footprint), `cubic` is a true bicubic: the uniform cubic
+//!   B-spline over 4 x 4 texels, as OpenImageIO (the reference's OSL path) filters `cubic`
+//!   (the GL path of the reference treats cubic as linear).
+//! * **Footprint**: with screen derivatives, `linear` and `cubic` lookups are the
+//!   elliptical weighted average (Heckbert's EWA with a Gaussian) that llvmpipe computes
+//!   for the reference, whose sampler asks for 16x anisotropic filtering: the level comes
+//!   from the shorter screen axis of the footprint, the ellipse is widened by one texel,
+//!   texels inside it are weighted by `exp(-2 r^2)`. `closest` reads the nearest texel of
+//!   that level (the reference filters `closest` by EWA too; we keep it unfiltered).
+//!   Without derivatives every filter reads level 0.
+//! * **Channels**: a texture with fewer than four channels reads 0 in the missing colour
+//!   channels and 1 in alpha (GL's rule for R and RG textures, and the specification's).
+//!
+//! Levels past 0 are built on first use, as a blit with a bilinear filter at the
+//! destination texel centers (for even sizes the 2 x 2 box filter of `glGenerateMipmap`),
+//! in f32 (the reference stores 8-bit levels in 8 bits; keeping f32 matched its bakes
+//! better).
+//!
+//! Any coordinate gives an in-bounds result: NaN reads as coordinate 0, infinities and
+//! coordinates past 2^31 texels saturate (and then wrap by the address mode; `constant`
+//! gives the border).
+
+use std::sync::OnceLock;
+
+/// Entries of the EWA weight table.
+const WEIGHT_LUT_SIZE: usize = 1024;
+
+/// `exp(-2 r2)` for `r2 = i / 1023`, rounded to six decimals as llvmpipe's table is.
+fn weight_table() -> &'static [f32; WEIGHT_LUT_SIZE] {
+    static TABLE: OnceLock<[f32; WEIGHT_LUT_SIZE]> = OnceLock::new();
+    TABLE.get_or_init(|| {
+        std::array::from_fn(|i| {
+            let r2 = i as f32 / (WEIGHT_LUT_SIZE - 1) as f32;
+            let w = (-2.0f32 * r2).exp() as f64;
+            ((w * 1e6).round() / 1e6) as f32
+        })
+    })
+}
+
+use crate::real::Real;
+
+/// A wrap mode (`uaddressmode`, `vaddressmode`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Address {
+    /// Outside [0, 1] the lookup gives the node's `default` (GL CLAMP_TO_BORDER).
+    Constant,
+    /// The edge texels extend (CLAMP_TO_EDGE).
+    Clamp,
+    /// The texture repeats (REPEAT).
+    Periodic,
+    /// The texture repeats mirrored (MIRRORED_REPEAT).
+    Mirror,
+}
+
+impl Address {
+    /// Parses an address mode; an unknown or empty name is `periodic`, as the reference's
+    /// GL texture handler maps unspecified modes to REPEAT.
+    pub fn parse(s: &str) -> Address {
+        match s {
+            "constant" => Address::Constant,
+            "clamp" => Address::Clamp,
+            "mirror" => Address::Mirror,
+            _ => Address::Periodic,
+        }
+    }
+
+    /// The texel of a nearest fetch at normalized coordinate `c` on an axis of `n` texels
+    /// (`nf` as a float), with llvmpipe's arithmetic (`lp_build_sample_wrap_nearest`):
+    /// repeat takes the fraction of `c` for sizes that are not powers of two, clamp
+    /// truncates, mirror folds with a round to even. `None` for the border.
+    fn nearest<T: Real>(self, c: T, nf: T, n: i64) -> Option<usize> {
+        if c.is_nan() {
+            return self.wrap(0, n);
+        }
+        let lim = T::lit(1e9);
+        let sat = |x: T| crate::real::glsl_clamp(x, -lim, lim).to_i32_sat() as i64;
+        match self {
+            Address::Periodic => {
+                if n & (n - 1) == 0 {
+                    Some((sat((c * nf).floor()) & (n - 1)) as usize)
+                } else {
+                    let f = c - c.floor();
+                    let f = crate::real::glsl_min(f, T::lit(0.99999994));
+                    let f = if f.is_nan() { T::lit(0.0) } else { f };
+                    Some(sat((f * nf).trunc()).clamp(0, n - 1) as usize)
+                }
+            }
+            Address::Clamp => Some(sat((c * nf).trunc()).clamp(0, n - 1) as usize),
+            Address::Constant => self.wrap(sat((c * nf).floor()), n),
+            Address::Mirror => {
+                let h = c * T::lit(0.5);
+                let m = (h - h.round_even()) * T::lit(2.0);
+                let m = crate::real::glsl_max(m.abs(), T::lit(0.0));
+                Some(sat((m * nf).trunc()).clamp(0, n - 1) as usize)
+            }
+        }
+    }
+
+    /// Maps texel index `i` of an axis with `n` texels into `0..n`; `None` for the border.
+    fn wrap(self, i: i64, n: i64) -> Option<usize> {
+        let r = match self {
+            Address::Constant => {
+                if i < 0 || i >= n {
+                    return None;
+                }
+                i
+            }
+            Address::Clamp => i.clamp(0, n - 1),
+            Address::Periodic => i.rem_euclid(n),
+            Address::Mirror => {
+                let m = i.rem_euclid(2 * n);
+                if m >= n {
+                    2 * n - 1 - m
+                } else {
+                    m
+                }
+            }
+        };
+        Some(r as usize)
+    }
+}
+
+/// A filter (`filtertype`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Filter {
+    /// Nearest texel.
+    Closest,
+    /// Bilinear (trilinear across levels).
+    Linear,
+    /// Bicubic B-spline (trilinear across levels).
+    Cubic,
+}
+
+impl Filter {
+    /// Parses a filter type; an unknown or empty name is `linear` (the nodedef default).
+    pub fn parse(s: &str) -> Filter {
+        match s {
+            "closest" => Filter::Closest,
+            "cubic" => Filter::Cubic,
+            _ => Filter::Linear,
+        }
+    }
+}
+
+/// How a lookup filters and wraps.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sampler {
+    /// Wrap mode along u.
+    pub u: Address,
+    /// Wrap mode along v.
+    pub v: Address,
+    /// Filter.
+    pub filter: Filter,
+}
+
+impl Default for Sampler {
+    fn default() -> Self {
+        Sampler {
+            u: Address::Periodic,
+            v: Address::Periodic,
+            filter: Filter::Linear,
+        }
+    }
+}
+
+/// One mip level: `width x height` texels of `channels` interleaved f32 values, row 0 at
+/// the top.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Level {
+    /// Width in texels (at least 1).
+    pub width: usize,
+    /// Height in texels (at least 1).
+    pub height: usize,
+    /// Texel values, row-major.
+    pub texels: Vec<f32>,
+}
+
+/// A decoded image and its mip chain (levels past 0 built on first use).
+#[derive(Debug)]
+pub struct Texture {
+    channels: usize,
+    base: Level,
+    mips: OnceLock<Vec<Level>>,
+}
+
+impl Texture {
+    /// A texture from level-0 texels (`channels` interleaved values per texel, 1 to 4, row 0
+    /// at the top). Returns `None` for an empty image or a texel buffer of the wrong
+    /// length.
+    pub fn new(width: usize, height: usize, channels: usize, texels: Vec<f32>) -> Option<Texture> {
+        if width == 0
+            || height == 0
+            || !(1..=4).contains(&channels)
+            || width.checked_mul(height)?.checked_mul(channels)? != texels.len()
+        {
+            return None;
+        }
+        Some(Texture {
+            channels,
+            base: Level {
+                width,
+                height,
+                texels,
+            },
+            mips: OnceLock::new(),
+        })
+    }
+
+    /// Channels per texel (1 to 4).
+    pub fn channels(&self) -> usize {
+        self.channels
+    }
+
+    /// Level 0.
+    pub fn base(&self) -> &Level {
+        &self.base
+    }
+
+    /// Bytes held: level 0 plus the mip levels built so far.
+    pub fn bytes(&self) -> usize {
+        let mips: usize = self
+            .mips
+            .get()
+            .map(|m| m.iter().map(|l| l.texels.len()).sum())
+            .unwrap_or(0);
+        (self.base.texels.len() + mips) * 4
+    }
+
+    /// Whether the mip levels have been built.
+    pub fn has_mips(&self) -> bool {
+        self.mips.get().is_some()
+    }
+
+    /// Levels 1.. (built on first call).
+    fn mips(&self) -> &[Level] {
+        self.mips.get_or_init(|| {
+            let mut out: Vec<Level> = vec![];
+            let mut prev = &self.base;
+            let mut owned;
+            while prev.width > 1 || prev.height > 1 {
+                owned = downsample(prev, self.channels);
+                out.push(owned);
+                prev = out.last().expect("just pushed");
+            }
+            out
+        })
+    }
+
+    fn level(&self, i: usize) -> &Level {
+        if i == 0 {
+            &self.base
+        } else {
+            let m = self.mips();
+            &m[(i - 1).min(m.len().saturating_sub(1))]
+        }
+    }
+
+    fn max_level(&self) -> usize {
+        let (mut w, mut h, mut n) = (self.base.width, self.base.height, 0);
+        while w > 1 || h > 1 {
+            w = (w / 2).max(1);
+            h = (h / 2).max(1);
+            n += 1;
+        }
+        n
+    }
+
+    /// Filtered lookup at texture coordinates `uv` (MaterialX convention: v up) with the
+    /// screen derivatives `duv_dx`, `duv_dy` of `uv` (all zero: level 0). `border` is the
+    /// value outside [0, 1] for the `constant` address mode. Returns RGBA (see the module
+    /// documentation for channel fill).
+    pub fn sample<T: Real>(
+        &self,
+        uv: [T; 2],
+        duv_dx: [T; 2],
+        duv_dy: [T; 2],
+        sampler: &Sampler,
+        border: [T; 4],
+    ) -> [T; 4] {
+        // t = 1 - v: dt = -dv (the sign matters for a rotated footprint's ellipse).
+        let neg = |d: [T; 2]| [d[0], T::lit(0.0) - d[1]];
+        self.sample_st(
+            [uv[0], T::lit(1.0) - uv[1]],
+            neg(duv_dx),
+            neg(duv_dy),
+            sampler,
+            border,
+        )
+    }
+
+    /// [`Texture::sample`] at GL texture coordinates `st` (t = 0 at the top row), with
+    /// their screen derivatives `dst_dx`, `dst_dy` (GLSL `textureGrad`).
+    pub fn sample_st<T: Real>(
+        &self,
+        st: [T; 2],
+        dst_dx: [T; 2],
+        dst_dy: [T; 2],
+        sampler: &Sampler,
+        border: [T; 4],
+    ) -> [T; 4] {
+        let zero = T::lit(0.0);
+        let footprint = [dst_dx[0], dst_dx[1], dst_dy[0], dst_dy[1]];
+        if footprint.iter().all(|d| *d == zero) {
+            return self.sample_level(0, st, sampler, border);
+        }
+        // Non-finite derivatives read as no footprint.
+        if footprint.iter().any(|d| !d.is_finite()) {
+            return self.sample_level(0, st, sampler, border);
+        }
+        let level = self.footprint_level(dst_dx, dst_dy);
+        match sampler.filter {
+            Filter::Closest => self.sample_level(level, st, sampler, border),
+            Filter::Linear | Filter::Cubic => {
+                self.sample_ewa(level, st, dst_dx, dst_dy, sampler, border)
+            }
+        }
+    }
+
+    /// The mip level of a footprint, as llvmpipe picks it with anisotropic filtering on:
+    /// from the squared length of the shorter screen axis in level-0 texels, `pmin2`,
+    /// `lod = 0.5 * log2(pmin2)` with the linear log2 approximation (exponent plus
+    /// mantissa - 1, exact at powers of two), truncated toward zero and clamped to the
+    /// chain.
+    fn footprint_level<T: Real>(&self, duv_dx: [T; 2], duv_dy: [T; 2]) -> usize {
+        let (w, h) = (
+            T::from_u32(self.base.width as u32),
+            T::from_u32(self.base.height as u32),
+        );
+        let (sx, tx) = (duv_dx[0] * w, duv_dx[1] * h);
+        let (sy, ty) = (duv_dy[0] * w, duv_dy[1] * h);
+        let px2 = sx * sx + tx * tx;
+        let py2 = sy * sy + ty * ty;
+        let pmin2 = crate::real::glsl_min(px2, py2);
+        if pmin2.is_nan() || pmin2 <= T::lit(0.0) || !pmin2.is_finite() {
+            return if pmin2.is_finite() || pmin2.is_nan() {
+                0
+            } else {
+                self.max_level()
+            };
+        }
+        let v = pmin2.to_f64();
+        let e = v.log2().floor();
+        let m = v / e.exp2();
+        // The approximation in the lod's precision: (e - 1) + m with m in [1, 2).
+        let approx = T::lit(e - 1.0) + T::lit(m);
+        let lod = approx * T::lit(0.5);
+        let l = lod.trunc().to_i32_sat().max(0) as usize;
+        l.min(self.max_level())
+    }
+
+    /// Elliptical weighted average over level `li` (Heckbert's EWA, as llvmpipe filters
+    /// with anisotropy on): the footprint's ellipse in the level's texels, widened by one
+    /// texel in each direction (`A = vx^2 + vy^2 + 1`...), texels inside it weighted by
+    /// the Gaussian `exp(-2 r^2)` from a 1024-entry table.
+    fn sample_ewa<T: Real>(
+        &self,
+        li: usize,
+        st: [T; 2],
+        duv_dx: [T; 2],
+        duv_dy: [T; 2],
+        s: &Sampler,
+        border: [T; 4],
+    ) -> [T; 4] {
+        let lvl = self.level(li);
+        let one = T::lit(1.0);
+        let (w0, h0) = (
+            T::from_u32(self.base.width as u32),
+            T::from_u32(self.base.height as u32),
+        );
+        let scaling = one / T::from_u32(1u32 << li.min(31));
+        let ux = duv_dx[0] * w0 * scaling;
+        let uy = duv_dy[0] * w0 * scaling;
+        let vx = duv_dx[1] * h0 * scaling;
+        let vy = duv_dy[1] * h0 * scaling;
+        let mut a = vx * vx + vy * vy + one;
+        let mut b = (ux * vx + uy * vy) * T::lit(-2.0);
+        let mut c = ux * ux + uy * uy + one;
+        let f = a * c - b * b / T::lit(4.0);
+        let d = T::lit(0.0) - b * b + a * c * T::lit(4.0);
+        let box_u = T::lit(2.0) / d * (d * c * f).sqrt();
+        let box_v = T::lit(2.0) / d * (a * d * f).sqrt();
+        let form = T::lit((WEIGHT_LUT_SIZE - 1) as f64) / f;
+        a = a * form;
+        b = b * form;
+        c = c * form;
+        let ddq = a * T::lit(2.0);
+        let tex_u = st[0] * (w0 * scaling) + T::lit(-0.5);
+        let tex_v = st[1] * (h0 * scaling) + T::lit(-0.5);
+        let lim = T::lit(1e9);
+        let fl = |x: T| crate::real::glsl_clamp(x, -lim, lim).to_i32_sat() as i64;
+        let u0 = fl((tex_u - box_u).floor());
+        let u1 = fl((tex_u + box_u).ceil());
+        let v0 = fl((tex_v - box_v).floor());
+        let v1 = fl((tex_v + box_v).ceil());
+        // A footprint can only be that wide through huge coordinates or derivatives: fall
+        // back to one bilinear lookup rather than loop.
+        if !(u1 - u0 <= 64 && v1 - v0 <= 64) || tex_u.is_nan() || tex_v.is_nan() {
+            return self.sample_level(
+                li,
+                st,
+                &Sampler {
+                    filter: Filter::Linear,
+                    ..*s
+                },
+                border,
+            );
+        }
+        let (wl, hl) = (lvl.width as i64, lvl.height as i64);
+        let (wd, hd) = (T::from_u32(wl as u32), T::from_u32(hl as u32));
+        let uf = T::from_i32(u0 as i32) - tex_u;
+        let dq_base = (uf * T::lit(2.0) + one) * a;
+        let q_base = uf * uf * a;
+        let table = weight_table();
+        let mut acc = [T::lit(0.0); 4];
+        let mut den = T::lit(0.0);
+        for v in v0..=v1 {
+            let vf = T::from_i32(v as i32) - tex_v;
+            let mut dq = vf * b + dq_base;
+            let mut q = (c * vf + b * uf) * vf + q_base;
+            for u in u0..=u1 {
+                let qi = q.to_i32_sat();
+                if qi <= (WEIGHT_LUT_SIZE - 1) as i32 {
+                    let wgt = T::lit(table[qi.max(0) as usize] as f64);
+                    // The nearest fetch at (u / width, v / height), as llvmpipe computes it.
+                    let x = s.u.nearest(T::from_i32(u as i32) / wd, wd, wl);
+                    let y = s.v.nearest(T::from_i32(v as i32) / hd, hd, hl);
+                    let t = self.texel(lvl, x, y, &border);
+                    for k in 0..4 {
+                        acc[k] = acc[k] + t[k] * wgt;
+                    }
+                    den = den + wgt;
+                }
+                q = q + dq;
+                dq = dq + ddq;
+            }
+        }
+        if den == T::lit(0.0) {
+            return self.sample_level(
+                li,
+                st,
+                &Sampler {
+                    filter: Filter::Linear,
+                    ..*s
+                },
+                border,
+            );
+        }
+        acc.map(|x| x / den)
+    }
+
+    fn texel<T: Real>(
+        &self,
+        lvl: &Level,
+        x: Option<usize>,
+        y: Option<usize>,
+        border: &[T; 4],
+    ) -> [T; 4] {
+        match (x, y) {
+            (Some(x), Some(y)) => {
+                let c = self.channels;
+                let i = (y * lvl.width + x) * c;
+                let t = &lvl.texels[i..i + c];
+                std::array::from_fn(|k| {
+                    if k < c {
+                        T::lit(t[k] as f64)
+                    } else if k == 3 {
+                        T::lit(1.0)
+                    } else {
+                        T::lit(0.0)
+                    }
+                })
+            }
+            _ => *border,
+        }
+    }
+
+    fn sample_level<T: Real>(&self, li: usize, st: [T; 2], s: &Sampler, border: [T; 4]) -> [T; 4] {
+        let lvl = self.level(li);
+        let (w, h) = (lvl.width as i64, lvl.height as i64);
+        let u = st[0] * T::from_u32(w as u32);
+        let v = st[1] * T::from_u32(h as u32);
+        match s.filter {
+            Filter::Closest => {
+                let (x, _) = floor_frac(u);
+                let (y, _) = floor_frac(v);
+                self.texel(lvl, s.u.wrap(x, w), s.v.wrap(y, h), &border)
+            }
+            Filter::Linear => {
+                let (x0, fx) = floor_frac(u - T::lit(0.5));
+                let (y0, fy) = floor_frac(v - T::lit(0.5));
+                let (xa, xb) = (s.u.wrap(x0, w), s.u.wrap(x0 + 1, w));
+                let (ya, yb) = (s.v.wrap(y0, h), s.v.wrap(y0 + 1, h));
+                let t00 = self.texel(lvl, xa, ya, &border);
+                let t10 = self.texel(lvl, xb, ya, &border);
+                let t01 = self.texel(lvl, xa, yb, &border);
+                let t11 = self.texel(lvl, xb, yb, &border);
+                // GL's lerp form, a + w * (b - a), as llvmpipe filters.
+                std::array::from_fn(|k| {
+                    let top = t00[k] + fx * (t10[k] - t00[k]);
+                    let bot = t01[k] + fx * (t11[k] - t01[k]);
+                    top + fy * (bot - top)
+                })
+            }
+            Filter::Cubic => {
+                let (x0, fx) = floor_frac(u - T::lit(0.5));
+                let (y0, fy) = floor_frac(v - T::lit(0.5));
+                let wx = bspline(fx);
+                let wy = bspline(fy);
+                let mut acc = [T::lit(0.0); 4];
+                for (j, wyj) in wy.iter().enumerate() {
+                    let y = s.v.wrap(y0 - 1 + j as i64, h);
+                    let mut row = [T::lit(0.0); 4];
+                    for (i, wxi) in wx.iter().enumerate() {
+                        let x = s.u.wrap(x0 - 1 + i as i64, w);
+                        let t = self.texel(lvl, x, y, &border);
+                        for k in 0..4 {
+                            row[k] = row[k] + *wxi * t[k];
+                        }
+                    }
+                    for k in 0..4 {
+                        acc[k] = acc[k] + *wyj * row[k];
+                    }
+                }
+                acc
+            }
+        }
+    }
+}
+
+/// Uniform cubic B-spline weights of the four texels around fraction `f`.
+fn bspline<T: Real>(f: T) -> [T; 4] {
+    let one = T::lit(1.0);
+    let sixth = T::lit(1.0 / 6.0);
+    let g = one - f;
+    let f2 = f * f;
+    let f3 = f2 * f;
+    [
+        g * g * g * sixth,
+        (T::lit(3.0) * f3 - T::lit(6.0) * f2 + T::lit(4.0)) * sixth,
+        (T::lit(-3.0) * f3 + T::lit(3.0) * f2 + T::lit(3.0) * f + one) * sixth,
+        f3 * sixth,
+    ]
+}
+
+/// Floor and fraction of a texel coordinate, defined for every input: NaN gives (0, 0),
+/// values past the i32 range saturate with fraction 0.
+fn floor_frac<T: Real>(x: T) -> (i64, T) {
+    if x.is_nan() {
+        return (0, T::lit(0.0));
+    }
+    let f = x.floor();
+    let lim = T::lit(2147483647.0);
+    if f.abs() >= lim {
+        return (f.to_i32_sat() as i64, T::lit(0.0));
+    }
+    (f.to_i32_sat() as i64, x - f)
+}
+
+/// The next mip level of `src`: each destination texel is the bilinear lookup (clamp to
+/// edge) at its center mapped into `src`; for even sizes the average of a 2 x 2 block.
+fn downsample(src: &Level, c: usize) -> Level {
+    let (w, h) = ((src.width / 2).max(1), (src.height / 2).max(1));
+    let mut texels = vec![0.0f32; w * h * c];
+    let sx = src.width as f64 / w as f64;
+    let sy = src.height as f64 / h as f64;
+    for y in 0..h {
+        let fy = (y as f64 + 0.5) * sy - 0.5;
+        let y0 = fy.floor();
+        let ty = (fy - y0) as f32;
+        let ya = (y0 as i64).clamp(0, src.height as i64 - 1) as usize;
+        let yb = (y0 as i64 + 1).clamp(0, src.height as i64 - 1) as usize;
+        for x in 0..w {
+            let fx = (x as f64 + 0.5) * sx - 0.5;
+            let x0 = fx.floor();
+            let tx = (fx - x0) as f32;
+            let xa = (x0 as i64).clamp(0, src.width as i64 - 1) as usize;
+            let xb = (x0 as i64 + 1).clamp(0, src.width as i64 - 1) as usize;
+            for k in 0..c {
+                let t = |xx: usize, yy: usize| src.texels[(yy * src.width + xx) * c + k];
+                let top = (1.0 - tx) * t(xa, ya) + tx * t(xb, ya);
+                let bot = (1.0 - tx) * t(xa, yb) + tx * t(xb, yb);
+                texels[(y * w + x) * c + k] = (1.0 - ty) * top + ty * bot;
+            }
+        }
+    }
+    Level {
+        width: w,
+        height: h,
+        texels,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn checker(n: usize) -> Texture {
+        let mut t = vec![];
+        for y in 0..n {
+            for x in 0..n {
+                t.push(((x + y) % 2) as f32);
+                t.push(x as f32);
+                t.push(y as f32);
+            }
+        }
+        Texture::new(n, n, 3, t).unwrap()
+    }
+
+    #[test]
+    fn texel_centers_are_exact() {
+        let t = checker(4);
+        let s = Sampler::default();
+        let z = [0.0f32; 2];
+        for y in 0..4 {
+            for x in 0..4 {
+                let u = (x as f32 + 0.5) / 4.0;
+                let v = 1.0 - (y as f32 + 0.5) / 4.0;
+                let r = t.sample([u, v], z, z, &s, [0.0; 4]);
+                assert_eq!(r, [((x + y) % 2) as f32, x as f32, y as f32, 1.0]);
+            }
+        }
+    }
+
+    #[test]
+    fn address_modes() {
+        assert_eq!(Address::Periodic.wrap(-1, 4), Some(3));
+        assert_eq!(Address::Clamp.wrap(-7, 4), Some(0));
+        assert_eq!(Address::Clamp.wrap(9, 4), Some(3));
+        assert_eq!(Address::Mirror.wrap(4, 4), Some(3));
+        assert_eq!(Address::Mirror.wrap(-1, 4), Some(0));
+        assert_eq!(Address::Mirror.wrap(8, 4), Some(0));
+        assert_eq!(Address::Constant.wrap(4, 4), None);
+        assert_eq!(Address::Constant.wrap(0, 4), Some(0));
+    }
+
+    #[test]
+    fn extreme_coordinates_stay_in_bounds() {
+        let t = checker(5);
+        let vals = [
+            f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            1e30,
+            -1e30,
+            3e9,
+            -0.0,
+            1.0,
+            f32::MIN_POSITIVE,
+        ];
+        for filter in [Filter::Closest, Filter::Linear, Filter::Cubic] {
+            for a in [
+                Address::Constant,
+                Address::Clamp,
+                Address::Periodic,
+                Address::Mirror,
+            ] {
+                let s = Sampler { u: a, v: a, filter };
+                for &u in &vals {
+                    for &v in &vals {
+                        for &d in &[0.0f32, 0.01, 1e30, f32::NAN, f32::INFINITY] {
+                            let r = t.sample([u, v], [d, 0.0], [0.0, d], &s, [0.25; 4]);
+                            assert!(r.iter().all(|x| x.is_finite()), "{u} {v} {d} {r:?}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn mips_average_boxes() {
+        let t = checker(8);
+        let m = t.mips();
+        assert_eq!(m.len(), 3);
+        assert_eq!((m[0].width, m[0].height), (4, 4));
+        // The checker channel averages to 0.5 on every level.
+        assert!(m[0].texels.chunks(3).all(|c| c[0] == 0.5));
+        // x averages pairs: 0.5, 2.5, 4.5, 6.5.
+        assert_eq!(m[0].texels[1], 0.5);
+        assert_eq!(m[0].texels[4], 2.5);
+        assert_eq!(m[2].texels.len(), 3);
+        // A footprint of 8 texels samples the last level.
+        let r = t.sample(
+            [0.3f32, 0.6],
+            [1.0, 0.0],
+            [0.0, 1.0],
+            &Sampler::default(),
+            [0.0; 4],
+        );
+        assert_eq!(r[0], 0.5);
+        assert_eq!(r[1], 3.5);
+    }
+
+    #[test]
+    fn fewer_channels_fill_zero_and_alpha_one() {
+        let t = Texture::new(1, 1, 1, vec![0.7]).unwrap();
+        let r = t.sample(
+            [0.5f32, 0.5],
+            [0.0; 2],
+            [0.0; 2],
+            &Sampler::default(),
+            [0.0; 4],
+        );
+        assert_eq!(r, [0.7, 0.0, 0.0, 1.0]);
+        let t = Texture::new(1, 1, 2, vec![0.7, 0.2]).unwrap();
+        let r = t.sample(
+            [0.5f32, 0.5],
+            [0.0; 2],
+            [0.0; 2],
+            &Sampler::default(),
+            [0.0; 4],
+        );
+        assert_eq!(r, [0.7, 0.2, 0.0, 1.0]);
+    }
+
+    #[test]
+    fn bspline_weights_partition_unity() {
+        for i in 0..=10 {
+            let f = i as f64 / 10.0;
+            let w = bspline(f);
+            assert!((w.iter().sum::<f64>() - 1.0).abs() < 1e-12);
+        }
+        // A constant texture stays constant under the cubic filter.
+        let t = Texture::new(3, 3, 1, vec![0.25; 9]).unwrap();
+        let s = Sampler {
+            filter: Filter::Cubic,
+            ..Sampler::default()
+        };
+        let r = t.sample([0.37f64, 0.81], [0.0; 2], [0.0; 2], &s, [0.0; 4]);
+        assert!((r[0] - 0.25).abs() < 1e-12);
+    }
+}

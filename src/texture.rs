@@ -1,0 +1,99 @@
+//! Binding a graph's texture nodes to a [`TextureStore`].
+//!
+//! Both evaluators bind before they run: for every texture node that survived dead-node
+//! elimination ([`crate::ir::Graph::textures`]) the file names are resolved and checked
+//! against the store's allowed folders; nothing is opened until a lookup needs it (see
+//! `mxjit_runtime::texture::store`). A node removed from the graph is never bound, so its
+//! file is never opened.
+
+use std::collections::HashMap;
+use std::sync::Arc;
+
+pub use mxjit_runtime::texture::{Binding, Stats, StoreOptions, TextureStore};
+
+use crate::diag::{Diagnostic, Result};
+use crate::ir::{Expr, Graph};
+use crate::ops::Op;
+use crate::types::Value;
+
+/// The bound files of one texture node (triplanar projection has three: x, y, z).
+#[derive(Debug)]
+pub struct NodeTextures {
+    /// One binding per file input, in nodedef order.
+    pub files: Vec<Binding>,
+}
+
+/// The bound files of a graph's texture nodes, by node index.
+#[derive(Debug, Default, Clone)]
+pub struct Bindings {
+    nodes: HashMap<u32, Arc<NodeTextures>>,
+}
+
+impl Bindings {
+    /// The bindings of node `index`, if it reads files.
+    pub fn get(&self, index: usize) -> Option<&Arc<NodeTextures>> {
+        self.nodes.get(&(index as u32))
+    }
+
+    /// Bound texture nodes.
+    pub fn len(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// Whether no node reads files.
+    pub fn is_empty(&self) -> bool {
+        self.nodes.is_empty()
+    }
+}
+
+/// Binds every texture node of `graph` to `store`. Fails, naming the element and its
+/// position, for a file outside the allowed folders, a malformed file-name token, or a
+/// `file`/`layer` input that is not a constant string.
+pub fn bind(graph: &Graph, store: &Arc<TextureStore>) -> Result<Bindings> {
+    let mut nodes = HashMap::new();
+    let mut errors = vec![];
+    for site in &graph.textures {
+        let node = graph.node(site.node);
+        let Expr::Op { op, args, .. } = &node.expr else {
+            continue;
+        };
+        let text = |i: usize| match &graph.node(args[i]).expr {
+            Expr::Const(Value::Str(_, s)) => Some(s.as_str()),
+            _ => None,
+        };
+        let mut files = vec![];
+        for &(f, layer) in crate::ir::texture_file_args(*op) {
+            let (Some(name), Some(layer)) = (text(f), layer.map_or(Some(""), text)) else {
+                errors.push(Diagnostic::new(
+                    site.span.clone(),
+                    site.element.clone(),
+                    format!(
+                        "{}: the file and layer inputs must be constant strings",
+                        op.name()
+                    ),
+                ));
+                continue;
+            };
+            match store.bind(name, layer, site.base_dir.as_deref()) {
+                Ok(b) => files.push(b),
+                Err(e) => errors.push(Diagnostic::new(
+                    site.span.clone(),
+                    site.element.clone(),
+                    e.to_string(),
+                )),
+            }
+        }
+        nodes.insert(site.node.0, Arc::new(NodeTextures { files }));
+    }
+    if !errors.is_empty() {
+        return Err(crate::diag::Error {
+            diagnostics: errors,
+        });
+    }
+    Ok(Bindings { nodes })
+}
+
+/// Whether `op` reads texture files.
+pub fn reads_files(op: Op) -> bool {
+    !crate::ir::texture_file_args(op).is_empty()
+}
