@@ -97,6 +97,9 @@ pub struct CompileOptions {
     pub build: ir::BuildOptions,
     /// Cranelift's optimisation level.
     pub opt: OptLevel,
+    /// The texture store the materials read files through (shared, so each file is decoded
+    /// once); `None`: a store of their own that allows the document's folder only.
+    pub textures: Option<Arc<texture::TextureStore>>,
 }
 
 /// Compiles one native closure per element path of `doc` (a material, a top-level output, a
@@ -113,7 +116,12 @@ pub fn compile(
         .map(|p| {
             let req = ir::Request::Paths(vec![p.to_string()]);
             let g = ir::build(lib, doc, &req, &opts.build)?;
-            Ok(CompiledMaterial::compile(&g, opts.opt)?)
+            let store = opts
+                .textures
+                .clone()
+                .unwrap_or_else(|| texture::TextureStore::new(Default::default()));
+            let bound = texture::bind(&g, &store)?;
+            Ok(CompiledMaterial::compile_bound(&g, opts.opt, &bound)?)
         })
         .collect()
 }

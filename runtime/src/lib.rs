@@ -2,7 +2,8 @@
 //! interpreter call for the MaterialX stdlib nodes that are not plain
 //! arithmetic (noise, hashing, flakes, colour-space conversion).
 //!
-//! This crate depends on nothing (neither the compiler nor Cranelift).
+//! This crate depends on nothing of the compiler nor on Cranelift; its only dependencies
+//! are the `image` and `exr` decoders (default features `image-formats`, `openexr`).
 //!
 //! # Layout
 //!
@@ -22,6 +23,9 @@
 //! * [`nodes`]: node-level functions: the `noise2d/3d`, `fractal2d/3d`,
 //!   `cellnoise2d/3d` and `worleynoise2d/3d` nodes, and the node graphs
 //!   `unifiednoise2d/3d`, `randomfloat` and `randomcolor` as single functions.
+//! * [`cm`]: the reference cmlib color spaces (to and from lin_rec709).
+//! * [`texture`]: image decoding, mip chains and lookups with the reference's GL sampling
+//!   semantics, the texture store shared by compiled materials, hex tiling, the blur kernel.
 //! * [`abi`]: the `extern "C"` entries (`mxr_*_f32`, `mxr_*_f64`, `mxr_hash*`)
 //!   and [`SYMBOLS`], the table the JIT registers. Entries, signatures
 //!   ([`AbiType`]) and table rows come from one macro list, so they cannot drift.

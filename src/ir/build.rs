@@ -730,13 +730,15 @@ impl<'a> Builder<'a> {
                         self.graph.params.len() - 1
                     }
                 };
-                return Ok(Src::Ready(self.add_raw(
-                    Expr::Param(idx as u32),
-                    ty,
-                    &name,
-                )?));
+                let h = self.add_raw(Expr::Param(idx as u32), ty.clone(), &name)?;
+                return Ok(Src::Ready(
+                    self.value_colorspace(scope, elem, h, &ty, &name)?,
+                ));
             }
-            return Ok(Src::Ready(self.constant(v, &name)?));
+            let h = self.constant(v, &name)?;
+            return Ok(Src::Ready(
+                self.value_colorspace(scope, elem, h, &ty, &name)?,
+            ));
         }
         Ok(Src::None)
     }

@@ -33,6 +33,9 @@
 
 use std::sync::OnceLock;
 
+/// The largest anisotropy (major over minor axis) a footprint keeps.
+const MAX_ANISOTROPY: f64 = 16.0;
+
 /// Entries of the EWA weight table.
 const WEIGHT_LUT_SIZE: usize = 1024;
 
@@ -328,7 +331,8 @@ impl Texture {
     }
 
     /// The mip level of a footprint, as llvmpipe picks it with anisotropic filtering on:
-    /// from the squared length of the shorter screen axis in level-0 texels, `pmin2`,
+    /// from the squared length of the shorter screen axis in level-0 texels, `pmin2` (at
+    /// least 1/256 of the longer one's),
     /// `lod = 0.5 * log2(pmin2)` with the linear log2 approximation (exponent plus
     /// mantissa - 1, exact at powers of two), truncated toward zero and clamped to the
     /// chain.
@@ -341,7 +345,14 @@ impl Texture {
         let (sy, ty) = (duv_dy[0] * w, duv_dy[1] * h);
         let px2 = sx * sx + tx * tx;
         let py2 = sy * sy + ty * ty;
-        let pmin2 = crate::real::glsl_min(px2, py2);
+        // At most 16x anisotropy, as the reference's sampler asks: a longer footprint takes a
+        // coarser level (llvmpipe 22.3 means to clamp so but its comparison never fires;
+        // the bakes never reach 16x, and the clamp bounds the EWA loop at grazing angles).
+        let pmax2 = crate::real::glsl_max(px2, py2);
+        let pmin2 = crate::real::glsl_max(
+            crate::real::glsl_min(px2, py2),
+            pmax2 / T::lit(MAX_ANISOTROPY * MAX_ANISOTROPY),
+        );
         if pmin2.is_nan() || pmin2 <= T::lit(0.0) || !pmin2.is_finite() {
             return if pmin2.is_finite() || pmin2.is_nan() {
                 0

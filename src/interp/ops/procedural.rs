@@ -93,14 +93,13 @@ pub(super) fn eval<'g, R: Real>(op: Op, cx: &Cx<'_, 'g, R>) -> V<'g, R> {
                 mix(bot, top, t)
             })
         }
+        // Arguments 4 and 5 are the screen derivatives of `texcoord` (ir/build/derive.rs).
         Op::SplitLr => {
-            let f = cx.ctx.footprint;
-            let s = aastep(a.x(2, 0), a.x(3, 0), f[0], f[2]);
+            let s = aastep(a.x(2, 0), a.x(3, 0), a.x(4, 0), a.x(5, 0));
             cx.map(|i| mix(a.x(0, i), a.x(1, i), s))
         }
         Op::SplitTb => {
-            let f = cx.ctx.footprint;
-            let s = aastep(a.x(2, 0), a.x(3, 1), f[1], f[3]);
+            let s = aastep(a.x(2, 0), a.x(3, 1), a.x(4, 1), a.x(5, 1));
             cx.map(|i| mix(a.x(1, i), a.x(0, i), s))
         }
         Op::RampGradient => V::f(&ramp_gradient(
@@ -343,16 +342,15 @@ fn mx_smoothstep<R: Real>(x: R, low: R, high: R) -> R {
     }
 }
 
-/// `mx_aastep(center, value)` with the derivatives of `value` taken from the shading
-/// context's footprint (`dx`, `dy`): `smoothstep(c - w, c + w, v)` with
+/// `mx_aastep(center, value)` with the screen derivatives `dx`, `dy` of `value` (from the
+/// context's footprint through the texcoord subgraph): `smoothstep(c - w, c + w, v)` with
 /// `w = length(dx, dy) * 0.70710678`. Without a footprint it is the hard step `v > c`.
 /// A non-finite `value` gives 0: the reference's screen-space derivative of a non-finite
 /// value is NaN, and so is its `smoothstep`, which saturates to 0.
-fn aastep<R: Real>(center: R, value: R, dx: f32, dy: f32) -> R {
+fn aastep<R: Real>(center: R, value: R, dx: R, dy: R) -> R {
     if !value.is_finite() {
         return R::ZERO;
     }
-    let (dx, dy) = (R::lit(dx as f64), R::lit(dy as f64));
     let w = (dx * dx + dy * dy).sqrt() * R::lit(core::f64::consts::FRAC_1_SQRT_2);
     smoothstep(center - w, center + w, value)
 }

@@ -45,6 +45,8 @@ pub(crate) fn coordinate_arg(op: Op) -> Option<usize> {
     match op {
         Op::Image => Some(3),
         Op::HexTiledImage | Op::HexTiledNormalMap => Some(2),
+        // The antialiased step of splitlr/splittb (mx_aastep) takes dFdx/dFdy of texcoord.
+        Op::SplitLr | Op::SplitTb => Some(3),
         _ => None,
     }
 }
@@ -357,33 +359,36 @@ impl Builder<'_> {
         }
     }
 
-    /// Converts a color texture's result from its file's color space to the working color
-    /// space (the document's `colorspace`, lin_rec709 by default). Names that are not cmlib
-    /// color spaces (OCIO names, `raw`) are not transformed, as the reference's default
-    /// color management system does.
-    fn color_transform(
+    /// Converts a color3/color4 input value whose element (or an enclosing one) names a
+    /// `colorspace` to the working color space, as MaterialX does for input values (the
+    /// transform of a constant folds away).
+    pub(super) fn value_colorspace(
         &mut self,
         scope: ScopeId,
         elem: ElemId,
-        op: Op,
         h: Handle,
         ty: &Type,
         name: &str,
     ) -> R<Handle> {
-        use mxjit_runtime::cm::ColorSpace;
-        if !self.opts.color_management {
+        if !matches!(ty, Type::Color3 | Type::Color4) || !self.opts.color_management {
             return Ok(h);
         }
-        let Some(src) = self.file_colorspace(scope, elem, op) else {
+        let doc = self.scopes[scope as usize].doc.clone();
+        let Some(src) = doc.inherited(elem, "colorspace").map(str::to_string) else {
             return Ok(h);
         };
+        self.transform_to_working(&src, h, ty, name)
+    }
+
+    fn transform_to_working(&mut self, src: &str, h: Handle, ty: &Type, name: &str) -> R<Handle> {
+        use mxjit_runtime::cm::ColorSpace;
         let working = self.scopes[0]
             .doc
             .root()
             .attr_nonempty("colorspace")
             .unwrap_or("lin_rec709")
             .to_string();
-        let (Some(from), Some(to)) = (ColorSpace::parse(&src), ColorSpace::parse(&working)) else {
+        let (Some(from), Some(to)) = (ColorSpace::parse(src), ColorSpace::parse(&working)) else {
             return Ok(h);
         };
         if from == to {
@@ -407,6 +412,28 @@ impl Builder<'_> {
             ty.clone(),
             &format!("{name}@{}_to_{}", from.name(), to.name()),
         )
+    }
+
+    /// Converts a color texture's result from its file's color space to the working color
+    /// space (the document's `colorspace`, lin_rec709 by default). Names that are not cmlib
+    /// color spaces (OCIO names, `raw`) are not transformed, as the reference's default
+    /// color management system does.
+    fn color_transform(
+        &mut self,
+        scope: ScopeId,
+        elem: ElemId,
+        op: Op,
+        h: Handle,
+        ty: &Type,
+        name: &str,
+    ) -> R<Handle> {
+        if !self.opts.color_management {
+            return Ok(h);
+        }
+        let Some(src) = self.file_colorspace(scope, elem, op) else {
+            return Ok(h);
+        };
+        self.transform_to_working(&src, h, ty, name)
     }
 
     /// `bump` as the reference's nodegraph: `normalmap(heighttonormal(height), scale, ...)`.
