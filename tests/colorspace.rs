@@ -115,8 +115,8 @@ fn value_colorspaces_match_the_reference() {
             .map(|x| x.abs() as f64)
             .filter(|x| x.is_finite())
             .fold(1e-30, f64::max);
-        for k in 0..3 {
-            let (got, want) = (folded[k] as f64, row.reference[k] as f64);
+        for (k, (&got, &want)) in folded.iter().zip(&row.reference).enumerate() {
+            let (got, want) = (got as f64, want as f64);
             if want.is_nan() || !want.is_finite() {
                 assert!(
                     got.is_nan() == want.is_nan() && (got.is_nan() || got == want),

@@ -113,6 +113,8 @@ struct Builder<'a> {
     defs: HashMap<(usize, ElemId), DefId>,
     /// Data-typed opaque nodes and the error to give if anything but a closure uses them.
     opaque_data: HashMap<Handle, Diagnostic>,
+    /// Index in `graph.textures` of each texture node's site.
+    texture_sites: HashMap<Handle, usize>,
 }
 
 /// Builds the IR of the requested outputs of `doc`.
@@ -143,6 +145,7 @@ pub fn build(
         visiting: HashSet::new(),
         defs: HashMap::new(),
         opaque_data: HashMap::new(),
+        texture_sites: HashMap::new(),
     };
     let targets: Vec<(String, ElemId)> = match req {
         Request::All => resolve::renderables(doc)

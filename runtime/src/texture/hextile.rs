@@ -276,6 +276,48 @@ pub fn hextile_coord<T: Real>(
     }
 }
 
+/// The tiling inputs both hex-tiled nodes share (nodedef names in parentheses): `tiling`,
+/// the randomness of `rotation` (with `rotationrange` in degrees), `scale` (`scalerange`)
+/// and `offset` (`offsetrange`), and the blend `falloff`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HexTiling<T> {
+    /// `tiling`.
+    pub tiling: [T; 2],
+    /// `rotation`.
+    pub rotation: T,
+    /// `rotationrange`.
+    pub rotation_range: [T; 2],
+    /// `scale`.
+    pub scale: T,
+    /// `scalerange`.
+    pub scale_range: [T; 2],
+    /// `offset`.
+    pub offset: T,
+    /// `offsetrange`.
+    pub offset_range: [T; 2],
+    /// `falloff`.
+    pub falloff: T,
+}
+
+impl<T: Real> HexTiling<T> {
+    /// The tiles around texture coordinate `tex_coord` (with its screen derivatives), after
+    /// `mx_transform_uv_vflip(tex_coord, tiling, 0)`.
+    pub fn tiles(&self, tex_coord: [T; 2], tex_ddx: [T; 2], tex_ddy: [T; 2]) -> HextileData<T> {
+        let (coord, ddx, ddy) = transform_uv_vflip(tex_coord, tex_ddx, tex_ddy, self.tiling);
+        hextile_coord(
+            coord,
+            ddx,
+            ddy,
+            self.rotation,
+            self.rotation_range,
+            self.scale,
+            self.scale_range,
+            self.offset,
+            self.offset_range,
+        )
+    }
+}
+
 /// `mx_transform_uv_vflip(tex_coord, tiling, 0)` and the matching derivatives.
 #[inline(always)]
 fn transform_uv_vflip<T: Real>(
@@ -301,35 +343,17 @@ fn transform_uv_vflip<T: Real>(
 ///
 /// The color3 variant (`mx_hextiledimage_color3`) is the `rgb` of this result: its blend
 /// is the same expression on the same samples' rgb.
-#[allow(clippy::too_many_arguments)]
 pub fn hextiledimage<T: Real>(
     sample: &mut dyn FnMut([T; 2], [T; 2], [T; 2]) -> [T; 4],
     tex_coord: [T; 2],
     tex_ddx: [T; 2],
     tex_ddy: [T; 2],
-    tiling: [T; 2],
-    rotation: T,
-    rotation_range: [T; 2],
-    scale: T,
-    scale_range: [T; 2],
-    offset: T,
-    offset_range: [T; 2],
-    falloff: T,
+    hex: &HexTiling<T>,
     falloff_contrast: T,
     lumacoeffs: [T; 3],
 ) -> [T; 4] {
-    let (coord, ddx, ddy) = transform_uv_vflip(tex_coord, tex_ddx, tex_ddy, tiling);
-    let td = hextile_coord(
-        coord,
-        ddx,
-        ddy,
-        rotation,
-        rotation_range,
-        scale,
-        scale_range,
-        offset,
-        offset_range,
-    );
+    let td = hex.tiles(tex_coord, tex_ddx, tex_ddy);
+    let falloff = hex.falloff;
     let c1 = sample(td.coords[0], td.ddx[0], td.ddy[0]);
     let c2 = sample(td.coords[1], td.ddx[1], td.ddy[1]);
     let c3 = sample(td.coords[2], td.ddx[2], td.ddy[2]);
@@ -404,32 +428,14 @@ pub fn hextilednormalmap<T: Real>(
     tex_coord: [T; 2],
     tex_ddx: [T; 2],
     tex_ddy: [T; 2],
-    tiling: [T; 2],
-    rotation: T,
-    rotation_range: [T; 2],
-    scale: T,
-    scale_range: [T; 2],
-    offset: T,
-    offset_range: [T; 2],
-    falloff: T,
+    hex: &HexTiling<T>,
     strength: T,
     flip_g: bool,
     n: [T; 3],
     t: [T; 3],
     b: [T; 3],
 ) -> [T; 3] {
-    let (coord, ddx, ddy) = transform_uv_vflip(tex_coord, tex_ddx, tex_ddy, tiling);
-    let td = hextile_coord(
-        coord,
-        ddx,
-        ddy,
-        rotation,
-        rotation_range,
-        scale,
-        scale_range,
-        offset,
-        offset_range,
-    );
+    let td = hex.tiles(tex_coord, tex_ddx, tex_ddy);
     let mut normals = [[T::ZERO; 3]; 3];
     for (i, out) in normals.iter_mut().enumerate() {
         let c = sample(td.coords[i], td.ddx[i], td.ddy[i]);
@@ -444,7 +450,7 @@ pub fn hextilednormalmap<T: Real>(
         let bi = mat3_mul_vec(m, b).map(|x| x * strength);
         *out = normalize3([0, 1, 2].map(|k| ti[k] * nm[0] + bi[k] * nm[1] + n[k] * nm[2]));
     }
-    let w = compute_blend_weights([T::ONE; 3], td.weights, falloff);
+    let w = compute_blend_weights([T::ONE; 3], td.weights, hex.falloff);
     gradient_blend_3_normals(n, normals, w)
 }
 
@@ -474,6 +480,21 @@ mod tests {
         scale_range: [T; 2],
         offset: T,
         offset_range: [T; 2],
+    }
+
+    impl<T: Real> Params<T> {
+        fn with(&self, tiling: [T; 2], falloff: T) -> HexTiling<T> {
+            HexTiling {
+                tiling,
+                rotation: self.rotation,
+                rotation_range: self.rotation_range,
+                scale: self.scale,
+                scale_range: self.scale_range,
+                offset: self.offset,
+                offset_range: self.offset_range,
+                falloff,
+            }
+        }
     }
 
     fn defaults<T: Real>() -> Params<T> {
@@ -528,14 +549,7 @@ mod tests {
             uv,
             [T::lit(1.0 / 64.0), T::ZERO],
             [T::ZERO, T::lit(-1.0 / 64.0)],
-            tiling,
-            p.rotation,
-            p.rotation_range,
-            p.scale,
-            p.scale_range,
-            p.offset,
-            p.offset_range,
-            falloff,
+            &p.with(tiling, falloff),
             contrast,
             LUMA.map(T::lit),
         )
@@ -558,14 +572,7 @@ mod tests {
             uv,
             [T::lit(1.0 / 64.0), T::ZERO],
             [T::ZERO, T::lit(-1.0 / 64.0)],
-            [T::ONE; 2],
-            p.rotation,
-            p.rotation_range,
-            p.scale,
-            p.scale_range,
-            p.offset,
-            p.offset_range,
-            falloff,
+            &p.with([T::ONE; 2], falloff),
             strength,
             flip_g,
             n,

@@ -96,6 +96,20 @@ fn image<'g, R: Real>(cx: &Cx<'_, 'g, R>) -> V<'g, R> {
     }
 }
 
+/// The tiling inputs (args 3 to 10) both hex-tiled nodes share.
+fn hex_tiling<R: Real>(cx: &Cx<'_, '_, R>) -> hextile::HexTiling<R> {
+    hextile::HexTiling {
+        tiling: v2(cx.a(3)),
+        rotation: cx.a(4).x(),
+        rotation_range: v2(cx.a(5)),
+        scale: cx.a(6).x(),
+        scale_range: v2(cx.a(7)),
+        offset: cx.a(8).x(),
+        offset_range: v2(cx.a(9)),
+        falloff: cx.a(10).x(),
+    }
+}
+
 /// `hextiledimage`: file, default, texcoord, tiling, rotation, rotationrange, scale,
 /// scalerange, offset, offsetrange, falloff, falloffcontrast, lumacoeffs; then the
 /// texcoord derivatives. Sampled with the reference's defaults (periodic, linear).
@@ -112,14 +126,7 @@ fn hextiled<'g, R: Real>(cx: &Cx<'_, 'g, R>) -> V<'g, R> {
             uv,
             v2(cx.a(13)),
             v2(cx.a(14)),
-            v2(cx.a(3)),
-            cx.a(4).x(),
-            v2(cx.a(5)),
-            cx.a(6).x(),
-            v2(cx.a(7)),
-            cx.a(8).x(),
-            v2(cx.a(9)),
-            cx.a(10).x(),
+            &hex_tiling(cx),
             cx.a(11).x(),
             v3(cx.a(12)),
         )
@@ -142,14 +149,7 @@ fn hextiled_normal<'g, R: Real>(cx: &Cx<'_, 'g, R>) -> V<'g, R> {
             uv,
             v2(cx.a(16)),
             v2(cx.a(17)),
-            v2(cx.a(3)),
-            cx.a(4).x(),
-            v2(cx.a(5)),
-            cx.a(6).x(),
-            v2(cx.a(7)),
-            cx.a(8).x(),
-            v2(cx.a(9)),
-            cx.a(10).x(),
+            &hex_tiling(cx),
             cx.a(11).x(),
             cx.a(12).bool(),
             v3(cx.a(13)),

@@ -144,8 +144,11 @@ impl Builder<'_> {
                 }
                 let nh = self.add(expr, node.ty.clone(), &name)?;
                 // A shifted texture node reads the same files.
-                if let Some(site) = self.graph.textures.iter().find(|t| t.node == h).cloned() {
-                    if !self.graph.textures.iter().any(|t| t.node == nh) {
+                if let Some(&i) = self.texture_sites.get(&h) {
+                    if !self.texture_sites.contains_key(&nh) {
+                        let site = self.graph.textures[i].clone();
+                        self.texture_sites.insert(nh, self.graph.textures.len());
+                        self.texture_sites.insert(h, self.graph.textures.len());
                         self.graph.textures.push(TextureSite { node: nh, ..site });
                     }
                 }
@@ -222,7 +225,7 @@ impl Builder<'_> {
             args,
         };
         let h = self.add(expr, ty.clone(), name)?;
-        if !file_args(op).is_empty() && !self.graph.textures.iter().any(|t| t.node == h) {
+        if !file_args(op).is_empty() && !self.texture_sites.contains_key(&h) {
             let s = &self.scopes[0];
             let base_dir = std::path::Path::new(&*s.doc.root().span.file)
                 .parent()
