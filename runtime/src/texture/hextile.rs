@@ -302,8 +302,15 @@ pub struct HexTiling<T> {
 impl<T: Real> HexTiling<T> {
     /// The tiles around texture coordinate `tex_coord` (with its screen derivatives), after
     /// `mx_transform_uv_vflip(tex_coord, tiling, 0)`.
+    /// A non-finite coordinate or derivative reads as 0 (as `image` reads NaN).
     pub fn tiles(&self, tex_coord: [T; 2], tex_ddx: [T; 2], tex_ddy: [T; 2]) -> HextileData<T> {
-        let (coord, ddx, ddy) = transform_uv_vflip(tex_coord, tex_ddx, tex_ddy, self.tiling);
+        let finite = |v: [T; 2]| v.map(|x| if x.is_finite() { x } else { T::ZERO });
+        let (coord, ddx, ddy) = transform_uv_vflip(
+            finite(tex_coord),
+            finite(tex_ddx),
+            finite(tex_ddy),
+            self.tiling,
+        );
         hextile_coord(
             coord,
             ddx,

@@ -304,6 +304,10 @@ impl Texture {
 
     /// [`Texture::sample`] at GL texture coordinates `st` (t = 0 at the top row), with
     /// their screen derivatives `dst_dx`, `dst_dy` (GLSL `textureGrad`).
+    ///
+    /// Lookups run in f32 in both precisions: which texels a lookup reads follows the
+    /// reference's f32 index arithmetic (llvmpipe's wrap of `i / n`), so an f64 evaluation
+    /// reads the same texels as an f32 one and differs only around the lookup.
     pub fn sample_st<T: Real>(
         &self,
         st: [T; 2],
@@ -312,6 +316,21 @@ impl Texture {
         sampler: &Sampler,
         border: [T; 4],
     ) -> [T; 4] {
+        let f = |v: [T; 2]| v.map(|x| x.to_f64() as f32);
+        let b = border.map(|x| x.to_f64() as f32);
+        self.sample_f32(f(st), f(dst_dx), f(dst_dy), sampler, b)
+            .map(|x| T::lit(x as f64))
+    }
+
+    fn sample_f32(
+        &self,
+        st: [f32; 2],
+        dst_dx: [f32; 2],
+        dst_dy: [f32; 2],
+        sampler: &Sampler,
+        border: [f32; 4],
+    ) -> [f32; 4] {
+        type T = f32;
         let zero = T::lit(0.0);
         let footprint = [dst_dx[0], dst_dx[1], dst_dy[0], dst_dy[1]];
         if footprint.iter().all(|d| *d == zero) {

@@ -78,6 +78,15 @@ pub(super) fn mix<R: Real>(x: R, y: R, a: R) -> R {
     x + a * (y - x)
 }
 
+/// The larger of `m` and `|x|` (NaN `x` ignored).
+pub(super) fn max_abs<R: Real>(m: R, x: R) -> R {
+    if x.abs() > m {
+        x.abs()
+    } else {
+        m
+    }
+}
+
 /// True when the interpreter implements `op`.
 pub(crate) fn supported(op: Op) -> bool {
     math::OPS.contains(&op)

@@ -196,6 +196,18 @@ fn height_to_normal<'g, R: Real>(cx: &Cx<'_, 'g, R>) -> V<'g, R> {
     } else if n[2] < R::lit(0.0) {
         n = n.map(|x| x * R::lit(-1.0));
     }
+    // Huge footprints overflow the squared length: normalize the vector scaled by its
+    // largest component instead (ordinary inputs keep the reference's arithmetic).
+    if !dot.is_finite() && !dot.is_nan() {
+        let m = n
+            .iter()
+            .fold(R::lit(0.0), |m, x| crate::interp::ops::max_abs(m, *x));
+        n = if m.is_finite() && m > R::lit(0.0) {
+            n.map(|x| x / m)
+        } else {
+            [R::lit(0.0), R::lit(0.0), R::lit(1.0)]
+        };
+    }
     let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
     let half = R::lit(0.5);
     V::from_fn(3, |k| n[k] / len * half + half)

@@ -148,7 +148,6 @@ impl Builder<'_> {
                     if !self.texture_sites.contains_key(&nh) {
                         let site = self.graph.textures[i].clone();
                         self.texture_sites.insert(nh, self.graph.textures.len());
-                        self.texture_sites.insert(h, self.graph.textures.len());
                         self.graph.textures.push(TextureSite { node: nh, ..site });
                     }
                 }
@@ -245,6 +244,7 @@ impl Builder<'_> {
                 }
             }
             let doc = self.scopes[sc as usize].doc.clone();
+            self.texture_sites.insert(h, self.graph.textures.len());
             self.graph.textures.push(TextureSite {
                 node: h,
                 span: doc.get(el).span.clone(),
