@@ -291,15 +291,15 @@ impl Texture {
         sampler: &Sampler,
         border: [T; 4],
     ) -> [T; 4] {
-        // t = 1 - v: dt = -dv (the sign matters for a rotated footprint's ellipse).
-        let neg = |d: [T; 2]| [d[0], T::lit(0.0) - d[1]];
-        self.sample_st(
-            [uv[0], T::lit(1.0) - uv[1]],
-            neg(duv_dx),
-            neg(duv_dy),
-            sampler,
-            border,
-        )
+        // t = 1 - v. Its derivatives are differences of t, as a GPU takes them across the
+        // quad from the coordinates the shader passes: (1 - (v + dv)) - (1 - v), which is
+        // -dv except where 1 - v rounds; at a footprint on a power of two that rounding
+        // decides the level (measured against the oracle at 640 x 640). The sign matters
+        // for a rotated footprint's ellipse.
+        let one = T::lit(1.0);
+        let t = one - uv[1];
+        let dt = |d: [T; 2]| [d[0], (one - (uv[1] + d[1])) - t];
+        self.sample_st([uv[0], t], dt(duv_dx), dt(duv_dy), sampler, border)
     }
 
     /// [`Texture::sample`] at GL texture coordinates `st` (t = 0 at the top row), with
