@@ -49,7 +49,8 @@ const MAX_NODES: usize = 60;
 // The nodedefs a graph is made of
 // ------------------------------------------------------------------------------------------
 
-/// Texture, convolution and bump nodes: not part of the random graphs.
+/// Texture, convolution and bump nodes: not part of the random graphs (they need files and
+/// constant kernel sizes; tests/textures.rs and tests/jit_testsuite.rs compare them).
 const EXCLUDED: &[Op] = Op::TEXTURE_AND_CONVOLUTION;
 
 struct Pool {
