@@ -14,10 +14,10 @@ What it does:
   carries `colorspace="<name>"`, and an `<output>` for it;
 - bakes it with the oracle at 1 x 1, with one addition: the oracle's GLSL generator as shipped
   has no colour management system, so it never inserts a colour transform (a value input or an
-  image file input with a colorspace bakes unchanged). SHIM below runs the unmodified oracle
-  script with MaterialX's own DefaultColorManagementSystem (loaded with the same libraries,
-  including cmlib) set on every generator it creates, which is what MaterialXView and the
-  render tests do. With it, value inputs get the cmlib transform node inserted after them;
+  image file input with a colorspace bakes unchanged). scripts/mxref_cms.py runs the unmodified
+  oracle script with MaterialX's own DefaultColorManagementSystem (loaded with the same
+  libraries, including cmlib) set on every generator it creates, which is what MaterialXView and
+  the render tests do. With it, value inputs get the cmlib transform node inserted after them;
 - for one colour of every name, generates the pixel shader the same way and records which cmlib
   transform function (`NG_<space>_to_lin_rec709_color3`) the generator inserted, or `-`;
 - reads the 1 x 1 EXRs and writes one row per (name, colour): name, the input colour (the
@@ -46,6 +46,8 @@ import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 OUT = os.path.join(ROOT, "runtime", "tests", "data", "cm_golden.tsv")
+# Runs the oracle with the DefaultColorManagementSystem (see its docstring).
+SHIM = os.path.join(ROOT, "scripts", "mxref_cms.py")
 
 # The cmlib source spaces (cmlib_defs.mtlx: <space>_to_lin_rec709) and the working space.
 CANONICAL = [
@@ -117,29 +119,6 @@ def mix_pairs(n):
         if f32(lin + f32(y - lin)) != y:
             pairs.append(("%.6f" % x, "%.6f" % v))
     return pairs
-
-SHIM = r'''
-import os, runpy, sys
-import MaterialX as mx
-import MaterialX.PyMaterialXGenShader as gs
-import MaterialX.PyMaterialXGenGlsl as gg
-_create = gg.GlslShaderGenerator.create
-_lib = mx.createDocument()
-mx.loadLibraries(mx.getDefaultDataLibraryFolders(),
-                 mx.FileSearchPath(os.path.dirname(mx.__file__)), _lib)
-class _WithCms:
-    @staticmethod
-    def create():
-        g = _create()
-        cms = gs.DefaultColorManagementSystem.create(g.getTarget())
-        cms.loadLibrary(_lib)
-        g.setColorManagementSystem(cms)
-        return g
-gg.GlslShaderGenerator = _WithCms
-oracle = sys.argv[1]
-sys.argv = [oracle] + sys.argv[2:]
-runpy.run_path(oracle, run_name="__main__")
-'''
 
 READER = r'''
 import json, os, re, sys
@@ -213,16 +192,13 @@ def main():
     lines.append('</materialx>')
     with open(doc, "w") as f:
         f.write("\n".join(lines) + "\n")
-    shim = os.path.join(tmp, "shim.py")
-    with open(shim, "w") as f:
-        f.write(SHIM)
     reader = os.path.join(tmp, "reader.py")
     with open(reader, "w") as f:
         f.write(READER)
     bake = os.path.join(tmp, "bake")
     log = os.path.join(tmp, "bake.log")
     with open(log, "w") as f:
-        done = subprocess.run(["xvfb-run", "-a", a.python, shim, os.path.abspath(a.oracle), "bake",
+        done = subprocess.run(["xvfb-run", "-a", a.python, SHIM, os.path.abspath(a.oracle), "bake",
                                doc, "--size", "1", "--outdir", bake], stdout=f,
                               stderr=subprocess.STDOUT)
     if done.returncode != 0:
