@@ -137,8 +137,8 @@ pub struct CheckSummary {
     pub ir_nodes: usize,
 }
 
-/// Loads a document, resolves it against `base` plus its own definitions, and builds the IR
-/// of every renderable output.
+/// Loads a document, resolves it against `base` plus its own definitions, builds the IR of
+/// every renderable output and binds its texture files (paths checked, nothing opened).
 pub fn check(
     path: &Path,
     base: &library::Library,
@@ -149,6 +149,13 @@ pub fn check(
     check_custom_types(&doc, &lib)?;
     check_geomprops(&doc, &lib)?;
     let g = ir::build(&lib, &doc, &ir::Request::All, &Default::default())?;
+    // Texture files are bound (names resolved and confined to the document's folder and
+    // the search paths) but not opened.
+    let store = texture::TextureStore::new(texture::StoreOptions {
+        search_paths: opts.search_paths.clone(),
+        ..Default::default()
+    });
+    texture::bind(&g, &store)?;
     Ok(CheckSummary {
         outputs: g.outputs.len(),
         document_nodes: resolve::node_instances(&doc).len(),
