@@ -1275,7 +1275,8 @@ fn a_shared_file_is_opened_and_decoded_once() {
         (1, 1, 1, 0),
         "shared.png read by two materials (and two nodes of one) must be opened and decoded once: {st:?}"
     );
-    assert!(st.bytes >= 4 * 4 * 3 * 4, "level 0 held in f32: {st:?}");
+    // An 8-bit file keeps a byte per channel at level 0 (4 x 4 RGB), plus its f32 mips.
+    assert!(st.bytes >= 4 * 4 * 3, "level 0 held: {st:?}");
 
     // Several threads at once, on a fresh store: the first decode races.
     const THREADS: usize = 4;

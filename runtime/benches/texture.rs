@@ -1,24 +1,31 @@
 //! Texture lookups (runtime/src/texture/sample.rs) per call over 1024 fixed points on a
-//! 512 x 512 RGBA texture: level 0 (no footprint) with each filter, and with a footprint of
-//! 1, 4 and 16 texels (llvmpipe's EWA) and a 16:1 anisotropic one.
+//! 512 x 512 RGBA texture held as f32: level 0 (no footprint) with each filter, and with a
+//! footprint of 1, 4 and 16 texels (llvmpipe's EWA) and a 16:1 anisotropic one; `/u8` rows
+//! read the same texture held as 8-bit integers (an 8-bit file's level 0).
 //! `cargo bench -p mxjit-runtime --bench texture`.
 
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use mxjit_runtime::texture::{Address, Filter, Sampler, Texture};
+use mxjit_runtime::texture::{Address, Filter, Sampler, Texels, Texture};
 
 const N: usize = 512;
 
-fn texture() -> Texture {
+/// A 512 x 512 RGBA texture held as f32, or as 8-bit integers (as an 8-bit file is).
+fn texture(u8_storage: bool) -> Texture {
     let mut t = Vec::with_capacity(N * N * 4);
     for y in 0..N {
         for x in 0..N {
-            let v = ((x * 7 + y * 13) % 256) as f32 / 255.0;
-            t.extend_from_slice(&[v, 1.0 - v, (x % 17) as f32 / 16.0, 1.0]);
+            let v = ((x * 7 + y * 13) % 256) as u8;
+            t.extend_from_slice(&[v, 255 - v, (x % 17 * 15) as u8, 255]);
         }
     }
-    Texture::new(N, N, 4, t).expect("a valid texture")
+    let texels = if u8_storage {
+        Texels::U8(t)
+    } else {
+        Texels::F32(t.iter().map(|&v| v as f32 / 255.0).collect())
+    };
+    Texture::from_texels(N, N, 4, texels).expect("a valid texture")
 }
 
 /// 1024 points in [0, 1)^2 (a fixed xorshift sequence).
@@ -34,11 +41,12 @@ fn points() -> Vec<[f32; 2]> {
 }
 
 fn bench(c: &mut Criterion) {
-    let tex = texture();
+    let (tex32, tex8) = (texture(false), texture(true));
     let pts = points();
     let mut g = c.benchmark_group("texture");
     g.throughput(Throughput::Elements(pts.len() as u64));
     let mut run = |name: &str, filter: Filter, dx: [f32; 2], dy: [f32; 2]| {
+        let tex = if name.ends_with("/u8") { &tex8 } else { &tex32 };
         let s = Sampler {
             u: Address::Periodic,
             v: Address::Periodic,
@@ -81,6 +89,13 @@ fn bench(c: &mut Criterion) {
         "footprint_16x1_anisotropic/linear",
         Filter::Linear,
         [16.0 * px, 0.0],
+        [0.0, px],
+    );
+    run("level0/linear/u8", Filter::Linear, z, z);
+    run(
+        "footprint_1_texel/linear/u8",
+        Filter::Linear,
+        [px, 0.0],
         [0.0, px],
     );
     g.finish();

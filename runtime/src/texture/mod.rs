@@ -6,7 +6,7 @@ pub mod hextile;
 pub mod sample;
 pub mod store;
 
-pub use sample::{Address, Filter, Sampler, Texture};
+pub use sample::{Address, Filter, Sampler, Texels, Texture};
 pub use store::{image_frame, Binding, PathError, Stats, StoreOptions, TextureStore};
 
 /// The kernel of the `blur` node: (texture-coordinate offset, weight) per sample, weights

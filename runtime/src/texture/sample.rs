@@ -177,8 +177,81 @@ impl Default for Sampler {
     }
 }
 
-/// One mip level: `width x height` texels of `channels` interleaved f32 values, row 0 at
-/// the top.
+/// Texel values as a file stores them: 8-bit and 16-bit images keep their integers (a
+/// quarter and a half of f32's memory), read as `v / 255` and `v / 65535`.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Texels {
+    /// 8-bit values.
+    U8(Vec<u8>),
+    /// 16-bit values.
+    U16(Vec<u16>),
+    /// Float values.
+    F32(Vec<f32>),
+}
+
+impl Texels {
+    /// Value `i` as f32 (integers normalized).
+    #[inline]
+    pub fn get(&self, i: usize) -> f32 {
+        match self {
+            Texels::U8(v) => v[..].at(i),
+            Texels::U16(v) => v[..].at(i),
+            Texels::F32(v) => v[..].at(i),
+        }
+    }
+
+    /// Number of values.
+    pub fn len(&self) -> usize {
+        match self {
+            Texels::U8(v) => v.len(),
+            Texels::U16(v) => v.len(),
+            Texels::F32(v) => v.len(),
+        }
+    }
+
+    /// Whether there are no values.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Bytes held.
+    pub fn bytes(&self) -> usize {
+        match self {
+            Texels::U8(v) => v.len(),
+            Texels::U16(v) => v.len() * 2,
+            Texels::F32(v) => v.len() * 4,
+        }
+    }
+}
+
+/// Texel storage read as f32, so that a lookup dispatches on the storage once, not per texel.
+trait Values {
+    fn at(&self, i: usize) -> f32;
+}
+
+impl Values for [u8] {
+    #[inline(always)]
+    fn at(&self, i: usize) -> f32 {
+        self[i] as f32 / 255.0
+    }
+}
+
+impl Values for [u16] {
+    #[inline(always)]
+    fn at(&self, i: usize) -> f32 {
+        self[i] as f32 / 65535.0
+    }
+}
+
+impl Values for [f32] {
+    #[inline(always)]
+    fn at(&self, i: usize) -> f32 {
+        self[i]
+    }
+}
+
+/// One mip level: `width x height` texels of `channels` interleaved values, row 0 at the
+/// top. Level 0 keeps the file's storage; generated levels are f32.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Level {
     /// Width in texels (at least 1).
@@ -186,7 +259,7 @@ pub struct Level {
     /// Height in texels (at least 1).
     pub height: usize,
     /// Texel values, row-major.
-    pub texels: Vec<f32>,
+    pub texels: Texels,
 }
 
 /// A decoded image and its mip chain (levels past 0 built on first use).
@@ -198,10 +271,20 @@ pub struct Texture {
 }
 
 impl Texture {
-    /// A texture from level-0 texels (`channels` interleaved values per texel, 1 to 4, row 0
-    /// at the top). Returns `None` for an empty image or a texel buffer of the wrong
+    /// A texture from level-0 f32 texels (`channels` interleaved values per texel, 1 to 4,
+    /// row 0 at the top). Returns `None` for an empty image or a texel buffer of the wrong
     /// length.
     pub fn new(width: usize, height: usize, channels: usize, texels: Vec<f32>) -> Option<Texture> {
+        Texture::from_texels(width, height, channels, Texels::F32(texels))
+    }
+
+    /// [`Texture::new`] with texels in any storage.
+    pub fn from_texels(
+        width: usize,
+        height: usize,
+        channels: usize,
+        texels: Texels,
+    ) -> Option<Texture> {
         if width == 0
             || height == 0
             || !(1..=4).contains(&channels)
@@ -235,9 +318,9 @@ impl Texture {
         let mips: usize = self
             .mips
             .get()
-            .map(|m| m.iter().map(|l| l.texels.len()).sum())
+            .map(|m| m.iter().map(|l| l.texels.bytes()).sum())
             .unwrap_or(0);
-        (self.base.texels.len() + mips) * 4
+        self.base.texels.bytes() + mips
     }
 
     /// Whether the mip levels have been built.
@@ -403,6 +486,25 @@ impl Texture {
         border: [T; 4],
     ) -> [T; 4] {
         let lvl = self.level(li);
+        match &lvl.texels {
+            Texels::U8(v) => self.sample_ewa_in(li, lvl, &v[..], st, duv_dx, duv_dy, s, border),
+            Texels::U16(v) => self.sample_ewa_in(li, lvl, &v[..], st, duv_dx, duv_dy, s, border),
+            Texels::F32(v) => self.sample_ewa_in(li, lvl, &v[..], st, duv_dx, duv_dy, s, border),
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn sample_ewa_in<T: Real, S: Values + ?Sized>(
+        &self,
+        li: usize,
+        lvl: &Level,
+        data: &S,
+        st: [T; 2],
+        duv_dx: [T; 2],
+        duv_dy: [T; 2],
+        s: &Sampler,
+        border: [T; 4],
+    ) -> [T; 4] {
         let one = T::lit(1.0);
         let (w0, h0) = (
             T::from_u32(self.base.width as u32),
@@ -465,7 +567,7 @@ impl Texture {
                     // The nearest fetch at (u / width, v / height), as llvmpipe computes it.
                     let x = s.u.nearest(T::from_i32(u as i32) / wd, wd, wl);
                     let y = s.v.nearest(T::from_i32(v as i32) / hd, hd, hl);
-                    let t = self.texel(lvl, x, y, &border);
+                    let t = self.texel(lvl, data, x, y, &border);
                     for k in 0..4 {
                         acc[k] = acc[k] + t[k] * wgt;
                     }
@@ -489,9 +591,11 @@ impl Texture {
         acc.map(|x| x / den)
     }
 
-    fn texel<T: Real>(
+    #[inline(always)]
+    fn texel<T: Real, S: Values + ?Sized>(
         &self,
         lvl: &Level,
+        data: &S,
         x: Option<usize>,
         y: Option<usize>,
         border: &[T; 4],
@@ -500,10 +604,9 @@ impl Texture {
             (Some(x), Some(y)) => {
                 let c = self.channels;
                 let i = (y * lvl.width + x) * c;
-                let t = &lvl.texels[i..i + c];
                 std::array::from_fn(|k| {
                     if k < c {
-                        T::lit(t[k] as f64)
+                        T::lit(data.at(i + k) as f64)
                     } else if k == 3 {
                         T::lit(1.0)
                     } else {
@@ -517,6 +620,21 @@ impl Texture {
 
     fn sample_level<T: Real>(&self, li: usize, st: [T; 2], s: &Sampler, border: [T; 4]) -> [T; 4] {
         let lvl = self.level(li);
+        match &lvl.texels {
+            Texels::U8(v) => self.sample_level_in(lvl, &v[..], st, s, border),
+            Texels::U16(v) => self.sample_level_in(lvl, &v[..], st, s, border),
+            Texels::F32(v) => self.sample_level_in(lvl, &v[..], st, s, border),
+        }
+    }
+
+    fn sample_level_in<T: Real, S: Values + ?Sized>(
+        &self,
+        lvl: &Level,
+        data: &S,
+        st: [T; 2],
+        s: &Sampler,
+        border: [T; 4],
+    ) -> [T; 4] {
         let (w, h) = (lvl.width as i64, lvl.height as i64);
         let u = st[0] * T::from_u32(w as u32);
         let v = st[1] * T::from_u32(h as u32);
@@ -524,17 +642,17 @@ impl Texture {
             Filter::Closest => {
                 let (x, _) = floor_frac(u);
                 let (y, _) = floor_frac(v);
-                self.texel(lvl, s.u.wrap(x, w), s.v.wrap(y, h), &border)
+                self.texel(lvl, data, s.u.wrap(x, w), s.v.wrap(y, h), &border)
             }
             Filter::Linear => {
                 let (x0, fx) = floor_frac(u - T::lit(0.5));
                 let (y0, fy) = floor_frac(v - T::lit(0.5));
                 let (xa, xb) = (s.u.wrap(x0, w), s.u.wrap(x0 + 1, w));
                 let (ya, yb) = (s.v.wrap(y0, h), s.v.wrap(y0 + 1, h));
-                let t00 = self.texel(lvl, xa, ya, &border);
-                let t10 = self.texel(lvl, xb, ya, &border);
-                let t01 = self.texel(lvl, xa, yb, &border);
-                let t11 = self.texel(lvl, xb, yb, &border);
+                let t00 = self.texel(lvl, data, xa, ya, &border);
+                let t10 = self.texel(lvl, data, xb, ya, &border);
+                let t01 = self.texel(lvl, data, xa, yb, &border);
+                let t11 = self.texel(lvl, data, xb, yb, &border);
                 // GL's lerp form, a + w * (b - a), as llvmpipe filters.
                 std::array::from_fn(|k| {
                     let top = t00[k] + fx * (t10[k] - t00[k]);
@@ -553,7 +671,7 @@ impl Texture {
                     let mut row = [T::lit(0.0); 4];
                     for (i, wxi) in wx.iter().enumerate() {
                         let x = s.u.wrap(x0 - 1 + i as i64, w);
-                        let t = self.texel(lvl, x, y, &border);
+                        let t = self.texel(lvl, data, x, y, &border);
                         for k in 0..4 {
                             row[k] = row[k] + *wxi * t[k];
                         }
@@ -617,7 +735,7 @@ fn downsample(src: &Level, c: usize) -> Level {
             let xa = (x0 as i64).clamp(0, src.width as i64 - 1) as usize;
             let xb = (x0 as i64 + 1).clamp(0, src.width as i64 - 1) as usize;
             for k in 0..c {
-                let t = |xx: usize, yy: usize| src.texels[(yy * src.width + xx) * c + k];
+                let t = |xx: usize, yy: usize| src.texels.get((yy * src.width + xx) * c + k);
                 let top = (1.0 - tx) * t(xa, ya) + tx * t(xb, ya);
                 let bot = (1.0 - tx) * t(xa, yb) + tx * t(xb, yb);
                 texels[(y * w + x) * c + k] = (1.0 - ty) * top + ty * bot;
@@ -627,7 +745,7 @@ fn downsample(src: &Level, c: usize) -> Level {
     Level {
         width: w,
         height: h,
-        texels,
+        texels: Texels::F32(texels),
     }
 }
 
@@ -715,10 +833,11 @@ mod tests {
         assert_eq!(m.len(), 3);
         assert_eq!((m[0].width, m[0].height), (4, 4));
         // The checker channel averages to 0.5 on every level.
-        assert!(m[0].texels.chunks(3).all(|c| c[0] == 0.5));
+        let t0 = |i: usize| m[0].texels.get(i);
+        assert!((0..m[0].texels.len()).step_by(3).all(|i| t0(i) == 0.5));
         // x averages pairs: 0.5, 2.5, 4.5, 6.5.
-        assert_eq!(m[0].texels[1], 0.5);
-        assert_eq!(m[0].texels[4], 2.5);
+        assert_eq!(t0(1), 0.5);
+        assert_eq!(t0(4), 2.5);
         assert_eq!(m[2].texels.len(), 3);
         // A footprint of 8 texels samples the last level.
         let r = t.sample(

@@ -310,11 +310,28 @@ impl TextureStore {
                 let r = decode::decode_file(&slot.path, &slot.layer, &self.opts.limits)
                     .map_err(|e| e.to_string())
                     .and_then(|img| {
-                        Texture::new(
+                        // 8- and 16-bit files keep their integers (v / 255 and v / 65535
+                        // round back exactly).
+                        let texels = match img.depth {
+                            decode::Depth::U8 => super::Texels::U8(
+                                img.texels
+                                    .iter()
+                                    .map(|v| (v * 255.0).round() as u8)
+                                    .collect(),
+                            ),
+                            decode::Depth::U16 => super::Texels::U16(
+                                img.texels
+                                    .iter()
+                                    .map(|v| (v * 65535.0).round() as u16)
+                                    .collect(),
+                            ),
+                            _ => super::Texels::F32(img.texels),
+                        };
+                        Texture::from_texels(
                             img.width as usize,
                             img.height as usize,
                             img.channels as usize,
-                            img.texels,
+                            texels,
                         )
                         .ok_or_else(|| "the decoded image is empty".to_string())
                     });
