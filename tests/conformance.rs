@@ -29,7 +29,7 @@
 use std::collections::HashMap;
 
 mod common;
-use common::golden::{read_exr, read_tolerances, rel_err};
+use common::golden::{hex_seam_blocks, read_exr, read_tolerances, rel_err};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -264,43 +264,6 @@ fn graph_tolerance(g: &Graph, tols: &HashMap<String, f64>) -> f64 {
         .fold(1e-5, f64::max)
 }
 
-/// Whether pixel (col, row) of a 32 x 32 bake of a hextiled node with default inputs lies
-/// in a 4 x 4 pixel block with a 2 x 2 quad whose pixels fall in different hex tiles.
-/// There the reference's lookups see the tile coordinates jump: llvmpipe's anisotropic path
-/// takes the footprint from the quad's coordinate differences, ignoring textureGrad's
-/// gradients, and (as measured: masking 2 x 2 quads leaves errors up to 0.39, masking the
-/// 4 x 4 blocks leaves 5e-3) applies one footprint per 4 x 4 block; so it samples a coarse
-/// mip level there. mxjit uses the gradients the shader passes.
-fn straddles_hex_seam(col: usize, row: usize) -> bool {
-    use mxjit_runtime::texture::hextile::hextile_coord;
-    let tiles = |c: usize, r: usize| {
-        let u = (c as f32 + 0.5) / N as f32;
-        let v = 1.0 - (r as f32 + 0.5) / N as f32;
-        let z = [0.0f32; 2];
-        let t = hextile_coord(
-            [u, 1.0 - v],
-            z,
-            z,
-            1.0,
-            [0.0, 360.0],
-            1.0,
-            [0.5, 2.0],
-            1.0,
-            [0.0, 1.0],
-        );
-        t.rotations.map(f32::to_bits)
-    };
-    let (c0, r0) = (col / 4 * 4, row / 4 * 4);
-    (r0..r0 + 4).step_by(2).any(|qr| {
-        (c0..c0 + 4).step_by(2).any(|qc| {
-            let me = tiles(qc, qr);
-            [(qc + 1, qr), (qc, qr + 1), (qc + 1, qr + 1)]
-                .iter()
-                .any(|&(c, r)| tiles(c, r) != me)
-        })
-    })
-}
-
 fn check_output(
     lib: &Library,
     doc: &Arc<mxjit::document::Document>,
@@ -365,9 +328,12 @@ fn check_output(
         )
     });
     let mut seams = 0;
+    // Pixels in 4 x 4 blocks across a hex-tile seam, where the reference's footprint comes
+    // from the quad's jumping coordinates (common::golden::hex_seam_blocks).
+    let seam_blocks = hex_seam_blocks(N);
     for row in 0..N {
         for col in 0..N {
-            if hextiled && straddles_hex_seam(col, row) {
+            if hextiled && seam_blocks[row / 4 * (N / 4) + col / 4] {
                 seams += 1;
                 continue;
             }

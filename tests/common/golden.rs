@@ -51,3 +51,46 @@ pub fn rel_err(got: f64, reference: f64) -> f64 {
         (got - reference).abs() / reference.abs().max(1.0)
     }
 }
+
+/// For each 4 x 4 pixel block (aligned to multiples of 4; row-major, `size / 4` per row) of
+/// a `size` x `size` bake, whether one of its 2 x 2 quads has pixels in different hex tiles
+/// of hextiledimage / hextilednormalmap at the nodedef defaults (`hextile_coord(...)
+/// .rotations` differ). llvmpipe takes the footprint from the quad's coordinate
+/// differences, ignoring textureGrad's gradients, and (as measured at 32 x 32:
+/// masking 2 x 2 quads leaves errors up to 0.39, masking the 4 x 4 blocks leaves 5e-3)
+/// applies one footprint per 4 x 4 block; so it samples a coarse mip level there, where
+/// mxjit uses the gradients the shader passes.
+pub fn hex_seam_blocks(size: usize) -> Vec<bool> {
+    use mxjit_runtime::texture::hextile::hextile_coord;
+    let tiles = |c: usize, r: usize| {
+        let u = (c as f32 + 0.5) / size as f32;
+        let v = 1.0 - (r as f32 + 0.5) / size as f32;
+        let z = [0.0f32; 2];
+        let t = hextile_coord(
+            [u, 1.0 - v],
+            z,
+            z,
+            1.0,
+            [0.0, 360.0],
+            1.0,
+            [0.5, 2.0],
+            1.0,
+            [0.0, 1.0],
+        );
+        t.rotations.map(f32::to_bits)
+    };
+    let blocks = size / 4;
+    (0..blocks * blocks)
+        .map(|b| {
+            let (c0, r0) = (b % blocks * 4, b / blocks * 4);
+            (r0..r0 + 4).step_by(2).any(|qr| {
+                (c0..c0 + 4).step_by(2).any(|qc| {
+                    let me = tiles(qc, qr);
+                    [(qc + 1, qr), (qc, qr + 1), (qc + 1, qr + 1)]
+                        .iter()
+                        .any(|&(c, r)| tiles(c, r) != me)
+                })
+            })
+        })
+        .collect()
+}
