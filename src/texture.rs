@@ -9,18 +9,24 @@
 use std::collections::HashMap;
 use std::sync::Arc;
 
-pub use mxjit_runtime::texture::{Binding, Stats, StoreOptions, TextureStore};
+pub use mxjit_runtime::texture::{Binding, Frames, Sampler, Stats, StoreOptions, TextureStore};
+
+use mxjit_runtime::texture::{Address, Filter};
 
 use crate::diag::{Diagnostic, Result};
 use crate::ir::{Expr, Graph};
 use crate::ops::Op;
 use crate::types::Value;
 
-/// The bound files of one texture node (triplanar projection has three: x, y, z).
+/// The bound files of one texture node, and its string inputs parsed once.
 #[derive(Debug)]
 pub struct NodeTextures {
     /// One binding per file input, in nodedef order.
     pub files: Vec<Binding>,
+    /// Address modes and filter (`image`'s inputs; the defaults for the hex-tiled nodes).
+    pub sampler: Sampler,
+    /// `framerange` and `frameendaction` (`image`).
+    pub frames: Frames,
 }
 
 /// The bound files of a graph's texture nodes, by node index.
@@ -83,7 +89,25 @@ pub fn bind(graph: &Graph, store: &Arc<TextureStore>) -> Result<Bindings> {
                 )),
             }
         }
-        nodes.insert(site.node.0, Arc::new(NodeTextures { files }));
+        // image: uaddressmode, vaddressmode, filtertype, framerange, frameendaction.
+        let (mut sampler, mut frames) = (Sampler::default(), Frames::default());
+        if *op == Op::Image {
+            let s = |i: usize| text(i).unwrap_or("");
+            sampler = Sampler {
+                u: Address::parse(s(4)),
+                v: Address::parse(s(5)),
+                filter: Filter::parse(s(6)),
+            };
+            frames = Frames::parse(s(7), s(9));
+        }
+        nodes.insert(
+            site.node.0,
+            Arc::new(NodeTextures {
+                files,
+                sampler,
+                frames,
+            }),
+        );
     }
     if !errors.is_empty() {
         return Err(crate::diag::Error {

@@ -7,7 +7,9 @@ pub mod sample;
 pub mod store;
 
 pub use sample::{Address, Filter, Sampler, Texels, Texture};
-pub use store::{image_frame, Binding, PathError, Stats, StoreOptions, TextureStore};
+pub use store::{
+    image_frame, Binding, EndAction, Frames, PathError, Stats, StoreOptions, TextureStore,
+};
 
 /// The kernel of the `blur` node: (texture-coordinate offset, weight) per sample, weights
 /// summing to 1. `size <= 0` (or NaN) is one sample at offset 0 (no blur). Otherwise a

@@ -494,44 +494,92 @@ impl Binding {
     }
 }
 
-/// The image frame for shading-context frame `frame` (truncated toward minus infinity)
-/// with `frameoffset` added, mapped into `framerange` ("min-max"; empty: unbounded) by
-/// `frameendaction`: `constant` gives `None` outside the range (the node's default),
-/// `clamp` holds the end frames, `periodic` loops, `mirror` ping-pongs. A malformed range
-/// is unbounded.
+/// What `frameendaction` does outside `framerange`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EndAction {
+    /// The node's default.
+    Constant,
+    /// Hold the end frames.
+    Clamp,
+    /// Loop.
+    Periodic,
+    /// Ping-pong.
+    Mirror,
+}
+
+/// A node's `framerange` and `frameendaction`, parsed once when the node is bound.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Frames {
+    range: Option<(i64, i64)>,
+    action: EndAction,
+}
+
+impl Default for Frames {
+    fn default() -> Self {
+        Frames {
+            range: None,
+            action: EndAction::Constant,
+        }
+    }
+}
+
+impl Frames {
+    /// Parses `framerange` ("min-max"; empty or malformed: unbounded) and
+    /// `frameendaction` (`constant`, `clamp`, `periodic`, `mirror`; anything else is
+    /// `constant`).
+    pub fn parse(framerange: &str, frameendaction: &str) -> Frames {
+        let range = framerange.split_once('-').and_then(|(a, b)| {
+            let (a, b) = (a.trim().parse::<i64>().ok()?, b.trim().parse::<i64>().ok()?);
+            (a <= b).then_some((a, b))
+        });
+        let action = match frameendaction {
+            "clamp" => EndAction::Clamp,
+            "periodic" => EndAction::Periodic,
+            "mirror" => EndAction::Mirror,
+            _ => EndAction::Constant,
+        };
+        Frames { range, action }
+    }
+
+    /// The image frame for shading-context frame `frame` (truncated toward minus
+    /// infinity; NaN is 0) with `frameoffset` added, mapped into the range by the end
+    /// action: `constant` gives `None` outside the range (the node's default), `clamp`
+    /// holds the end frames, `periodic` loops, `mirror` ping-pongs.
+    pub fn frame(&self, frame: f32, frameoffset: i32) -> Option<i32> {
+        let base = if frame.is_nan() {
+            0
+        } else {
+            frame.floor().clamp(-1e9, 1e9) as i64
+        };
+        let f = base + frameoffset as i64;
+        let Some((lo, hi)) = self.range else {
+            return Some(f.clamp(i32::MIN as i64, i32::MAX as i64) as i32);
+        };
+        if (lo..=hi).contains(&f) {
+            return Some(f as i32);
+        }
+        let n = hi - lo + 1;
+        let r = match self.action {
+            EndAction::Clamp => f.clamp(lo, hi),
+            EndAction::Periodic => lo + (f - lo).rem_euclid(n),
+            EndAction::Mirror => {
+                let m = (f - lo).rem_euclid(2 * n);
+                lo + if m >= n { 2 * n - 1 - m } else { m }
+            }
+            EndAction::Constant => return None,
+        };
+        Some(r as i32)
+    }
+}
+
+/// [`Frames::parse`] then [`Frames::frame`].
 pub fn image_frame(
     frame: f32,
     framerange: &str,
     frameoffset: i32,
     frameendaction: &str,
 ) -> Option<i32> {
-    let base = if frame.is_nan() {
-        0
-    } else {
-        frame.floor().clamp(-1e9, 1e9) as i64
-    };
-    let f = base + frameoffset as i64;
-    let range = framerange.split_once('-').and_then(|(a, b)| {
-        let (a, b) = (a.trim().parse::<i64>().ok()?, b.trim().parse::<i64>().ok()?);
-        (a <= b).then_some((a, b))
-    });
-    let Some((lo, hi)) = range else {
-        return Some(f.clamp(i32::MIN as i64, i32::MAX as i64) as i32);
-    };
-    if (lo..=hi).contains(&f) {
-        return Some(f as i32);
-    }
-    let n = hi - lo + 1;
-    let r = match frameendaction {
-        "clamp" => f.clamp(lo, hi),
-        "periodic" => lo + (f - lo).rem_euclid(n),
-        "mirror" => {
-            let m = (f - lo).rem_euclid(2 * n);
-            lo + if m >= n { 2 * n - 1 - m } else { m }
-        }
-        _ => return None,
-    };
-    Some(r as i32)
+    Frames::parse(framerange, frameendaction).frame(frame, frameoffset)
 }
 
 #[cfg(test)]

@@ -9,7 +9,7 @@
 //! image of the default, so it quantizes the default to 8 bits and clamps it to [0, 1]).
 
 use mxjit_runtime::cm::{self, ColorSpace};
-use mxjit_runtime::texture::{hextile, image_frame, Address, Filter, Sampler, Texture};
+use mxjit_runtime::texture::{hextile, Sampler, Texture};
 use mxjit_runtime::Real;
 
 use super::Cx;
@@ -78,14 +78,15 @@ fn lookup<R: Real, T>(
 fn image<'g, R: Real>(cx: &Cx<'_, 'g, R>) -> V<'g, R> {
     let n = cx.n();
     let default = *cx.a(2);
-    let Some(frame) = image_frame(cx.ctx.frame, cx.a(7).str(), cx.a(8).int(), cx.a(9).str()) else {
+    // The string inputs (address modes, filter, frame range and end action) were parsed
+    // when the node was bound.
+    let Some(tex) = cx.tex else {
         return default;
     };
-    let sampler = Sampler {
-        u: Address::parse(cx.a(4).str()),
-        v: Address::parse(cx.a(5).str()),
-        filter: Filter::parse(cx.a(6).str()),
+    let Some(frame) = tex.frames.frame(cx.ctx.frame, cx.a(8).int()) else {
+        return default;
     };
+    let sampler = tex.sampler;
     let border = rgba(&default, n);
     let (dx, dy) = (v2(cx.a(10)), v2(cx.a(11)));
     match lookup(cx, 0, v2(cx.a(3)), frame, |t, uv| {
