@@ -60,6 +60,7 @@
 //! ```
 #![deny(missing_docs)]
 
+pub mod bake;
 pub mod codegen;
 pub mod diag;
 pub mod document;

@@ -1,4 +1,4 @@
-//! The command line: `library`, `check`, `resolve`, `ir`, and include search paths.
+//! The command line: `library`, `check`, `resolve`, `ir`, `bake`, and include search paths.
 
 use std::path::Path;
 use std::process::Command;
@@ -114,4 +114,97 @@ fn includes_use_the_search_paths() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
+}
+
+/// Reads a bake's EXR as RGBA rows.
+fn read_rgba(path: &Path) -> (usize, usize, Vec<[f32; 4]>) {
+    use exr::prelude::*;
+    let img = read_first_rgba_layer_from_file(
+        path,
+        |res, _| {
+            (
+                res.width(),
+                res.height(),
+                vec![[0.0f32; 4]; res.width() * res.height()],
+            )
+        },
+        |(w, _, px): &mut (usize, usize, Vec<[f32; 4]>),
+         pos,
+         (r, g, b, a): (f32, f32, f32, f32)| {
+            px[pos.y() * *w + pos.x()] = [r, g, b, a];
+        },
+    )
+    .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    img.layer_data.channel_data.pixels
+}
+
+#[test]
+fn bake_writes_the_oracle_layout_with_the_bake_convention() {
+    let dir = std::env::temp_dir().join(format!("mxjit-cli-bake-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let doc = dir.join("b.mtlx");
+    std::fs::write(
+        &doc,
+        r#"<?xml version="1.0"?>
+<materialx version="1.39">
+  <nodegraph name="ng">
+    <texcoord name="tc" type="vector2" />
+    <output name="uv" type="vector2" nodename="tc" />
+    <noise2d name="n" type="float" />
+    <output name="noise" type="float" nodename="n" />
+  </nodegraph>
+  <constant name="m" type="matrix33" />
+  <output name="mat" type="matrix33" nodename="m" />
+</materialx>
+"#,
+    )
+    .unwrap();
+    let mut bakes = vec![];
+    for engine in ["jit", "interp", "interp64"] {
+        let out = dir.join(engine);
+        let (ok, stdout, stderr) = mxjit(&[
+            "bake",
+            doc.to_str().unwrap(),
+            "--size",
+            "8x4",
+            "--engine",
+            engine,
+            "--threads",
+            "3",
+            "--outdir",
+            out.to_str().unwrap(),
+        ]);
+        assert!(ok, "{engine}: {stderr}");
+        assert!(stdout.contains("2/3 outputs baked at 8 x 4"), "{stdout}");
+        let index = std::fs::read_to_string(out.join("index.json")).unwrap();
+        assert!(
+            index.contains(r#""ng/uv": {"type": "vector2", "status": "ok"}"#),
+            "{index}"
+        );
+        assert!(
+            index.contains(r#""mat": {"type": "matrix33", "status": "not bakeable"#),
+            "{index}"
+        );
+        let (w, h, uv) = read_rgba(&out.join("ng__uv.exr"));
+        assert_eq!((w, h), (8, 4));
+        for row in 0..4 {
+            for col in 0..8 {
+                let u = (col as f32 + 0.5) / 8.0;
+                let v = 1.0 - (row as f32 + 0.5) / 4.0;
+                assert_eq!(
+                    uv[row * 8 + col],
+                    [u, v, 0.0, 1.0],
+                    "{engine} ({col}, {row})"
+                );
+            }
+        }
+        bakes.push(read_rgba(&out.join("ng__noise.exr")).2);
+    }
+    // The JIT and the f32 interpreter agree bit for bit; f64 is close.
+    assert_eq!(bakes[0], bakes[1]);
+    for (a, b) in bakes[1].iter().zip(&bakes[2]) {
+        assert!((a[0] - b[0]).abs() < 1e-5, "{a:?} {b:?}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
 }
