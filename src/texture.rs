@@ -6,7 +6,6 @@
 //! `mxjit_runtime::texture::store`). A node removed from the graph is never bound, so its
 //! file is never opened.
 
-use std::collections::HashMap;
 use std::sync::Arc;
 
 pub use mxjit_runtime::texture::{Binding, Frames, Sampler, Stats, StoreOptions, TextureStore};
@@ -29,26 +28,28 @@ pub struct NodeTextures {
     pub frames: Frames,
 }
 
-/// The bound files of a graph's texture nodes, by node index.
+/// The bound files of a graph's texture nodes, by node index (a slot per node, so the
+/// interpreter's per-node lookup is an index, not a hash).
 #[derive(Debug, Default, Clone)]
 pub struct Bindings {
-    nodes: HashMap<u32, Arc<NodeTextures>>,
+    nodes: Vec<Option<Arc<NodeTextures>>>,
+    bound: usize,
 }
 
 impl Bindings {
     /// The bindings of node `index`, if it reads files.
     pub fn get(&self, index: usize) -> Option<&Arc<NodeTextures>> {
-        self.nodes.get(&(index as u32))
+        self.nodes.get(index).and_then(Option::as_ref)
     }
 
     /// Bound texture nodes.
     pub fn len(&self) -> usize {
-        self.nodes.len()
+        self.bound
     }
 
     /// Whether no node reads files.
     pub fn is_empty(&self) -> bool {
-        self.nodes.is_empty()
+        self.bound == 0
     }
 }
 
@@ -56,7 +57,13 @@ impl Bindings {
 /// position, for a file outside the allowed folders, a malformed file-name token, or a
 /// `file`/`layer` input that is not a constant string.
 pub fn bind(graph: &Graph, store: &Arc<TextureStore>) -> Result<Bindings> {
-    let mut nodes = HashMap::new();
+    // No slots at all for a graph without texture nodes.
+    let mut nodes: Vec<Option<Arc<NodeTextures>>> = if graph.textures.is_empty() {
+        vec![]
+    } else {
+        vec![None; graph.nodes.len()]
+    };
+    let mut bound = 0;
     let mut errors = vec![];
     for site in &graph.textures {
         let node = graph.node(site.node);
@@ -100,21 +107,22 @@ pub fn bind(graph: &Graph, store: &Arc<TextureStore>) -> Result<Bindings> {
             };
             frames = Frames::parse(s(7), s(9));
         }
-        nodes.insert(
-            site.node.0,
-            Arc::new(NodeTextures {
-                files,
-                sampler,
-                frames,
-            }),
-        );
+        let slot = &mut nodes[site.node.0 as usize];
+        if slot.is_none() {
+            bound += 1;
+        }
+        *slot = Some(Arc::new(NodeTextures {
+            files,
+            sampler,
+            frames,
+        }));
     }
     if !errors.is_empty() {
         return Err(crate::diag::Error {
             diagnostics: errors,
         });
     }
-    Ok(Bindings { nodes })
+    Ok(Bindings { nodes, bound })
 }
 
 /// Whether `op` reads texture files.

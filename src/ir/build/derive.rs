@@ -205,11 +205,8 @@ impl Builder<'_> {
             Op::Blur => return self.blur(scope, elem, nd, &args, ty, name),
             Op::Bump => return self.bump(&args, name),
             Op::HeightToNormal => {
-                let (h, tc) = (args[0], args[2]);
-                let hx = self.shifted(h, Shift::Pixel(0), "dx")?;
-                let hy = self.shifted(h, Shift::Pixel(1), "dy")?;
-                let [dx, dy] = self.derivatives(tc)?;
-                args.extend([hx, hy, dx, dy]);
+                let extra = self.height_to_normal_args(args[0], args[2])?;
+                args.extend(extra);
             }
             _ => {}
         }
@@ -439,6 +436,15 @@ impl Builder<'_> {
         self.transform_to_working(&src, h, ty, name)
     }
 
+    /// What `heighttonormal` needs after its nodedef inputs: the height at the next pixel in
+    /// x and in y, then the screen derivatives of its texture coordinates.
+    fn height_to_normal_args(&mut self, height: Handle, texcoord: Handle) -> R<[Handle; 4]> {
+        let hx = self.shifted(height, Shift::Pixel(0), "dx")?;
+        let hy = self.shifted(height, Shift::Pixel(1), "dy")?;
+        let [dx, dy] = self.derivatives(texcoord)?;
+        Ok([hx, hy, dx, dy])
+    }
+
     /// `bump` as the reference's nodegraph: `normalmap(heighttonormal(height), scale, ...)`.
     fn bump(&mut self, args: &[Handle], name: &str) -> R<Handle> {
         let one = self.constant(
@@ -451,9 +457,7 @@ impl Builder<'_> {
             &format!("{name}/texcoord"),
         )?;
         let (h, tc) = (args[0], uv);
-        let hx = self.shifted(h, Shift::Pixel(0), "dx")?;
-        let hy = self.shifted(h, Shift::Pixel(1), "dy")?;
-        let [dx, dy] = self.derivatives(tc)?;
+        let [hx, hy, dx, dy] = self.height_to_normal_args(h, tc)?;
         let h2n = self.add(
             Expr::Op {
                 op: Op::HeightToNormal,
