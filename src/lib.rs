@@ -60,7 +60,10 @@
 //! ```
 #![deny(missing_docs)]
 
+#[cfg(feature = "bake")]
 pub mod bake;
+#[cfg(feature = "cli")]
+pub mod cli;
 pub mod codegen;
 pub mod diag;
 pub mod document;

@@ -4,7 +4,12 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::sync::Arc;
 
+use std::io::IsTerminal;
+
 use clap::{Parser, Subcommand};
+use indicatif::{ProgressBar, ProgressStyle};
+use mxjit::bake::{BakeOptions, Engine};
+use mxjit::cli::{parse_size, write_bakes, Format};
 use mxjit::front::LoadOptions;
 use mxjit::ir::{BuildOptions, Request};
 use mxjit::library::Library;
@@ -49,9 +54,9 @@ enum Cmd {
     },
     /// Print every embedded nodedef: `name<TAB>node<TAB>type<TAB>input:type=default ...`.
     Library,
-    /// Bake outputs to float RGBA EXR files, one per output, laid out as ../shared/oracle
-    /// writes them (OUTDIR/<output with / as __>.exr and an index.json), with its
-    /// convention (row 0 at the top, a footprint of one pixel).
+    /// Bake outputs to images, one per output, laid out as ../shared/oracle writes them
+    /// (OUTDIR/<output with / as __>.exr and an index.json), with its convention (row 0 at
+    /// the top, a footprint of one pixel). Default: every renderable output.
     Bake {
         /// Document.
         doc: PathBuf,
@@ -64,12 +69,23 @@ enum Cmd {
         /// Folder for the images and index.json.
         #[arg(long, default_value = "bake")]
         outdir: PathBuf,
+        /// exr (float RGBA) or png (8-bit RGBA, colors sRGB-encoded).
+        #[arg(long, default_value = "exr")]
+        format: String,
         /// jit, interp or interp64.
         #[arg(long, default_value = "jit")]
         engine: String,
-        /// Threads (default: the machine's).
+        /// Threads (default: one per core).
         #[arg(long)]
         threads: Option<usize>,
+        /// Screen derivatives from 2 x 2 pixel quads, as a GPU computes them (the
+        /// reference's bakes), instead of forward differences.
+        #[arg(long)]
+        quad: bool,
+        /// Keep the files' colors: no color-space conversion of textures and values (as the
+        /// reference oracle, which has no color management).
+        #[arg(long)]
+        no_color_management: bool,
         #[command(flatten)]
         lib: LibArgs,
     },
@@ -109,37 +125,8 @@ fn base_library(lib: &LibArgs, opts: &LoadOptions) -> Result<Library, mxjit::dia
     Ok(l)
 }
 
-fn parse_size(s: &str) -> Option<(usize, usize)> {
-    let (w, h) = match s.split_once(['x', 'X']) {
-        Some((w, h)) => (w.parse().ok()?, h.parse().ok()?),
-        None => {
-            let n = s.parse().ok()?;
-            (n, n)
-        }
-    };
-    (w > 0 && h > 0 && w <= 65536 && h <= 65536).then_some((w, h))
-}
-
-fn write_exr(path: &std::path::Path, w: usize, h: usize, px: &[[f32; 4]]) -> Result<(), String> {
-    exr::prelude::write_rgba_file(path, w, h, |x, y| {
-        let p = px[y * w + x];
-        (p[0], p[1], p[2], p[3])
-    })
-    .map_err(|e| format!("{}: {e}", path.display()))
-}
-
-fn json_str(s: &str) -> String {
-    let mut o = String::from("\"");
-    for c in s.chars() {
-        match c {
-            '"' => o.push_str("\\\""),
-            '\\' => o.push_str("\\\\"),
-            c if (c as u32) < 0x20 => o.push_str(&format!("\\u{:04x}", c as u32)),
-            c => o.push(c),
-        }
-    }
-    o.push('"');
-    o
+fn rayon_threads() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
 }
 
 fn main() -> ExitCode {
@@ -166,22 +153,24 @@ fn run(cli: Cli) -> Result<ExitCode, mxjit::diag::Error> {
             output,
             size,
             outdir,
+            format,
             engine,
             threads,
+            quad,
+            no_color_management,
             lib,
         } => {
-            let Some((w, h)) = parse_size(&size) else {
+            let Some((width, height)) = parse_size(&size) else {
                 eprintln!("error: --size {size}: expected N or WxH (1 to 65536)");
                 return Ok(ExitCode::FAILURE);
             };
-            let engine = match engine.as_str() {
-                "jit" => mxjit::bake::Engine::Jit,
-                "interp" => mxjit::bake::Engine::Interp,
-                "interp64" => mxjit::bake::Engine::Interp64,
-                other => {
-                    eprintln!("error: --engine {other}: expected jit, interp or interp64");
-                    return Ok(ExitCode::FAILURE);
-                }
+            let Some(engine) = Engine::parse(&engine) else {
+                eprintln!("error: --engine {engine}: expected jit, interp or interp64");
+                return Ok(ExitCode::FAILURE);
+            };
+            let Some(format) = Format::parse(&format) else {
+                eprintln!("error: --format {format}: expected exr or png");
+                return Ok(ExitCode::FAILURE);
             };
             let opts = load_options(&lib);
             let base = base_library(&lib, &opts)?;
@@ -199,54 +188,57 @@ fn run(cli: Cli) -> Result<ExitCode, mxjit::diag::Error> {
                 search_paths: lib.path.clone(),
                 ..Default::default()
             });
-            let threads = threads
-                .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-            let t0 = std::time::Instant::now();
-            let baked = mxjit::bake::bake(&doc, &l, &paths, w, h, engine, threads, &store);
-            let secs = t0.elapsed().as_secs_f64();
-            if let Err(e) = std::fs::create_dir_all(&outdir) {
-                eprintln!("error: {}: {e}", outdir.display());
-                return Ok(ExitCode::FAILURE);
-            }
-            let mut index = String::from("{\n");
-            let mut failed = false;
-            for (i, b) in baked.iter().enumerate() {
-                if b.status == "ok" {
-                    let f = outdir.join(format!("{}.exr", mxjit::bake::file_stem(&b.name)));
-                    if let Err(e) = write_exr(&f, w, h, &b.pixels) {
-                        eprintln!("error: {e}");
-                        failed = true;
-                    }
-                } else {
-                    eprintln!("{}: {}", b.name, b.status);
+            let bopts = BakeOptions {
+                width,
+                height,
+                engine,
+                threads: threads.unwrap_or(0),
+                quad,
+                build: BuildOptions {
+                    color_management: !no_color_management,
+                    ..Default::default()
+                },
+            };
+            let bar = if std::io::stdout().is_terminal() && width * height >= 1 << 16 {
+                let bar = ProgressBar::new((paths.len() * height) as u64);
+                if let Ok(style) = ProgressStyle::with_template(
+                    "{bar:40} {pos}/{len} rows, {elapsed} elapsed, {eta} left",
+                ) {
+                    bar.set_style(style);
                 }
-                index += &format!(
-                    "  {}: {{\"type\": {}, \"status\": {}}}{}\n",
-                    json_str(&b.name),
-                    json_str(b.ty.name()),
-                    json_str(&b.status),
-                    if i + 1 < baked.len() { "," } else { "" }
-                );
+                bar
+            } else {
+                ProgressBar::hidden()
+            };
+            let t0 = std::time::Instant::now();
+            let baked = mxjit::bake::bake(&doc, &l, &paths, &bopts, &store, &|n| bar.inc(n as u64));
+            let secs = t0.elapsed().as_secs_f64();
+            bar.finish_and_clear();
+            let errors = write_bakes(&outdir, &baked, width, height, format);
+            for b in baked.iter().filter(|b| !b.ok()) {
+                eprintln!("{}: {}", b.name, b.status);
             }
-            index += "}\n";
-            if let Err(e) = std::fs::write(outdir.join("index.json"), index) {
+            for e in &errors {
                 eprintln!("error: {e}");
-                return Ok(ExitCode::FAILURE);
             }
             for warning in store.warnings() {
                 eprintln!("warning: {warning}");
             }
-            let ok = baked.iter().filter(|b| b.status == "ok").count();
+            let ok: Vec<_> = baked.iter().filter(|b| b.ok()).collect();
+            let compile_ms: f64 = ok.iter().map(|b| b.compile_ms).sum();
+            let eval_s: f64 = ok.iter().map(|b| b.eval_ms).sum::<f64>() / 1e3;
             println!(
-                "{ok}/{} outputs baked at {w} x {h} in {secs:.2} s ({:.1} Mpx/s) to {}",
+                "{}/{} outputs baked at {width} x {height} to {} in {secs:.2} s: compile {compile_ms:.1} ms, evaluation {eval_s:.3} s ({:.2} Mpx/s, {} threads)",
+                ok.len(),
                 baked.len(),
-                (ok * w * h) as f64 / secs.max(1e-9) / 1e6,
-                outdir.display()
+                outdir.display(),
+                (ok.len() * width * height) as f64 / eval_s.max(1e-9) / 1e6,
+                if bopts.threads == 0 { rayon_threads() } else { bopts.threads },
             );
-            Ok(if failed {
-                ExitCode::FAILURE
-            } else {
+            Ok(if errors.is_empty() {
                 ExitCode::SUCCESS
+            } else {
+                ExitCode::FAILURE
             })
         }
         Cmd::Check { docs, lib } => {

@@ -116,6 +116,28 @@ fn includes_use_the_search_paths() {
     );
 }
 
+/// Reads an EXR's channels (name, samples), sorted by name.
+fn read_channels(path: &Path) -> Vec<(String, Vec<f32>)> {
+    use exr::prelude::*;
+    let img = read()
+        .no_deep_data()
+        .largest_resolution_level()
+        .all_channels()
+        .first_valid_layer()
+        .all_attributes()
+        .from_file(path)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    img.layer_data
+        .channel_data
+        .list
+        .iter()
+        .map(|c| {
+            let v = c.sample_data.values_as_f32().collect();
+            (c.name.to_string(), v)
+        })
+        .collect()
+}
+
 /// Reads a bake's EXR as RGBA rows.
 fn read_rgba(path: &Path) -> (usize, usize, Vec<[f32; 4]>) {
     use exr::prelude::*;
@@ -154,8 +176,14 @@ fn bake_writes_the_oracle_layout_with_the_bake_convention() {
     <noise2d name="n" type="float" />
     <output name="noise" type="float" nodename="n" />
   </nodegraph>
-  <constant name="m" type="matrix33" />
+  <constant name="m" type="matrix33">
+    <input name="value" type="matrix33" value="1, 2, 3, 4, 5, 6, 7, 8, 9" />
+  </constant>
   <output name="mat" type="matrix33" nodename="m" />
+  <constant name="c" type="color3">
+    <input name="value" type="color3" value="0.5, 0.25, 0" />
+  </constant>
+  <output name="col" type="color3" nodename="c" />
 </materialx>
 "#,
     )
@@ -176,15 +204,26 @@ fn bake_writes_the_oracle_layout_with_the_bake_convention() {
             out.to_str().unwrap(),
         ]);
         assert!(ok, "{engine}: {stderr}");
-        assert!(stdout.contains("2/3 outputs baked at 8 x 4"), "{stdout}");
+        assert!(stdout.contains("4/4 outputs baked at 8 x 4"), "{stdout}");
+        assert!(stdout.contains("Mpx/s, 3 threads)"), "{stdout}");
         let index = std::fs::read_to_string(out.join("index.json")).unwrap();
         assert!(
             index.contains(r#""ng/uv": {"type": "vector2", "status": "ok"}"#),
             "{index}"
         );
         assert!(
-            index.contains(r#""mat": {"type": "matrix33", "status": "not bakeable"#),
+            index.contains(r#""mat": {"type": "matrix33", "status": "ok"}"#),
             "{index}"
+        );
+        // A matrix bakes to its 9 values, channels m00 .. m22.
+        assert_eq!(
+            read_channels(&out.join("mat.exr")),
+            (1..=9)
+                .map(|k| (
+                    format!("m{}{}", (k - 1) / 3, (k - 1) % 3),
+                    vec![k as f32; 32]
+                ))
+                .collect::<Vec<_>>()
         );
         let (w, h, uv) = read_rgba(&out.join("ng__uv.exr"));
         assert_eq!((w, h), (8, 4));
@@ -201,10 +240,135 @@ fn bake_writes_the_oracle_layout_with_the_bake_convention() {
         }
         bakes.push(read_rgba(&out.join("ng__noise.exr")).2);
     }
+    // PNG: 8 bits, colors sRGB-encoded, other types as they are.
+    let out = dir.join("png");
+    let (ok, stdout, stderr) = mxjit(&[
+        "bake",
+        doc.to_str().unwrap(),
+        "--size",
+        "4",
+        "--format",
+        "png",
+        "--outdir",
+        out.to_str().unwrap(),
+    ]);
+    assert!(!ok, "a matrix cannot be a PNG: {stdout}");
+    assert!(
+        stderr.contains("a matrix33 output cannot be written as PNG"),
+        "{stderr}"
+    );
+    let col = image::open(out.join("col.png")).unwrap().to_rgba8();
+    // sRGB(0.5) = 0.7354, sRGB(0.25) = 0.5371: 188 and 137 of 255.
+    assert_eq!(col.get_pixel(1, 2).0, [188, 137, 0, 255]);
+    let uv = image::open(out.join("ng__uv.png")).unwrap().to_rgba8();
+    // Texel (0, 0) has uv (0.125, 0.875): linear, 32 and 223 of 255.
+    assert_eq!(uv.get_pixel(0, 0).0, [32, 223, 0, 255]);
     // The JIT and the f32 interpreter agree bit for bit; f64 is close.
     assert_eq!(bakes[0], bakes[1]);
     for (a, b) in bakes[1].iter().zip(&bakes[2]) {
         assert!((a[0] - b[0]).abs() < 1e-5, "{a:?} {b:?}");
     }
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `mxjit bake` of every ../shared/testsuite document (at 8 x 8, with the reference's pbr
+/// definitions as `--library`, as the reference has them built in) writes the files and
+/// index.json keys of ../shared/reference/testsuite-bakes. The one difference allowed: the
+/// reference fails on outputs that read vertex colors, a second texture coordinate set or
+/// geometric properties (its quad has no such buffers: "Geometry buffer could not be
+/// retrieved"), which mxjit bakes with the bake convention's values.
+#[test]
+fn bake_writes_the_reference_file_set_for_the_testsuite() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared");
+    let (suite, bakes) = (
+        root.join("testsuite/stdlib"),
+        root.join("reference/testsuite-bakes/stdlib"),
+    );
+    if !suite.is_dir() || !bakes.is_dir() {
+        eprintln!("skipped: ../shared/testsuite or ../shared/reference is absent");
+        return;
+    }
+    let out = std::env::temp_dir().join(format!("mxjit-cli-suite-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let list = |dir: &Path| -> Vec<String> {
+        let mut v: Vec<String> = std::fs::read_dir(dir)
+            .map(|r| {
+                r.filter_map(|e| e.ok()?.file_name().into_string().ok())
+                    .collect()
+            })
+            .unwrap_or_default();
+        v.sort();
+        v
+    };
+    let (mut docs, mut files, mut extra_geometry) = (0, 0, 0);
+    for family in list(&suite) {
+        for name in list(&suite.join(&family))
+            .iter()
+            .filter(|n| n.ends_with(".mtlx"))
+        {
+            let stem = name.trim_end_matches(".mtlx");
+            let (want_dir, got_dir) =
+                (bakes.join(&family).join(stem), out.join(&family).join(stem));
+            let (_, _, stderr) = mxjit(&[
+                "bake",
+                suite.join(&family).join(name).to_str().unwrap(),
+                "--size",
+                "8",
+                "--outdir",
+                got_dir.to_str().unwrap(),
+                "--path",
+                root.join("testsuite").to_str().unwrap(),
+                "--library",
+                root.join("reference/pbr").to_str().unwrap(),
+            ]);
+            docs += 1;
+            let want_index = std::fs::read_to_string(want_dir.join("index.json")).unwrap();
+            let got_index = std::fs::read_to_string(got_dir.join("index.json"))
+                .unwrap_or_else(|_| panic!("{family}/{name}: no index.json: {stderr}"));
+            let keys = |index: &str| -> Vec<String> {
+                let mut k: Vec<String> = index
+                    .lines()
+                    .filter_map(|l| {
+                        let (key, rest) = l.trim().strip_prefix('"')?.split_once('"')?;
+                        rest.starts_with(": {").then(|| key.to_string())
+                    })
+                    .collect();
+                k.sort();
+                k
+            };
+            assert_eq!(
+                keys(&got_index),
+                keys(&want_index),
+                "{family}/{name}: outputs"
+            );
+            let (want, got) = (list(&want_dir), list(&got_dir));
+            for f in &got {
+                if !want.contains(f) {
+                    // Allowed only where the reference failed for want of geometry buffers.
+                    let key = f.trim_end_matches(".exr").replace("__", "/");
+                    let at = want_index.find(&format!("\"{key}\"")).unwrap();
+                    let entry = &want_index[at..want_index[at..].find('}').unwrap() + at];
+                    assert!(
+                        entry.contains("Geometry buffer could not be retrieved"),
+                        "{family}/{name}: mxjit wrote {f}, the reference did not: {entry}"
+                    );
+                    extra_geometry += 1;
+                }
+            }
+            for f in &want {
+                assert!(got.contains(f), "{family}/{name}: missing {f}: {stderr}");
+            }
+            files += got.len();
+        }
+    }
+    eprintln!(
+        "bake_testsuite: {docs} documents, {files} files (index.json included) as the reference's, \
+         {extra_geometry} more where the reference has no geometry buffers"
+    );
+    let reference_docs: usize = list(&bakes)
+        .iter()
+        .map(|f| list(&bakes.join(f)).len())
+        .sum();
+    assert_eq!(docs, reference_docs, "every document the reference baked");
+    let _ = std::fs::remove_dir_all(&out);
 }

@@ -6,7 +6,7 @@
 //! Documents are loaded as tests/reference.rs and tests/conformance.rs do (default load
 //! options; a document is resolved against the stdlib alone, or with ../shared/reference/pbr
 //! as `--library` when it needs it, as a user would). Each renderable output
-//! (`resolve::renderables`) is built on its own (`Request::Paths`), folded as a user would
+//! (`resolve::outputs`) is built on its own (`Request::Paths`), folded as a user would
 //! and unfolded, and each document's `Request::All` graph is built too (several outputs in
 //! one compiled function), folded and unfolded. Every output of each graph is compared,
 //! including the inputs of opaque shaders handed to the host.
@@ -271,7 +271,7 @@ fn every_testsuite_output_jit_matches_the_interpreter() {
         docs_pbr += needs_pbr as usize;
         let doc: Arc<Document> = Arc::new(load_file(f, &opts).unwrap());
         let lib = base.for_document(&doc).unwrap();
-        let paths: Vec<String> = mxjit::resolve::renderables(&doc)
+        let paths: Vec<String> = mxjit::resolve::outputs(&doc)
             .into_iter()
             .map(|r| r.path)
             .collect();

@@ -24,7 +24,8 @@ use crate::types::{Type, Value};
 /// Which outputs to build.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Request {
-    /// Every renderable element (materials, top-level outputs, nodegraph outputs).
+    /// Every element a host may evaluate ([`resolve::outputs`]: materials, top-level
+    /// outputs, the outputs of nodegraphs that are not nodedef implementations).
     All,
     /// These element paths (`nodegraph1/out`, `material1`, a node path for its sole output).
     Paths(Vec<String>),
@@ -148,7 +149,7 @@ pub fn build(
         texture_sites: HashMap::new(),
     };
     let targets: Vec<(String, ElemId)> = match req {
-        Request::All => resolve::renderables(doc)
+        Request::All => resolve::outputs(doc)
             .into_iter()
             .map(|r| (r.path, r.elem))
             .collect(),

@@ -161,8 +161,8 @@ pub fn nodedef_for(lib: &Library, doc: &Document, id: ElemId) -> Result<DefId, D
     Err(d)
 }
 
-/// One renderable element: a top-level material node, a top-level output, or a nodegraph
-/// output not connected to a material node (MaterialX's `findRenderableElements`).
+/// One renderable element: a top-level material node or an output (MaterialX's
+/// `findRenderableElements`).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Renderable {
     /// The element path (`nodegraph1/out`, `material1`).
@@ -173,13 +173,28 @@ pub struct Renderable {
     pub ty: Type,
 }
 
-/// The renderable elements of a document, in MaterialX's order.
+/// The renderable elements of a document, as MaterialX 1.39's `findRenderableElements`
+/// chooses them (what the reference bakes and `mxjit bake` bakes by default):
+///
+/// - the top-level material nodes that have a shader (a `surfacematerial` or
+///   `volumematerial` with a shader input connected, or a material node of another
+///   category, whose nodegraph implementation holds the shader); if there is at least one,
+///   these are all;
+/// - otherwise every output connected to a node that is not a light shader: the outputs
+///   of the top-level nodegraphs (nodedef implementations too), then the top-level outputs.
+///
+/// Elements read from included files are never renderable. [`outputs`] lists more.
 pub fn renderables(doc: &Document) -> Vec<Renderable> {
     let mut out = vec![];
     let root = Document::ROOT;
+    let own = |id: ElemId| *doc.get(id).span.file == *doc.file;
     for id in doc.children(root) {
         let e = doc.get(id);
-        if is_node_category(&e.category) && node_type(doc, id) == Type::Material {
+        if own(id)
+            && is_node_category(&e.category)
+            && node_type(doc, id) == Type::Material
+            && has_shader(doc, id)
+        {
             out.push(Renderable {
                 path: doc.path(id),
                 elem: id,
@@ -187,27 +202,78 @@ pub fn renderables(doc: &Document) -> Vec<Renderable> {
             });
         }
     }
-    for id in doc.children_of(root, "output") {
-        out.push(Renderable {
-            path: doc.path(id),
-            elem: id,
-            ty: Type::from_name(doc.get(id).attr("type").unwrap_or("")),
-        });
+    if !out.is_empty() {
+        return out;
     }
+    let mut candidates = vec![];
     for g in doc.children_of(root, "nodegraph") {
-        for o in doc.children_of(g, "output") {
-            let oe = doc.get(o);
-            let connected = oe
-                .attr_nonempty("nodename")
-                .and_then(|n| doc.child(g, n))
-                .map(|n| node_type(doc, n));
-            if connected == Some(Type::Material) {
-                continue;
-            }
+        if own(g) {
+            candidates.extend(doc.children_of(g, "output"));
+        }
+    }
+    candidates.extend(doc.children_of(root, "output"));
+    for o in candidates {
+        let oe = doc.get(o);
+        let scope = oe.parent.unwrap_or(root);
+        let node = oe
+            .attr_nonempty("nodename")
+            .and_then(|n| doc.child(scope, n))
+            .filter(|&n| is_node_category(&doc.get(n).category));
+        if own(o) && node.is_some_and(|n| node_type(doc, n) != Type::LightShader) {
             out.push(Renderable {
                 path: doc.path(o),
                 elem: o,
                 ty: Type::from_name(oe.attr("type").unwrap_or("")),
+            });
+        }
+    }
+    out
+}
+
+/// Whether a material node has a shader (MaterialX's `getShaderNodes` is not empty): a
+/// shader input with a connection, or a category other than the stdlib's two material
+/// nodes (a custom material node's implementation graph holds its shader).
+fn has_shader(doc: &Document, material: ElemId) -> bool {
+    let category = doc.get(material).category.as_str();
+    if !matches!(category, "surfacematerial" | "volumematerial") {
+        return true;
+    }
+    doc.children_of(material, "input").any(|i| {
+        let e = doc.get(i);
+        let shader = matches!(
+            Type::from_name(e.attr("type").unwrap_or("")),
+            Type::SurfaceShader | Type::VolumeShader | Type::DisplacementShader
+        );
+        shader && (e.attr_nonempty("nodename").is_some() || e.attr_nonempty("nodegraph").is_some())
+    })
+}
+
+/// Every element a host may evaluate: the top-level material nodes, the outputs of the
+/// nodegraphs that are not nodedef implementations, and the top-level outputs, in document
+/// order (a superset of [`renderables`]).
+pub fn outputs(doc: &Document) -> Vec<Renderable> {
+    let mut out = vec![];
+    let root = Document::ROOT;
+    for id in doc.children(root) {
+        let e = doc.get(id);
+        let mut push = |o: ElemId| {
+            out.push(Renderable {
+                path: doc.path(o),
+                elem: o,
+                ty: Type::from_name(doc.get(o).attr("type").unwrap_or("")),
+            })
+        };
+        if e.category == "output" {
+            push(id);
+        } else if e.category == "nodegraph" {
+            if e.attr_nonempty("nodedef").is_none() {
+                doc.children_of(id, "output").for_each(&mut push);
+            }
+        } else if is_node_category(&e.category) && node_type(doc, id) == Type::Material {
+            out.push(Renderable {
+                path: doc.path(id),
+                elem: id,
+                ty: Type::Material,
             });
         }
     }
