@@ -140,10 +140,10 @@ pub fn channels(ty: &Type) -> Option<usize> {
     }
 }
 
-/// The channels of an output from its words in a compiled material's layout
-/// ([`crate::codegen::OutputSlot`]); missing words read 0 (a shader with no value is the
-/// zero closure).
-fn pixel(ty: &Type, words: &[f32], out: &mut [f32]) {
+/// The channels of an output (`out`: [`channels`] values) from its words in a compiled
+/// material's layout ([`crate::codegen::OutputSlot`]); missing words read 0 (a shader with
+/// no value is the zero closure).
+pub fn to_channels(ty: &Type, words: &[f32], out: &mut [f32]) {
     let w = |i: usize| words.get(i).copied().unwrap_or(0.0);
     let rgba = match ty {
         Type::Integer => {
@@ -245,7 +245,7 @@ fn bake_one(
                 |buf, (row, line)| {
                     for (col, px) in line.chunks_exact_mut(nch).enumerate() {
                         cm.eval_into(&context(col, row), buf);
-                        pixel(&ty, buf, px);
+                        to_channels(&ty, buf, px);
                     }
                     progress(1);
                 },
@@ -272,7 +272,7 @@ fn bake_one(
                         Ok(it) => {
                             for (col, px) in line.chunks_exact_mut(nch).enumerate() {
                                 let words = it.eval(&context(col, row));
-                                pixel(&ty, &words, px);
+                                to_channels(&ty, &words, px);
                             }
                             progress(1);
                         }

@@ -230,4 +230,51 @@ impl Document {
         }
         out
     }
+
+    /// The document as .mtlx text: every element reachable from the root, attributes in
+    /// their order, values escaped, two spaces of indent per level (elements that came from
+    /// included files are written in place: the result stands alone).
+    pub fn to_xml(&self) -> String {
+        let mut out = String::from("<?xml version=\"1.0\"?>\n");
+        // Iterative: (element, depth, closing?).
+        let mut stack = vec![(Self::ROOT, 0usize, false)];
+        while let Some((id, depth, closing)) = stack.pop() {
+            let e = self.get(id);
+            let indent = "  ".repeat(depth);
+            if closing {
+                out += &format!("{indent}</{}>\n", e.category);
+                continue;
+            }
+            out += &format!("{indent}<{}", e.category);
+            for a in &e.attrs {
+                out += &format!(" {}=\"{}\"", a.name, xml_escape(&a.value));
+            }
+            if e.children.is_empty() {
+                out += " />\n";
+            } else {
+                out += ">\n";
+                stack.push((id, depth, true));
+                for c in e.children.iter().rev() {
+                    stack.push((*c, depth + 1, false));
+                }
+            }
+        }
+        out
+    }
+}
+
+/// Escapes an attribute value for XML (`& < > "` and control characters).
+fn xml_escape(s: &str) -> String {
+    let mut o = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => o.push_str("&amp;"),
+            '<' => o.push_str("&lt;"),
+            '>' => o.push_str("&gt;"),
+            '"' => o.push_str("&quot;"),
+            c if (c as u32) < 0x20 => o.push_str(&format!("&#{};", c as u32)),
+            c => o.push(c),
+        }
+    }
+    o
 }

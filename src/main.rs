@@ -89,6 +89,14 @@ enum Cmd {
         #[command(flatten)]
         lib: LibArgs,
     },
+    /// Edit and evaluate a graph interactively (`help` lists the commands). Reads commands
+    /// from a pipe too; then the exit status is 1 if any command failed.
+    Repl {
+        /// Document to load first.
+        doc: Option<PathBuf>,
+        #[command(flatten)]
+        lib: LibArgs,
+    },
     /// Print the IR of a document's outputs.
     Ir {
         /// Document.
@@ -123,6 +131,56 @@ fn base_library(lib: &LibArgs, opts: &LoadOptions) -> Result<Library, mxjit::dia
         l.add_folder(dir, opts)?;
     }
     Ok(l)
+}
+
+/// The REPL's loop: rustyline on a terminal, plain lines from a pipe.
+fn repl(mut r: mxjit::cli::repl::Repl, doc: Option<PathBuf>) -> ExitCode {
+    let mut failed = false;
+    let mut run = |r: &mut mxjit::cli::repl::Repl, line: &str| -> bool {
+        let line = line.trim();
+        if line == "quit" || line == "exit" {
+            return false;
+        }
+        match r.run_line(line) {
+            Ok(s) if s.is_empty() => {}
+            Ok(s) => println!("{s}"),
+            Err(e) => {
+                println!("error: {e}");
+                failed = true;
+            }
+        }
+        true
+    };
+    if let Some(d) = doc {
+        run(&mut r, &format!("load {}", d.display()));
+    }
+    let terminal = std::io::stdin().is_terminal();
+    if terminal {
+        println!("mxjit repl: help lists the commands, quit (or Ctrl-D) leaves");
+        let Ok(mut ed) = rustyline::DefaultEditor::new() else {
+            eprintln!("error: cannot open the terminal for line editing");
+            return ExitCode::FAILURE;
+        };
+        while let Ok(line) = ed.readline("mxjit> ") {
+            let _ = ed.add_history_entry(line.as_str());
+            if !run(&mut r, &line) {
+                break;
+            }
+        }
+        ExitCode::SUCCESS
+    } else {
+        for line in std::io::stdin().lines() {
+            let Ok(line) = line else { break };
+            if !run(&mut r, &line) {
+                break;
+            }
+        }
+        if failed {
+            ExitCode::FAILURE
+        } else {
+            ExitCode::SUCCESS
+        }
+    }
 }
 
 fn rayon_threads() -> usize {
@@ -240,6 +298,14 @@ fn run(cli: Cli) -> Result<ExitCode, mxjit::diag::Error> {
             } else {
                 ExitCode::FAILURE
             })
+        }
+        Cmd::Repl { doc, lib } => {
+            let opts = load_options(&lib);
+            let base = base_library(&lib, &opts)?;
+            Ok(repl(
+                mxjit::cli::repl::Repl::new(base, lib.path.clone()),
+                doc,
+            ))
         }
         Cmd::Check { docs, lib } => {
             let opts = load_options(&lib);

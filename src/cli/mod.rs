@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use crate::bake::{self, Baked};
 
-// pub mod repl;
+pub mod repl;
 
 /// An image file format for bakes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
