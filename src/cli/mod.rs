@@ -60,14 +60,22 @@ pub fn write_image(
             let Some(px) = bake::rgba8(b) else {
                 return Err(err(&format!("a {} output cannot be written as PNG", b.ty)));
             };
-            image::save_buffer(
-                path,
-                &px,
-                width as u32,
-                height as u32,
-                image::ExtendedColorType::Rgba8,
-            )
-            .map_err(|e| err(&e))
+            use image::codecs::png::{CompressionType, FilterType, PngEncoder};
+            use image::ImageEncoder;
+            let file = std::fs::File::create(path).map_err(|e| err(&e))?;
+            let encoder = PngEncoder::new_with_quality(
+                std::io::BufWriter::new(file),
+                CompressionType::Best,
+                FilterType::Adaptive,
+            );
+            encoder
+                .write_image(
+                    &px,
+                    width as u32,
+                    height as u32,
+                    image::ExtendedColorType::Rgba8,
+                )
+                .map_err(|e| err(&e))
         }
         Format::Exr if b.channels == 4 => {
             exr::prelude::write_rgba_file(path, width, height, |x, y| {

@@ -24,8 +24,8 @@ use crate::types::{Type, Value};
 /// Which outputs to build.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Request {
-    /// Every element a host may evaluate ([`resolve::outputs`]: materials, top-level
-    /// outputs, the outputs of nodegraphs that are not nodedef implementations).
+    /// Every element a host may evaluate ([`resolve::outputs`]: materials, nodegraph
+    /// outputs, top-level outputs).
     All,
     /// These element paths (`nodegraph1/out`, `material1`, a node path for its sole output).
     Paths(Vec<String>),

@@ -249,8 +249,8 @@ fn has_shader(doc: &Document, material: ElemId) -> bool {
 }
 
 /// Every element a host may evaluate: the top-level material nodes, the outputs of the
-/// nodegraphs that are not nodedef implementations, and the top-level outputs, in document
-/// order (a superset of [`renderables`]).
+/// top-level nodegraphs (nodedef implementations too: evaluated with their interface's
+/// defaults) and the top-level outputs, in document order (a superset of [`renderables`]).
 pub fn outputs(doc: &Document) -> Vec<Renderable> {
     let mut out = vec![];
     let root = Document::ROOT;
@@ -266,9 +266,7 @@ pub fn outputs(doc: &Document) -> Vec<Renderable> {
         if e.category == "output" {
             push(id);
         } else if e.category == "nodegraph" {
-            if e.attr_nonempty("nodedef").is_none() {
-                doc.children_of(id, "output").for_each(&mut push);
-            }
+            doc.children_of(id, "output").for_each(&mut push);
         } else if is_node_category(&e.category) && node_type(doc, id) == Type::Material {
             out.push(Renderable {
                 path: doc.path(id),
