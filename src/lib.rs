@@ -65,6 +65,7 @@ pub mod bake;
 #[cfg(feature = "cli")]
 pub mod cli;
 pub mod codegen;
+pub mod diff;
 pub mod diag;
 pub mod document;
 pub mod front;

@@ -89,6 +89,32 @@ enum Cmd {
         #[command(flatten)]
         lib: LibArgs,
     },
+    /// Compare the JIT with the f32 and f64 interpreters at random and extreme shading
+    /// points: per output the largest absolute, relative and ULP differences (see
+    /// `mxjit::diff`). Exit status 1 when an output fails: any difference from the f32
+    /// interpreter, or beyond --tol of the f64 one at the random points.
+    Diff {
+        /// Document.
+        doc: PathBuf,
+        /// Output element path, repeatable (default: every renderable output).
+        #[arg(long = "output", value_name = "PATH")]
+        output: Vec<String>,
+        /// Random shading points (the fixed extreme points come on top).
+        #[arg(long, default_value_t = 1000)]
+        points: usize,
+        /// Seed of the random points.
+        #[arg(long, default_value_t = mxjit::diff::DiffOptions::default().seed)]
+        seed: u64,
+        /// Largest difference from the f64 interpreter at the random points, relative to
+        /// max(1, |f64 value|).
+        #[arg(long, default_value_t = mxjit::diff::DiffOptions::default().f64_tol)]
+        tol: f64,
+        /// Print JSON instead of the table.
+        #[arg(long)]
+        json: bool,
+        #[command(flatten)]
+        lib: LibArgs,
+    },
     /// Edit and evaluate a graph interactively (`help` lists the commands). Reads commands
     /// from a pipe too; then the exit status is 1 if any command failed.
     Repl {
@@ -294,6 +320,56 @@ fn run(cli: Cli) -> Result<ExitCode, mxjit::diag::Error> {
                 if bopts.threads == 0 { rayon_threads() } else { bopts.threads },
             );
             Ok(if errors.is_empty() {
+                ExitCode::SUCCESS
+            } else {
+                ExitCode::FAILURE
+            })
+        }
+        Cmd::Diff {
+            doc,
+            output,
+            points,
+            seed,
+            tol,
+            json,
+            lib,
+        } => {
+            if tol.is_nan() || tol < 0.0 {
+                eprintln!("error: --tol {tol}: expected a number >= 0");
+                return Ok(ExitCode::FAILURE);
+            }
+            let opts = load_options(&lib);
+            let base = base_library(&lib, &opts)?;
+            let doc = Arc::new(mxjit::front::load_file(&doc, &opts)?);
+            let l = base.for_document(&doc)?;
+            let paths: Vec<String> = if output.is_empty() {
+                mxjit::resolve::renderables(&doc)
+                    .into_iter()
+                    .map(|r| r.path)
+                    .collect()
+            } else {
+                output
+            };
+            let store = mxjit::texture::TextureStore::new(mxjit::texture::StoreOptions {
+                search_paths: lib.path.clone(),
+                ..Default::default()
+            });
+            let dopts = mxjit::diff::DiffOptions {
+                points,
+                seed,
+                f64_tol: tol,
+                ..Default::default()
+            };
+            let diffs = mxjit::diff::diff(&doc, &l, &paths, &store, &dopts);
+            if json {
+                print!("{}", mxjit::diff::json(&diffs));
+            } else {
+                print!("{}", mxjit::diff::table(&diffs));
+            }
+            for warning in store.warnings() {
+                eprintln!("warning: {warning}");
+            }
+            Ok(if diffs.iter().all(|d| d.pass) {
                 ExitCode::SUCCESS
             } else {
                 ExitCode::FAILURE

@@ -372,3 +372,45 @@ fn bake_writes_the_reference_file_set_for_the_testsuite() {
     assert_eq!(docs, reference_docs, "every document the reference baked");
     let _ = std::fs::remove_dir_all(&out);
 }
+
+#[test]
+fn diff_reports_per_output_and_fails_past_the_tolerance() {
+    let dir = std::env::temp_dir().join(format!("mxjit-cli-diff-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let doc = |name: &str, body: &str| {
+        let p = dir.join(name);
+        std::fs::write(
+            &p,
+            format!(
+                "<?xml version=\"1.0\"?>\n<materialx version=\"1.39\">\n{body}\n</materialx>\n"
+            ),
+        )
+        .unwrap();
+        p.to_str().unwrap().to_string()
+    };
+    let good = doc(
+        "good.mtlx",
+        r#"<noise3d name="n" type="float" />
+  <output name="noise" type="float" nodename="n" />
+  <texcoord name="tc" type="vector2" />
+  <output name="uv" type="vector2" nodename="tc" />"#,
+    );
+    let (ok, out, err) = mxjit(&["diff", &good, "--points", "64"]);
+    assert!(ok, "{out}{err}");
+    assert!(out.contains("2 outputs: 2 pass, 0 fail"), "{out}");
+    assert!(out.lines().any(|l| l.starts_with("noise ")), "{out}");
+    // (u + 1e8) - 1e8 cancels in f32: far from the f64 interpreter.
+    let bad = doc(
+        "bad.mtlx",
+        r#"<texcoord name="tc" type="vector2" />
+  <extract name="u" type="float"><input name="in" type="vector2" nodename="tc" /></extract>
+  <add name="a" type="float"><input name="in1" type="float" nodename="u" /><input name="in2" type="float" value="1e8" /></add>
+  <subtract name="s" type="float"><input name="in1" type="float" nodename="a" /><input name="in2" type="float" value="1e8" /></subtract>
+  <output name="cancel" type="float" nodename="s" />"#,
+    );
+    let (ok, out, _) = mxjit(&["diff", &bad, "--points", "64", "--json"]);
+    assert!(!ok, "{out}");
+    assert!(out.contains("\"fail\": 1"), "{out}");
+    assert!(out.contains("\"pass32\": true, \"pass64\": false"), "{out}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
