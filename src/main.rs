@@ -312,12 +312,19 @@ fn run(cli: Cli) -> Result<ExitCode, mxjit::diag::Error> {
             let compile_ms: f64 = ok.iter().map(|b| b.compile_ms).sum();
             let eval_s: f64 = ok.iter().map(|b| b.eval_ms).sum::<f64>() / 1e3;
             println!(
-                "{}/{} outputs baked at {width} x {height} to {} in {secs:.2} s: compile {compile_ms:.1} ms, evaluation {eval_s:.3} s ({:.2} Mpx/s, {} threads)",
+                "{}/{} outputs baked at {width} x {height} to {} in {secs:.2} s: compile {compile_ms:.1} ms, evaluation {eval_s:.3} s ({:.2} Mpx/s, {})",
                 ok.len(),
                 baked.len(),
                 outdir.display(),
                 (ok.len() * width * height) as f64 / eval_s.max(1e-9) / 1e6,
-                if bopts.threads == 0 { rayon_threads() } else { bopts.threads },
+                match if bopts.threads == 0 {
+                    rayon_threads()
+                } else {
+                    bopts.threads
+                } {
+                    1 => "1 thread".to_string(),
+                    n => format!("{n} threads"),
+                },
             );
             Ok(if errors.is_empty() {
                 ExitCode::SUCCESS
