@@ -65,8 +65,8 @@ pub mod bake;
 #[cfg(feature = "cli")]
 pub mod cli;
 pub mod codegen;
-pub mod diff;
 pub mod diag;
+pub mod diff;
 pub mod document;
 pub mod front;
 pub mod interp;
