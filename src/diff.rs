@@ -86,7 +86,7 @@ use std::borrow::Cow;
 use std::fmt::Write as _;
 use std::sync::Arc;
 
-use mxjit_runtime::context::{GeomProp, GeomPropValue, MAX_GEOMCOLORS, MAX_TEXCOORDS};
+use mxjit_runtime::context::{GeomProp, GeomPropValue, MAX_TEXCOORDS};
 use mxjit_runtime::{Real, ShadingContext};
 
 use crate::codegen::{CompiledMaterial, OptLevel};
@@ -341,29 +341,6 @@ fn random_point(rng: &mut SplitMix, i: usize) -> Point {
     }
 }
 
-/// The context whose every numeric field is `x`.
-fn every_field(x: f32) -> ShadingContext {
-    ShadingContext {
-        position_object: [x; 3],
-        position_world: [x; 3],
-        normal_object: [x; 3],
-        normal_world: [x; 3],
-        tangent_object: [x; 3],
-        tangent_world: [x; 3],
-        bitangent_object: [x; 3],
-        bitangent_world: [x; 3],
-        texcoord: [[x; 3]; MAX_TEXCOORDS],
-        geomcolor: [[x; 4]; MAX_GEOMCOLORS],
-        frame: x,
-        time: x,
-        object_to_world: [x; 16],
-        world_to_object: [x; 16],
-        footprint: [x; 4],
-        position_derivs: [[x; 3]; 4],
-        geomprops: vec![],
-    }
-}
-
 /// The points of a diff: [`DiffOptions::points`] random ones, then (with
 /// [`DiffOptions::extremes`]) the extreme ones; see the module documentation.
 pub fn points(opts: &DiffOptions) -> Vec<Point> {
@@ -383,7 +360,7 @@ pub fn points(opts: &DiffOptions) -> Vec<Point> {
                 label: format!("every field = {x:e}"),
                 ordinary: false,
                 extreme: Some(x),
-                ctx: every_field(x),
+                ctx: ShadingContext::filled(x),
             });
         }
         for x in EXTREMES {

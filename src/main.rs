@@ -10,9 +10,11 @@ use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 use mxjit::bake::{BakeOptions, Engine};
 use mxjit::cli::{parse_size, write_bakes, Format};
+use mxjit::document::Document;
 use mxjit::front::LoadOptions;
 use mxjit::ir::{BuildOptions, Request};
 use mxjit::library::Library;
+use mxjit::texture::{StoreOptions, TextureStore};
 
 #[derive(Parser)]
 #[command(
@@ -209,6 +211,45 @@ fn repl(mut r: mxjit::cli::repl::Repl, doc: Option<PathBuf>) -> ExitCode {
     }
 }
 
+/// A document opened for `bake` and `diff`.
+struct Opened {
+    doc: Arc<Document>,
+    lib: Library,
+    /// The paths asked for (default: the renderable elements).
+    paths: Vec<String>,
+    /// A texture store searching `--path`.
+    store: Arc<TextureStore>,
+}
+
+fn open(
+    doc: &std::path::Path,
+    output: Vec<String>,
+    lib: &LibArgs,
+) -> Result<Opened, mxjit::diag::Error> {
+    let opts = load_options(lib);
+    let base = base_library(lib, &opts)?;
+    let doc = Arc::new(mxjit::front::load_file(doc, &opts)?);
+    let l = base.for_document(&doc)?;
+    let paths: Vec<String> = if output.is_empty() {
+        mxjit::resolve::renderables(&doc)
+            .into_iter()
+            .map(|r| r.path)
+            .collect()
+    } else {
+        output
+    };
+    let store = TextureStore::new(StoreOptions {
+        search_paths: lib.path.clone(),
+        ..Default::default()
+    });
+    Ok(Opened {
+        doc,
+        lib: l,
+        paths,
+        store,
+    })
+}
+
 fn rayon_threads() -> usize {
     std::thread::available_parallelism().map_or(1, |n| n.get())
 }
@@ -256,22 +297,12 @@ fn run(cli: Cli) -> Result<ExitCode, mxjit::diag::Error> {
                 eprintln!("error: --format {format}: expected exr or png");
                 return Ok(ExitCode::FAILURE);
             };
-            let opts = load_options(&lib);
-            let base = base_library(&lib, &opts)?;
-            let doc = Arc::new(mxjit::front::load_file(&doc, &opts)?);
-            let l = base.for_document(&doc)?;
-            let paths: Vec<String> = if output.is_empty() {
-                mxjit::resolve::renderables(&doc)
-                    .into_iter()
-                    .map(|r| r.path)
-                    .collect()
-            } else {
-                output
-            };
-            let store = mxjit::texture::TextureStore::new(mxjit::texture::StoreOptions {
-                search_paths: lib.path.clone(),
-                ..Default::default()
-            });
+            let Opened {
+                doc,
+                lib: l,
+                paths,
+                store,
+            } = open(&doc, output, &lib)?;
             let bopts = BakeOptions {
                 width,
                 height,
@@ -345,22 +376,12 @@ fn run(cli: Cli) -> Result<ExitCode, mxjit::diag::Error> {
                 eprintln!("error: --tol {tol}: expected a number >= 0");
                 return Ok(ExitCode::FAILURE);
             }
-            let opts = load_options(&lib);
-            let base = base_library(&lib, &opts)?;
-            let doc = Arc::new(mxjit::front::load_file(&doc, &opts)?);
-            let l = base.for_document(&doc)?;
-            let paths: Vec<String> = if output.is_empty() {
-                mxjit::resolve::renderables(&doc)
-                    .into_iter()
-                    .map(|r| r.path)
-                    .collect()
-            } else {
-                output
-            };
-            let store = mxjit::texture::TextureStore::new(mxjit::texture::StoreOptions {
-                search_paths: lib.path.clone(),
-                ..Default::default()
-            });
+            let Opened {
+                doc,
+                lib: l,
+                paths,
+                store,
+            } = open(&doc, output, &lib)?;
             let dopts = mxjit::diff::DiffOptions {
                 points,
                 seed,

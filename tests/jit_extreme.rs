@@ -46,27 +46,12 @@ use mxjit::interp::{Interp, V};
 use mxjit::ir::{self, Request};
 use mxjit::library::Library;
 use mxjit::types::{Type, Value};
-use mxjit_runtime::context::{GeomProp, GeomPropValue, MAX_GEOMCOLORS, MAX_TEXCOORDS};
+use mxjit_runtime::context::{GeomProp, GeomPropValue};
 use mxjit_runtime::ShadingContext;
 
-/// The fixed float set: ordinary and extreme values (i32 min/max as floats too).
-const XS: [f32; 15] = [
-    0.0,
-    -0.0,
-    1.0,
-    -1.0,
-    1e-38,
-    -1e-38,
-    1e-45,
-    -1e-45,
-    1e30,
-    -1e30,
-    f32::INFINITY,
-    f32::NEG_INFINITY,
-    f32::NAN,
-    i32::MIN as f32,
-    i32::MAX as f32,
-];
+/// The fixed float set: ordinary and extreme values (i32 min/max as floats too), the same
+/// as `mxjit diff`'s extreme points.
+const XS: [f32; 15] = mxjit::diff::EXTREMES;
 
 /// The fixed integer set.
 const INTS: [i32; 5] = [0, 1, -1, i32::MIN, i32::MAX];
@@ -111,26 +96,11 @@ fn extremes(kind: &Kind) -> Vec<(Value, f32)> {
     }
 }
 
-/// The shading context whose every numeric field is `x`.
+/// The shading context whose every numeric field is `x`, with named properties of value x.
 fn extreme_context(x: f32) -> ShadingContext {
     ShadingContext {
-        position_object: [x; 3],
-        position_world: [x; 3],
-        normal_object: [x; 3],
-        normal_world: [x; 3],
-        tangent_object: [x; 3],
-        tangent_world: [x; 3],
-        bitangent_object: [x; 3],
-        bitangent_world: [x; 3],
-        texcoord: [[x; 3]; MAX_TEXCOORDS],
-        geomcolor: [[x; 4]; MAX_GEOMCOLORS],
-        frame: x,
-        time: x,
-        object_to_world: [x; 16],
-        world_to_object: [x; 16],
-        footprint: [x; 4],
-        position_derivs: [[x; 3]; 4],
         geomprops: geomprops(x),
+        ..ShadingContext::filled(x)
     }
 }
 

@@ -109,6 +109,31 @@ impl Default for ShadingContext {
 }
 
 impl ShadingContext {
+    /// The context whose every numeric field (positions, frames, texture coordinates,
+    /// colors, frame, time, transforms, derivatives) is `x`, with no named properties: the
+    /// extreme shading points of differential and stability tests.
+    pub fn filled(x: f32) -> ShadingContext {
+        ShadingContext {
+            position_object: [x; 3],
+            position_world: [x; 3],
+            normal_object: [x; 3],
+            normal_world: [x; 3],
+            tangent_object: [x; 3],
+            tangent_world: [x; 3],
+            bitangent_object: [x; 3],
+            bitangent_world: [x; 3],
+            texcoord: [[x; 3]; MAX_TEXCOORDS],
+            geomcolor: [[x; 4]; MAX_GEOMCOLORS],
+            frame: x,
+            time: x,
+            object_to_world: [x; 16],
+            world_to_object: [x; 16],
+            footprint: [x; 4],
+            position_derivs: [[x; 3]; 4],
+            geomprops: vec![],
+        }
+    }
+
     /// The context of the bake convention (../shared/oracle/README.md): texture coordinates
     /// (u, v) in every set, position (2u - 1, 2v - 1, 0) in object and world space, the
     /// default frame of normal, tangent and bitangent, identity transforms.
