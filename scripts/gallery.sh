@@ -36,9 +36,6 @@ else
     cargo build -q --bin mxjit
     MX=("$ROOT/target/debug/mxjit")
 fi
-# The comparison bakes take screen derivatives from 2 x 2 quads as the GPU does
-# (heighttonormal and bump differ from forward differences by up to 0.6).
-QUAD=(--quad)
 
 # exr_to_png IN.exr OUT.png: sRGB-encode RGB (colour outputs), alpha linear, 8-bit RGBA PNG
 # (the layout of `mxjit bake --format png`).
@@ -96,7 +93,7 @@ for g in root.findall("nodegraph"):
             print(f"{g.get('name')}/{o.get('name')}")
 EOF
         )
-        "${MX[@]}" bake "$doc" "${mx_args[@]}" "${QUAD[@]}" --size "$SIZE" --outdir "$WORK/cmp/mxjit/$name" >/dev/null
+        "${MX[@]}" bake "$doc" "${mx_args[@]}" --size "$SIZE" --outdir "$WORK/cmp/mxjit/$name" >/dev/null
         MXREF_IMAGE_PATH="$ROOT/examples/materials" xvfb-run -a "$PY" "$ORACLE_PY" bake "$doc" \
             "${ref_args[@]}" --size "$SIZE" --outdir "$WORK/cmp/ref/$name" 2>/dev/null
         exr_to_png "$WORK/cmp/ref/$name/$stem.exr" "$OUT/$name.ref.png"

@@ -1,10 +1,11 @@
 //! CPU texture baking with the reference oracle's convention (../shared/oracle/README.md).
 //!
 //! An output bakes to a W x H image: pixel (col, row) is shaded at
-//! [`ShadingContext::bake_pixel`]`(col, row, W, H)` (row 0 at the top, a footprint of one
-//! pixel), or at [`ShadingContext::bake_pixel_quad`] with [`BakeOptions::quad`] (a GPU's
-//! 2 x 2 quad derivatives, which is what the reference's bakes have). The output's value is
-//! mapped to channels as the oracle maps it:
+//! [`ShadingContext::bake_pixel_quad`]`(col, row, W, H)` (row 0 at the top, a footprint of
+//! one pixel, derivatives across 2 x 2 pixel quads as a GPU and the reference's bakes have
+//! them), or with [`BakeOptions::quad`] off at [`ShadingContext::bake_pixel`] (differences
+//! to the next pixel right and down). The output's value is mapped to channels as the
+//! oracle maps it:
 //!
 //! | type | channels |
 //! |---|---|
@@ -76,7 +77,8 @@ pub struct BakeOptions {
     pub engine: Engine,
     /// Threads of the pool (0: rayon's default, one per core).
     pub threads: usize,
-    /// Quad derivatives ([`ShadingContext::bake_pixel_quad`]) instead of forward ones.
+    /// Quad derivatives ([`ShadingContext::bake_pixel_quad`], the default) instead of
+    /// forward ones ([`ShadingContext::bake_pixel`]).
     pub quad: bool,
     /// IR build options.
     pub build: BuildOptions,
@@ -89,7 +91,7 @@ impl Default for BakeOptions {
             height: 512,
             engine: Engine::Jit,
             threads: 0,
-            quad: false,
+            quad: true,
             build: BuildOptions::default(),
         }
     }

@@ -80,10 +80,10 @@ enum Cmd {
         /// Threads (default: one per core).
         #[arg(long)]
         threads: Option<usize>,
-        /// Screen derivatives from 2 x 2 pixel quads, as a GPU computes them (the
-        /// reference's bakes), instead of forward differences.
-        #[arg(long)]
-        quad: bool,
+        /// Screen derivatives: quad (differences across 2 x 2 pixel quads, as a GPU and the
+        /// reference's bakes have them) or forward (to the next pixel right and down).
+        #[arg(long, default_value = "quad")]
+        derivatives: String,
         /// Keep the files' colors: no color-space conversion of textures and values (as the
         /// reference oracle, which has no color management).
         #[arg(long)]
@@ -281,7 +281,7 @@ fn run(cli: Cli) -> Result<ExitCode, mxjit::diag::Error> {
             format,
             engine,
             threads,
-            quad,
+            derivatives,
             no_color_management,
             lib,
         } => {
@@ -296,6 +296,14 @@ fn run(cli: Cli) -> Result<ExitCode, mxjit::diag::Error> {
             let Some(format) = Format::parse(&format) else {
                 eprintln!("error: --format {format}: expected exr or png");
                 return Ok(ExitCode::FAILURE);
+            };
+            let quad = match derivatives.as_str() {
+                "quad" => true,
+                "forward" => false,
+                other => {
+                    eprintln!("error: --derivatives {other}: expected quad or forward");
+                    return Ok(ExitCode::FAILURE);
+                }
             };
             let Opened {
                 doc,

@@ -358,12 +358,13 @@ fn bake_writes_the_reference_file_set_for_the_testsuite() {
             for f in &want {
                 assert!(got.contains(f), "{family}/{name}: missing {f}: {stderr}");
             }
-            files += got.len();
+            files += want.len();
         }
     }
     eprintln!(
-        "bake_testsuite: {docs} documents, {files} files (index.json included) as the reference's, \
-         {extra_geometry} more where the reference has no geometry buffers"
+        "bake_testsuite: {docs} documents; all {files} files of the reference's bakes written \
+         (images and index.json, the same output keys), and {extra_geometry} images more where \
+         the reference has no geometry buffers"
     );
     let reference_docs: usize = list(&bakes)
         .iter()

@@ -45,7 +45,7 @@ connect OUTPUT SRC[.OUT]      or point an output element at it
 add NAME CATEGORY TYPE        add a node (NAME may be NODEGRAPH/NAME; CATEGORY output
                               adds an output element)
 delete NODE                   delete a node; inputs it fed fall back to their defaults
-bake OUTPUT SIZE FILE         bake to FILE (.png or .exr), SIZE N or WxH
+bake OUTPUT SIZE FILE         bake to FILE (.png or .exr), SIZE N or WxH (as mxjit bake)
 ir OUTPUT                     print the IR of an output
 clif OUTPUT                   print the Cranelift IR of an output
 time                          last compile and evaluation latency, compiles so far
@@ -788,7 +788,7 @@ impl Repl {
             || vec![0.0f32; cm.lanes()],
             |buf, (row, line)| {
                 for (col, px) in line.chunks_exact_mut(nch).enumerate() {
-                    cm.eval_into(&ShadingContext::bake_pixel(col, row, w, h), buf);
+                    cm.eval_into(&ShadingContext::bake_pixel_quad(col, row, w, h), buf);
                     crate::bake::to_channels(&slot.ty, &buf[slot.offset..], px);
                 }
             },
