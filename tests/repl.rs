@@ -134,7 +134,9 @@ fn script() -> Vec<(String, &'static str, usize)> {
 #[test]
 fn scripted_session_in_process() {
     let mut r = Repl::new(Library::stdlib(), vec![]);
-    for (cmd, want, compiles) in script() {
+    let script = script();
+    eprintln!("repl session: {} commands", script.len());
+    for (cmd, want, compiles) in script {
         let reply = match r.run_line(&cmd) {
             Ok(s) => s,
             Err(e) => format!("error: {e}"),
