@@ -48,6 +48,10 @@ use crate::types::Type;
 pub enum Engine {
     /// The Cranelift JIT (`OptLevel::Speed`).
     Jit,
+    /// The JIT without optimisation (`OptLevel::None`).
+    JitNone,
+    /// The JIT with inline approximations of transcendental functions (`OptLevel::Fast`).
+    JitFast,
     /// The f32 interpreter.
     Interp,
     /// The f64 interpreter.
@@ -55,10 +59,12 @@ pub enum Engine {
 }
 
 impl Engine {
-    /// Parses `jit`, `interp` or `interp64`.
+    /// Parses `jit`, `jit-none`, `jit-fast`, `interp` or `interp64`.
     pub fn parse(s: &str) -> Option<Engine> {
         Some(match s {
             "jit" => Engine::Jit,
+            "jit-none" => Engine::JitNone,
+            "jit-fast" => Engine::JitFast,
             "interp" => Engine::Interp,
             "interp64" => Engine::Interp64,
             _ => return None,
@@ -230,12 +236,16 @@ fn bake_one(
     let mut pixels = vec![0.0f32; w * h * nch];
     let rows = pixels.par_chunks_mut(w * nch).enumerate();
     let (compile_ms, t1) = match opts.engine {
-        Engine::Jit => {
+        Engine::Jit | Engine::JitNone | Engine::JitFast => {
+            let opt = match opts.engine {
+                Engine::JitNone => OptLevel::None,
+                Engine::JitFast => OptLevel::Fast,
+                _ => OptLevel::Speed,
+            };
             let cm = match crate::texture::bind(&g, store)
                 .map_err(|e| e.to_string())
                 .and_then(|b| {
-                    CompiledMaterial::compile_bound(&g, OptLevel::Speed, &b)
-                        .map_err(|e| e.to_string())
+                    CompiledMaterial::compile_bound(&g, opt, &b).map_err(|e| e.to_string())
                 }) {
                 Ok(c) => c,
                 Err(e) => return failed(path, ty, format!("error: {e}")),

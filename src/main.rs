@@ -74,7 +74,8 @@ enum Cmd {
         /// exr (float RGBA) or png (8-bit RGBA, colors sRGB-encoded).
         #[arg(long, default_value = "exr")]
         format: String,
-        /// jit, interp or interp64.
+        /// jit, jit-none (no Cranelift optimisation), jit-fast (inline approximations of
+        /// transcendental functions), interp or interp64.
         #[arg(long, default_value = "jit")]
         engine: String,
         /// Threads (default: one per core).
@@ -290,7 +291,7 @@ fn run(cli: Cli) -> Result<ExitCode, mxjit::diag::Error> {
                 return Ok(ExitCode::FAILURE);
             };
             let Some(engine) = Engine::parse(&engine) else {
-                eprintln!("error: --engine {engine}: expected jit, interp or interp64");
+                eprintln!("error: --engine {engine}: expected jit, jit-none, jit-fast, interp or interp64");
                 return Ok(ExitCode::FAILURE);
             };
             let Some(format) = Format::parse(&format) else {

@@ -43,6 +43,7 @@
 #![deny(missing_docs)]
 
 pub mod abi;
+pub mod approx;
 pub mod cm;
 pub mod color;
 pub mod context;

@@ -66,6 +66,111 @@ struct FunctionCx<'a, 'b> {
     /// The argument and result word buffers of kernel calls.
     arg_slot: StackSlot,
     out_slot: StackSlot,
+    /// Inline approximations of transcendental functions ([`OptLevel::Fast`]).
+    fast: bool,
+}
+
+/// [`mxjit_runtime::approx::Ops`] as CLIF instructions: the fast-math approximations
+/// emitted inline, instruction for instruction as the runtime evaluates them.
+struct ClifOps<'x, 'b>(&'x mut FunctionBuilder<'b>);
+
+impl mxjit_runtime::approx::Ops for ClifOps<'_, '_> {
+    type F = Value;
+    type I = Value;
+    type B = Value;
+    fn c(&mut self, x: f32) -> Value {
+        self.0.ins().f32const(x)
+    }
+    fn ic(&mut self, x: i32) -> Value {
+        self.0.ins().iconst(types::I32, x as i64)
+    }
+    fn add(&mut self, a: Value, b: Value) -> Value {
+        self.0.ins().fadd(a, b)
+    }
+    fn sub(&mut self, a: Value, b: Value) -> Value {
+        self.0.ins().fsub(a, b)
+    }
+    fn mul(&mut self, a: Value, b: Value) -> Value {
+        self.0.ins().fmul(a, b)
+    }
+    fn div(&mut self, a: Value, b: Value) -> Value {
+        self.0.ins().fdiv(a, b)
+    }
+    fn fma(&mut self, a: Value, b: Value, c: Value) -> Value {
+        self.0.ins().fma(a, b, c)
+    }
+    fn neg(&mut self, a: Value) -> Value {
+        self.0.ins().fneg(a)
+    }
+    fn abs(&mut self, a: Value) -> Value {
+        self.0.ins().fabs(a)
+    }
+    fn sqrt(&mut self, a: Value) -> Value {
+        self.0.ins().sqrt(a)
+    }
+    fn nearest(&mut self, a: Value) -> Value {
+        self.0.ins().nearest(a)
+    }
+    fn floor(&mut self, a: Value) -> Value {
+        self.0.ins().floor(a)
+    }
+    fn min(&mut self, a: Value, b: Value) -> Value {
+        self.0.ins().fmin(a, b)
+    }
+    fn max(&mut self, a: Value, b: Value) -> Value {
+        self.0.ins().fmax(a, b)
+    }
+    fn lt(&mut self, a: Value, b: Value) -> Value {
+        self.0.ins().fcmp(FloatCC::LessThan, a, b)
+    }
+    fn eq(&mut self, a: Value, b: Value) -> Value {
+        self.0.ins().fcmp(FloatCC::Equal, a, b)
+    }
+    fn ne(&mut self, a: Value, b: Value) -> Value {
+        self.0.ins().fcmp(FloatCC::NotEqual, a, b)
+    }
+    fn and(&mut self, a: Value, b: Value) -> Value {
+        self.0.ins().band(a, b)
+    }
+    fn select(&mut self, c: Value, a: Value, b: Value) -> Value {
+        self.0.ins().select(c, a, b)
+    }
+    fn bits(&mut self, a: Value) -> Value {
+        self.0.ins().bitcast(types::I32, MemFlagsData::new(), a)
+    }
+    fn float_of_bits(&mut self, a: Value) -> Value {
+        self.0.ins().bitcast(types::F32, MemFlagsData::new(), a)
+    }
+    fn iadd(&mut self, a: Value, b: Value) -> Value {
+        self.0.ins().iadd(a, b)
+    }
+    fn isub(&mut self, a: Value, b: Value) -> Value {
+        self.0.ins().isub(a, b)
+    }
+    fn iand(&mut self, a: Value, b: Value) -> Value {
+        self.0.ins().band(a, b)
+    }
+    fn ior(&mut self, a: Value, b: Value) -> Value {
+        self.0.ins().bor(a, b)
+    }
+    fn shl(&mut self, a: Value, s: u8) -> Value {
+        self.0.ins().ishl_imm_u(a, s as i64)
+    }
+    fn sshr(&mut self, a: Value, s: u8) -> Value {
+        self.0.ins().sshr_imm_u(a, s as i64)
+    }
+    fn inz(&mut self, a: Value) -> Value {
+        self.0.ins().icmp_imm_s(IntCC::NotEqual, a, 0)
+    }
+    fn ineg(&mut self, a: Value) -> Value {
+        self.0.ins().icmp_imm_s(IntCC::SignedLessThan, a, 0)
+    }
+    fn to_int(&mut self, a: Value) -> Value {
+        self.0.ins().fcvt_to_sint_sat(types::I32, a)
+    }
+    fn to_float(&mut self, a: Value) -> Value {
+        self.0.ins().fcvt_from_sint(types::F32, a)
+    }
 }
 
 /// A finished module: machine code for one function that stays valid while this lives.
@@ -161,7 +266,7 @@ fn isa(
     let mut flags = settings::builder();
     let level = match opt {
         OptLevel::None => "none",
-        OptLevel::Speed => "speed",
+        OptLevel::Speed | OptLevel::Fast => "speed",
     };
     let verifier = if cfg!(debug_assertions) {
         "true"
@@ -207,6 +312,7 @@ fn lower(
     param_offsets: &[usize],
     layout: &ContextLayout,
     textures: &Bindings,
+    fast: bool,
 ) -> Result<Lowered, CodegenError> {
     // The kernel buffers: room for the largest call site.
     let (mut arg_words, mut out_words) = (1usize, 6usize);
@@ -266,6 +372,7 @@ fn lower(
         textures,
         arg_slot,
         out_slot,
+        fast,
     };
     for i in 0..graph.nodes.len() {
         fx.b.set_srcloc(cranelift_codegen::ir::SourceLoc::new(i as u32));
@@ -308,7 +415,15 @@ pub(super) fn compile(
     let mut module = new_module(opt)?;
     let Lowered {
         mut ctx, kernels, ..
-    } = lower(&mut module, graph, slots, param_offsets, layout, textures)?;
+    } = lower(
+        &mut module,
+        graph,
+        slots,
+        param_offsets,
+        layout,
+        textures,
+        opt == OptLevel::Fast,
+    )?;
     let id = module
         .declare_function("mxjit_graph", Linkage::Export, &ctx.func.signature)
         .map_err(|e| err(e.to_string()))?;
@@ -344,6 +459,7 @@ pub(super) fn clif_text(
         param_offsets,
         layout,
         &Bindings::default(),
+        false,
     )?;
     let mut w = NodeComments {
         graph,
@@ -1104,7 +1220,11 @@ impl FunctionCx<'_, '_> {
                 let mut out = Vec::with_capacity(n);
                 for i in 0..n {
                     let (a, e) = (self.lane(&x, i), self.lane(&y, i));
-                    let p = self.lib_call("mxr_pow_f32", &[a, e])?[0];
+                    let p = if self.fast {
+                        mxjit_runtime::approx::pow(&mut ClifOps(&mut self.b), a, e)
+                    } else {
+                        self.lib_call("mxr_pow_f32", &[a, e])?[0]
+                    };
                     let zero = self.f32const(0.0);
                     let one = self.f32const(1.0);
                     let fl = self.b.ins().floor(e);
@@ -1214,6 +1334,49 @@ impl FunctionCx<'_, '_> {
                     out.push(self.b.ins().fsub(p, q));
                 }
                 Ok(Lanes::F(out))
+            }
+            // OptLevel::Fast: inline approximations (mxjit_runtime::approx), behind the same
+            // guards as the precise lowerings and the interpreter.
+            Op::Sin | Op::Cos | Op::Tan | Op::Exp | Op::Ln | Op::Asin | Op::Acos
+                if self.fast && ty.lanes().is_some() =>
+            {
+                use mxjit_runtime::approx;
+                self.map1(ty, args, name, move |b, x| match op {
+                    Op::Sin => approx::sin(&mut ClifOps(b), x),
+                    Op::Cos => approx::cos(&mut ClifOps(b), x),
+                    Op::Tan => approx::tan(&mut ClifOps(b), x),
+                    Op::Exp => approx::exp(&mut ClifOps(b), x),
+                    Op::Ln => {
+                        // safe_ln: x <= 0 gives ln of the smallest normal float.
+                        let l = approx::ln(&mut ClifOps(b), x);
+                        let zero = b.ins().f32const(0.0);
+                        let le = b.ins().fcmp(FloatCC::LessThanOrEqual, x, zero);
+                        let floor = b.ins().f32const((f32::MIN_POSITIVE as f64).ln() as f32);
+                        b.ins().select(le, floor, l)
+                    }
+                    _ => {
+                        // GLSL clamp to [-1, 1] first, as the precise lowering.
+                        let (lo, hi) = (b.ins().f32const(-1.0), b.ins().f32const(1.0));
+                        let m = min_max(b, x, lo, false);
+                        let c = min_max(b, m, hi, true);
+                        if op == Op::Asin {
+                            approx::asin(&mut ClifOps(b), c)
+                        } else {
+                            approx::acos(&mut ClifOps(b), c)
+                        }
+                    }
+                })
+            }
+            Op::Atan2 if self.fast && ty.lanes().is_some() => {
+                self.map2(ty, args, name, |b, y, x| {
+                    let a = mxjit_runtime::approx::atan2(&mut ClifOps(b), y, x);
+                    // atan2(0, 0) is 0 (the interpreter's guard).
+                    let zero = b.ins().f32const(0.0);
+                    let y0 = b.ins().fcmp(FloatCC::Equal, y, zero);
+                    let x0 = b.ins().fcmp(FloatCC::Equal, x, zero);
+                    let both = b.ins().band(y0, x0);
+                    b.ins().select(both, zero, a)
+                })
             }
             Op::Sin | Op::Cos | Op::Tan | Op::Exp if ty.lanes().is_some() => {
                 let sym = match op {

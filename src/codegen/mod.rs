@@ -22,9 +22,15 @@ use crate::types::{Type, Value};
 pub enum OptLevel {
     /// No optimisation (fastest compile).
     None,
-    /// Optimise for speed (the default).
+    /// Optimise for speed (the default). Transcendental functions call the runtime's
+    /// precise ones (the interpreter's).
     #[default]
     Speed,
+    /// [`OptLevel::Speed`], with sin, cos, tan, exp, ln, pow, atan2, asin and acos nodes
+    /// lowered to inline polynomial approximations that use fused multiply-adds
+    /// (`mxjit_runtime::approx`, which documents their measured errors). Results are the
+    /// same on every CPU, but not the interpreter's.
+    Fast,
 }
 
 /// Why a graph could not be compiled.
