@@ -9,17 +9,23 @@ use std::process::{Command, Stdio};
 use mxjit::cli::repl::Repl;
 use mxjit::library::Library;
 
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("mxjit-repl-{}", std::process::id()));
+/// A file in this test's own folder (`session`: the two tests run at once and must not
+/// write each other's files).
+fn tmp(session: &str, name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("mxjit-repl-{}-{session}", std::process::id()));
     std::fs::create_dir_all(&d).unwrap();
     d.join(name)
 }
 
 /// (command, text the reply must contain, compiles after it). `Err` replies start with
 /// `error: `.
-fn script() -> Vec<(String, &'static str, usize)> {
+fn script(session: &str) -> Vec<(String, &'static str, usize)> {
     let doc = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/repl/edit.mtlx");
-    let (png, exr, saved) = (tmp("a.png"), tmp("b.exr"), tmp("saved.mtlx"));
+    let (png, exr, saved) = (
+        tmp(session, "a.png"),
+        tmp(session, "b.exr"),
+        tmp(session, "saved.mtlx"),
+    );
     let s = |c: &str| c.to_string();
     vec![
         (s("help"), "undo the last edit", 0),
@@ -134,7 +140,7 @@ fn script() -> Vec<(String, &'static str, usize)> {
 #[test]
 fn scripted_session_in_process() {
     let mut r = Repl::new(Library::stdlib(), vec![]);
-    let script = script();
+    let script = script("in-process");
     eprintln!("repl session: {} commands", script.len());
     for (cmd, want, compiles) in script {
         let reply = match r.run_line(&cmd) {
@@ -148,7 +154,7 @@ fn scripted_session_in_process() {
         assert_eq!(r.compiles(), compiles, "compiles after `{cmd}` ({reply})");
     }
     // The PNG is 16 x 8, ng/a = u * 0.5 * 3 in 8 bits (not a color: no sRGB encoding).
-    let png = image::open(tmp("a.png")).unwrap().to_rgba8();
+    let png = image::open(tmp("in-process", "a.png")).unwrap().to_rgba8();
     assert_eq!(png.dimensions(), (16, 8));
     let u = (3.0f32 + 0.5) / 16.0;
     assert_eq!(
@@ -158,7 +164,10 @@ fn scripted_session_in_process() {
     // The saved document loads and gives the edited values.
     let mut again = Repl::new(Library::stdlib(), vec![]);
     again
-        .run_line(&format!("load {}", tmp("saved.mtlx").display()))
+        .run_line(&format!(
+            "load {}",
+            tmp("in-process", "saved.mtlx").display()
+        ))
         .unwrap();
     let v = again.run_line("eval ng/a 0.25 0.75").unwrap();
     assert!(v.contains("ng/a float = 0.375"), "{v}");
@@ -170,7 +179,7 @@ fn scripted_session_in_process() {
 
 #[test]
 fn scripted_session_through_a_pipe() {
-    let lines: Vec<String> = script().into_iter().map(|(c, _, _)| c).collect();
+    let lines: Vec<String> = script("pipe").into_iter().map(|(c, _, _)| c).collect();
     let mut child = Command::new(env!("CARGO_BIN_EXE_mxjit"))
         .arg("repl")
         .stdin(Stdio::piped())
@@ -187,7 +196,7 @@ fn scripted_session_through_a_pipe() {
     let stdout = String::from_utf8(out.stdout).unwrap();
     // Every reply, in order.
     let mut at = 0;
-    for (cmd, want, _) in script() {
+    for (cmd, want, _) in script("pipe") {
         let found = stdout[at..]
             .find(want)
             .unwrap_or_else(|| panic!("`{cmd}`: `{want}` not in the rest of\n{}", &stdout[at..]));
