@@ -174,6 +174,46 @@ pub fn to_channels(ty: &Type, words: &[f32], out: &mut [f32]) {
     out.copy_from_slice(&rgba);
 }
 
+/// The pixels of output `slot` of a compiled material at `width` x `height` ([`channels`]
+/// values each, rows top to bottom), shaded on the current rayon pool a row per task, with
+/// quad or forward derivatives (the module docs). `progress` is called with 1 after each
+/// row.
+pub fn bake_compiled(
+    cm: &CompiledMaterial,
+    slot: usize,
+    width: usize,
+    height: usize,
+    quad: bool,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Vec<f32> {
+    let s = &cm.outputs()[slot];
+    let nch = channels(&s.ty).unwrap_or(4);
+    let mut pixels = vec![0.0f32; width * height * nch];
+    pixels
+        .par_chunks_mut(width * nch)
+        .enumerate()
+        .for_each_init(
+            || vec![0.0f32; cm.lanes()],
+            |buf, (row, line)| {
+                for (col, px) in line.chunks_exact_mut(nch).enumerate() {
+                    cm.eval_into(&pixel_context(col, row, width, height, quad), buf);
+                    to_channels(&s.ty, &buf[s.offset..], px);
+                }
+                progress(1);
+            },
+        );
+    pixels
+}
+
+/// The shading context of pixel (col, row) of a bake.
+fn pixel_context(col: usize, row: usize, w: usize, h: usize, quad: bool) -> ShadingContext {
+    if quad {
+        ShadingContext::bake_pixel_quad(col, row, w, h)
+    } else {
+        ShadingContext::bake_pixel(col, row, w, h)
+    }
+}
+
 /// Bakes each path of `doc`, reading textures through `store`. `progress` is called with
 /// the number of rows just finished (from any thread), for a progress bar.
 pub fn bake(
@@ -226,15 +266,7 @@ fn bake_one(
         return failed(path, ty.clone(), format!("not bakeable: {ty} output"));
     };
     let (w, h) = (opts.width, opts.height);
-    let context = |col: usize, row: usize| {
-        if opts.quad {
-            ShadingContext::bake_pixel_quad(col, row, w, h)
-        } else {
-            ShadingContext::bake_pixel(col, row, w, h)
-        }
-    };
     let mut pixels = vec![0.0f32; w * h * nch];
-    let rows = pixels.par_chunks_mut(w * nch).enumerate();
     let (compile_ms, t1) = match opts.engine {
         Engine::Jit | Engine::JitNone | Engine::JitFast => {
             let opt = match opts.engine {
@@ -252,16 +284,7 @@ fn bake_one(
             };
             let compile_ms = t0.elapsed().as_secs_f64() * 1e3;
             let t1 = Instant::now();
-            rows.for_each_init(
-                || vec![0.0f32; cm.lanes()],
-                |buf, (row, line)| {
-                    for (col, px) in line.chunks_exact_mut(nch).enumerate() {
-                        cm.eval_into(&context(col, row), buf);
-                        to_channels(&ty, buf, px);
-                    }
-                    progress(1);
-                },
-            );
+            pixels = bake_compiled(&cm, 0, w, h, opts.quad, progress);
             (compile_ms, t1)
         }
         Engine::Interp | Engine::Interp64 => {
@@ -274,7 +297,7 @@ fn bake_one(
             let error = Mutex::new(None::<String>);
             let stop = AtomicBool::new(false);
             let f64_mode = opts.engine == Engine::Interp64;
-            rows.for_each_init(
+            pixels.par_chunks_mut(w * nch).enumerate().for_each_init(
                 || Interpreters::new(&g, store, f64_mode),
                 |it, (row, line)| {
                     if stop.load(Ordering::Relaxed) {
@@ -283,7 +306,7 @@ fn bake_one(
                     match it {
                         Ok(it) => {
                             for (col, px) in line.chunks_exact_mut(nch).enumerate() {
-                                let words = it.eval(&context(col, row));
+                                let words = it.eval(&pixel_context(col, row, w, h, opts.quad));
                                 to_channels(&ty, &words, px);
                             }
                             progress(1);
@@ -392,30 +415,15 @@ pub fn index_json(baked: &[Baked]) -> String {
         let error = if b.ok() {
             String::new()
         } else {
-            format!(", \"error\": {}", json_str(&b.status))
+            format!(", \"error\": {}", crate::json::string(&b.status))
         };
         index += &format!(
             "  {}: {{\"type\": {}, \"status\": {}{error}}}{}\n",
-            json_str(&b.name),
-            json_str(b.ty.name()),
-            json_str(if b.ok() { "ok" } else { "error" }),
+            crate::json::string(&b.name),
+            crate::json::string(b.ty.name()),
+            crate::json::string(if b.ok() { "ok" } else { "error" }),
             if i + 1 < baked.len() { "," } else { "" }
         );
     }
     index + "}\n"
-}
-
-/// A JSON string literal.
-pub fn json_str(s: &str) -> String {
-    let mut o = String::from("\"");
-    for c in s.chars() {
-        match c {
-            '"' => o.push_str("\\\""),
-            '\\' => o.push_str("\\\\"),
-            c if (c as u32) < 0x20 => o.push_str(&format!("\\u{:04x}", c as u32)),
-            c => o.push(c),
-        }
-    }
-    o.push('"');
-    o
 }

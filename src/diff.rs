@@ -848,24 +848,6 @@ pub fn table(diffs: &[OutputDiff]) -> String {
     out
 }
 
-/// A JSON string literal.
-fn json_str(s: &str) -> String {
-    let mut o = String::from("\"");
-    for c in s.chars() {
-        match c {
-            '"' => o.push_str("\\\""),
-            '\\' => o.push_str("\\\\"),
-            '\n' => o.push_str("\\n"),
-            c if (c as u32) < 0x20 => {
-                let _ = write!(o, "\\u{:04x}", c as u32);
-            }
-            c => o.push(c),
-        }
-    }
-    o.push('"');
-    o
-}
-
 /// A JSON number (`null` when not finite).
 fn json_num(x: f64) -> String {
     if x.is_finite() {
@@ -886,7 +868,7 @@ fn json_stats(s: &Stats) -> String {
         s.nonfinite_jit,
         s.nonfinite_ref,
         s.exact_mismatch,
-        json_str(&s.worst)
+        crate::json::string(&s.worst)
     )
 }
 
@@ -899,13 +881,13 @@ pub fn json(diffs: &[OutputDiff]) -> String {
     for (i, d) in diffs.iter().enumerate() {
         let ty =
             d.ty.as_ref()
-                .map_or("null".to_string(), |t| json_str(t.name()));
+                .map_or("null".to_string(), |t| crate::json::string(t.name()));
         let _ = write!(
             o,
             "{}\n    {{\"name\": {}, \"type\": {ty}, \"status\": {}, \"pass\": {}, \"pass32\": {}, \"pass64\": {},\n     \"vs_interp32\": {},\n     \"vs_interp64\": {},\n     \"vs_interp64_extreme\": {}}}",
             if i == 0 { "" } else { "," },
-            json_str(&d.name),
-            json_str(&d.status),
+            crate::json::string(&d.name),
+            crate::json::string(&d.status),
             d.pass,
             d.pass32,
             d.pass64,

@@ -71,6 +71,7 @@ pub mod document;
 pub mod front;
 pub mod interp;
 pub mod ir;
+pub mod json;
 pub mod library;
 pub mod ops;
 pub mod resolve;

@@ -1,7 +1,8 @@
 //! JIT against the f32 interpreter: every probe compiles and gives bit-identical results
 //! (NaN equals NaN) at every pixel of a 16 x 16 bake.
 
-use std::path::Path;
+mod common;
+
 use std::sync::Arc;
 
 use mxjit::codegen::{CompiledMaterial, OptLevel};
@@ -10,19 +11,11 @@ use mxjit::ir::{self, Request};
 use mxjit::library::Library;
 use mxjit_runtime::ShadingContext;
 
-fn same(a: f32, b: f32) -> bool {
-    (a.is_nan() && b.is_nan()) || a.to_bits() == b.to_bits()
-}
+use common::same_bits as same;
 
 #[test]
 fn compiled_probes_match_the_interpreter_bit_for_bit() {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/probes");
-    let mut files: Vec<_> = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|x| x == "mtlx"))
-        .collect();
-    files.sort();
+    let files = common::probe_documents();
     let (mut compiled, mut mismatches) = (0, vec![]);
     for f in &files {
         let doc = Arc::new(mxjit::front::load_file(f, &Default::default()).unwrap());

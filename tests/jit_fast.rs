@@ -3,7 +3,8 @@
 //! within their documented errors of the precise JIT, and every probe compiles in that mode
 //! and agrees with `OptLevel::Speed` on every output that has no approximated node.
 
-use std::path::Path;
+mod common;
+
 use std::sync::Arc;
 
 use mxjit::codegen::{CompiledMaterial, OptLevel};
@@ -14,9 +15,7 @@ use mxjit::types::{Type, Value};
 use mxjit_runtime::approx::{self, Scalar};
 use mxjit_runtime::ShadingContext;
 
-fn same(a: f32, b: f32) -> bool {
-    (a.is_nan() && b.is_nan()) || a.to_bits() == b.to_bits()
-}
+use common::same_bits as same;
 
 /// A one-node float graph `category(in1[, in2])` with its inputs as parameters.
 fn compile(category: &str, inputs: &[&str], opt: OptLevel) -> CompiledMaterial {
@@ -203,13 +202,7 @@ fn every_probe_compiles_fast_and_agrees_where_nothing_is_approximated() {
         Op::Atan2,
         Op::Power,
     ];
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/probes");
-    let mut files: Vec<_> = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|x| x == "mtlx"))
-        .collect();
-    files.sort();
+    let files = common::probe_documents();
     let (mut compiled, mut equal, mut differing) = (0, 0, 0);
     for f in &files {
         let doc = Arc::new(mxjit::front::load_file(f, &Default::default()).unwrap());

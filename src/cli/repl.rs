@@ -19,7 +19,6 @@ use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use mxjit_runtime::ShadingContext;
-use rayon::prelude::*;
 
 use crate::cli::{parse_size, write_image, Format};
 use crate::codegen::{CompiledMaterial, OptLevel};
@@ -778,25 +777,14 @@ impl Repl {
         let (w, h) = parse_size(size).ok_or(format!("size '{size}': expected N or WxH"))?;
         let format = Format::of_path(file);
         let e = self.entry(output)?;
-        let slot = e.cm.outputs()[0].clone();
-        let nch =
-            crate::bake::channels(&slot.ty).ok_or(format!("a {} cannot be baked", slot.ty))?;
+        let ty = e.cm.outputs()[0].ty.clone();
+        let nch = crate::bake::channels(&ty).ok_or(format!("a {ty} cannot be baked"))?;
         let t = Instant::now();
-        let mut pixels = vec![0.0f32; w * h * nch];
-        let cm = &e.cm;
-        pixels.par_chunks_mut(w * nch).enumerate().for_each_init(
-            || vec![0.0f32; cm.lanes()],
-            |buf, (row, line)| {
-                for (col, px) in line.chunks_exact_mut(nch).enumerate() {
-                    cm.eval_into(&ShadingContext::bake_pixel_quad(col, row, w, h), buf);
-                    crate::bake::to_channels(&slot.ty, &buf[slot.offset..], px);
-                }
-            },
-        );
+        let pixels = crate::bake::bake_compiled(&e.cm, 0, w, h, true, &|_| {});
         let dt = t.elapsed();
         let baked = crate::bake::Baked {
             name: output.to_string(),
-            ty: slot.ty.clone(),
+            ty,
             status: "ok".into(),
             channels: nch,
             pixels,

@@ -94,3 +94,20 @@ pub fn oracle(cases: &[Case], tol: f64) {
         cases.len()
     );
 }
+
+/// The probe documents (tests/probes/*.mtlx), sorted.
+pub fn probe_documents() -> Vec<std::path::PathBuf> {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/probes");
+    let mut files: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "mtlx"))
+        .collect();
+    files.sort();
+    files
+}
+
+/// f32 bit equality, except that every NaN equals every NaN.
+pub fn same_bits(a: f32, b: f32) -> bool {
+    (a.is_nan() && b.is_nan()) || a.to_bits() == b.to_bits()
+}
