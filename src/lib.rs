@@ -62,6 +62,7 @@
 
 #[cfg(feature = "bake")]
 pub mod bake;
+pub mod bench;
 #[cfg(feature = "cli")]
 pub mod cli;
 pub mod codegen;

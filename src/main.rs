@@ -118,6 +118,36 @@ enum Cmd {
         #[command(flatten)]
         lib: LibArgs,
     },
+    /// Error against run time: time every evaluation mode of each document's renderable
+    /// outputs on one thread over a fixed set of shading points, and measure its error
+    /// against the f64 interpreter (see `mxjit::bench`). Prints a table.
+    Bench {
+        /// Documents (default: benches/graphs/*.mtlx under the current folder, with
+        /// examples/materials/textures as a texture search path).
+        docs: Vec<PathBuf>,
+        /// Modes, comma-separated: interp64, interp32, jit-none, jit, jit-fast, rust (the
+        /// hand-written peers, for the graphs that have one).
+        #[arg(
+            long,
+            value_delimiter = ',',
+            default_value = "interp64,interp32,jit-none,jit,jit-fast,rust"
+        )]
+        modes: Vec<String>,
+        /// Shading points (the pixels of a square bake).
+        #[arg(long, default_value_t = 65_536)]
+        points: usize,
+        /// Timed runs per mode (after a warm-up run); the median is reported.
+        #[arg(long, default_value_t = 5)]
+        runs: usize,
+        /// Also write the report as JSON to FILE.
+        #[arg(long, value_name = "FILE")]
+        json: Option<PathBuf>,
+        /// Also plot error against run time (log-log, Pareto front per graph) to FILE.svg.
+        #[arg(long, value_name = "FILE")]
+        plot: Option<PathBuf>,
+        #[command(flatten)]
+        lib: LibArgs,
+    },
     /// Edit and evaluate a graph interactively (`help` lists the commands). Reads commands
     /// from a pipe too; then the exit status is 1 if any command failed.
     Repl {
@@ -248,6 +278,101 @@ fn open(
         lib: l,
         paths,
         store,
+    })
+}
+
+fn bench(
+    docs: Vec<PathBuf>,
+    modes: &[String],
+    points: usize,
+    runs: usize,
+    json: Option<PathBuf>,
+    plot: Option<PathBuf>,
+    lib: &LibArgs,
+) -> Result<ExitCode, mxjit::diag::Error> {
+    use mxjit::bench::{BenchOptions, Mode};
+    let mut ms = vec![];
+    for m in modes {
+        match Mode::parse(m.trim()) {
+            Some(m) => ms.push(m),
+            None => {
+                eprintln!("error: --modes {m}: expected interp64, interp32, jit-none, jit, jit-fast or rust");
+                return Ok(ExitCode::FAILURE);
+            }
+        }
+    }
+    if points == 0 || runs == 0 {
+        eprintln!("error: --points and --runs must be at least 1");
+        return Ok(ExitCode::FAILURE);
+    }
+    let mut lib = lib.clone();
+    let docs = if docs.is_empty() {
+        // The default set's texture graph reads the example materials' textures.
+        lib.path.push(PathBuf::from("examples/materials/textures"));
+        let dir = PathBuf::from("benches/graphs");
+        let mut found: Vec<PathBuf> = std::fs::read_dir(&dir)
+            .map(|rd| {
+                rd.filter_map(|e| e.ok().map(|e| e.path()))
+                    .filter(|p| p.extension().is_some_and(|x| x == "mtlx"))
+                    .collect()
+            })
+            .unwrap_or_default();
+        found.sort();
+        if found.is_empty() {
+            eprintln!(
+                "error: no documents given and no benches/graphs/*.mtlx under the current folder"
+            );
+            return Ok(ExitCode::FAILURE);
+        }
+        found
+    } else {
+        docs
+    };
+    let opts = BenchOptions {
+        points,
+        runs,
+        modes: ms,
+        ..Default::default()
+    };
+    let mut results = vec![];
+    let mut failed = false;
+    for d in &docs {
+        let name = d
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let Opened {
+            doc, lib: l, store, ..
+        } = open(d, vec![], &lib)?;
+        eprintln!("{name}: measuring {} modes ...", opts.modes.len());
+        match mxjit::bench::bench_document(&name, &doc, &l, &store, &opts) {
+            Ok(r) => results.push(r),
+            Err(e) => {
+                eprintln!("error: {}: {e}", d.display());
+                failed = true;
+            }
+        }
+        for warning in store.warnings() {
+            eprintln!("warning: {warning}");
+        }
+    }
+    print!("{}", mxjit::bench::table(&results));
+    if let Some(path) = json {
+        if let Err(e) = std::fs::write(&path, mxjit::bench::json(&results, runs)) {
+            eprintln!("error: {}: {e}", path.display());
+            failed = true;
+        }
+    }
+    if let Some(path) = plot {
+        if let Err(e) = mxjit::cli::plot::error_vs_time(&results, &path) {
+            eprintln!("error: {}: {e}", path.display());
+            failed = true;
+        }
+    }
+    Ok(if failed {
+        ExitCode::FAILURE
+    } else {
+        ExitCode::SUCCESS
     })
 }
 
@@ -412,6 +537,15 @@ fn run(cli: Cli) -> Result<ExitCode, mxjit::diag::Error> {
                 ExitCode::FAILURE
             })
         }
+        Cmd::Bench {
+            docs,
+            modes,
+            points,
+            runs,
+            json,
+            plot,
+            lib,
+        } => bench(docs, &modes, points, runs, json, plot, &lib),
         Cmd::Repl { doc, lib } => {
             let opts = load_options(&lib);
             let base = base_library(&lib, &opts)?;

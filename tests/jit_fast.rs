@@ -36,6 +36,33 @@ fn compile(category: &str, inputs: &[&str], opt: OptLevel) -> CompiledMaterial {
     CompiledMaterial::compile(&g, opt).unwrap()
 }
 
+/// `k` nodes `category(in1[, in2])` side by side (one depth: the fast JIT evaluates them
+/// together, four lanes per vector), outputs `out0`.. and every input a parameter.
+fn compile_batch(category: &str, inputs: &[&str], k: usize) -> CompiledMaterial {
+    let mut nodes = String::new();
+    let mut params = vec![];
+    for j in 0..k {
+        let ins: String = inputs
+            .iter()
+            .map(|i| format!("<input name=\"{i}\" type=\"float\" value=\"0.5\" />"))
+            .collect();
+        nodes.push_str(&format!(
+            "  <{category} name=\"n{j}\" type=\"float\">{ins}</{category}>\n  <output name=\"out{j}\" type=\"float\" nodename=\"n{j}\" />\n"
+        ));
+        params.extend(inputs.iter().map(|i| format!("n{j}/{i}")));
+    }
+    let text =
+        format!("<?xml version=\"1.0\"?>\n<materialx version=\"1.39\">\n{nodes}</materialx>\n");
+    let doc = Arc::new(mxjit::front::load_str(&text, "batch.mtlx", &Default::default()).unwrap());
+    let lib = Library::stdlib().for_document(&doc).unwrap();
+    let opts = ir::BuildOptions {
+        params,
+        ..Default::default()
+    };
+    let g = ir::build(&lib, &doc, &Request::All, &opts).unwrap();
+    CompiledMaterial::compile(&g, OptLevel::Fast).unwrap()
+}
+
 fn run(cm: &mut CompiledMaterial, args: &[f32]) -> f32 {
     for (k, a) in args.iter().enumerate() {
         cm.set_param(k, &Value::Floats(Type::Float, vec![*a]))
@@ -124,6 +151,39 @@ fn inline_approximations_equal_the_runtime_bit_for_bit() {
     ];
     let xs = inputs();
     let mut checked = 0;
+    // Six nodes at one depth: one vector of four sites and one of two.
+    const K: usize = 6;
+    for (category, ins, reference) in &cases {
+        let mut cm = compile_batch(category, ins, K);
+        assert_eq!(cm.lanes(), K);
+        let mut buf = [0f32; K];
+        for start in (0..xs.len()).step_by(K) {
+            let args: Vec<(f32, f32)> = (0..K)
+                .map(|j| {
+                    let a = xs[(start + j) % xs.len()];
+                    (a, xs[(start * 7 + j * 13) % xs.len()])
+                })
+                .collect();
+            let mut k = 0;
+            for &(a, b) in &args {
+                for v in [a, b].into_iter().take(ins.len()) {
+                    cm.set_param(k, &Value::Floats(Type::Float, vec![v]))
+                        .unwrap();
+                    k += 1;
+                }
+            }
+            cm.eval_into(&ShadingContext::default(), &mut buf);
+            for (j, &(a, b)) in args.iter().enumerate() {
+                let want = reference(o, a, b);
+                assert!(
+                    same(buf[j], want),
+                    "batched {category} #{j}({a:e}, {b:e}): jit {:e}, runtime {want:e}",
+                    buf[j]
+                );
+                checked += 1;
+            }
+        }
+    }
     for (category, ins, reference) in &cases {
         let mut cm = compile(category, ins, OptLevel::Fast);
         let pairs: Vec<(f32, f32)> = if ins.len() == 1 {

@@ -563,6 +563,14 @@ entries! {
         safe fn mxr_exp(x: R) -> R { crate::Real::exp(x) }
         /// x^y ([`Real::powf`](crate::Real::powf)).
         safe fn mxr_pow(x: R, y: R) -> R { crate::Real::powf(x, y) }
+        /// Arc sine ([`Real::asin`](crate::Real::asin)).
+        safe fn mxr_asin(x: R) -> R { crate::Real::asin(x) }
+        /// Arc cosine ([`Real::acos`](crate::Real::acos)).
+        safe fn mxr_acos(x: R) -> R { crate::Real::acos(x) }
+        /// atan2(y, x) ([`Real::atan2`](crate::Real::atan2)).
+        safe fn mxr_atan2(y: R, x: R) -> R { crate::Real::atan2(y, x) }
+        /// Natural logarithm ([`Real::ln`](crate::Real::ln)).
+        safe fn mxr_ln(x: R) -> R { crate::Real::ln(x) }
     }
     fixed {
         /// [`hash1`] (result bits as `u32`).

@@ -9,29 +9,40 @@
 //! `fmaf` the JIT falls back to). Results are identical across CPUs; they are not those of
 //! the precise functions.
 //!
-//! The polynomials are Cephes' single-precision minimax polynomials (sinf, cosf, expf,
-//! logf, atanf) evaluated with FMA after a Cody-Waite range reduction. The measured maximum
-//! errors (against f64, tests below; docs/accuracy.md) are:
+//! The methods: sin and cos reduce by π with the magic-number rounding (1.5 * 2^23 added
+//! rounds to an integer whose parity is then the sign), three-part Cody-Waite, and a
+//! degree-9 odd minimax polynomial on [-π/2, π/2]; tan is their quotient. exp reduces by ln 2
+//! (Cephes' two-part constant) with a degree-6 minimax polynomial and builds 2^(k-1) from the
+//! rounded sum's bits. ln splits x = 2^e m with m in [2/3, 4/3) by integer arithmetic on the
+//! bits and uses a degree-9 minimax polynomial of ln(1 + f); pow is e^(y ln |x|). atan2
+//! divides the smaller magnitude by the larger and uses a degree-15 odd minimax polynomial
+//! on [0, 1]; asin and acos are Cephes' asinf and acosf. The minimax fits are Lawson's
+//! algorithm (weighted least squares) in f64, the coefficients rounded to f32. Polynomials
+//! of degree 6 and more are evaluated in Estrin's scheme (shorter dependency chains). There
+//! is no branch: every case is computed and selected. The measured maximum errors (against
+//! f64, tests below; docs/accuracy.md) are:
 //!
 //! | function | domain | measured max error | bound the test asserts |
 //! |---|---|---|---|
-//! | sin, cos | \|x\| <= 1e4 | 9.3e-8 absolute | 1e-7 |
+//! | sin, cos | \|x\| <= 1e4 | 1.3e-7 absolute | 1.5e-7 |
 //! | tan | \|x\| <= 1e4 where \|tan\| <= 1e3 | 2.3e-7 relative | 2.5e-7 |
-//! | exp | -87 <= x <= 88 | 8.3e-8 relative | 1e-7 |
-//! | ln | [1e-30, 1e30] | 7.8e-8 relative (1.2e-7 absolute on [1/e, e]) | 1e-7, 1.2e-7 |
+//! | exp | -86.9 <= x <= 88.7 | 1.1e-7 relative | 1.2e-7 |
+//! | ln | [1e-30, 1e30] | 1.2e-7 relative (4.0e-6 absolute, half an ulp of 69) | 1.3e-7 |
 //! | pow | x in (0, 4], y in [-8, 8], x^y <= 1e4 | 3.1e-6 relative | 3.5e-6 |
-//! | atan2 | \|(y, x)\| in [1e-10, 1e10] | 2.6e-7 absolute | 3e-7 |
-//! | asin, acos | [-1, 1] | 1.6e-7, 2.9e-7 absolute | 3e-7 |
+//! | atan2 | \|(y, x)\| in [1e-10, 1e10] | 3.0e-7 absolute | 3e-7 |
+//! | asin, acos | [-1, 1] | 1.6e-7, 3.0e-7 absolute | 3e-7 |
 //!
 //! (`cargo test -p mxjit-runtime approx -- --nocapture` prints the measured figures: 2M
 //! points per function, 800k for pow and 2M for atan2.) pow's error is that of e^(y ln x):
 //! the rounding of y ln x, about |y ln x| ulps relative.
 //!
 //! Outside those domains: sin/cos/tan lose accuracy as |x| grows (the reduction carries
-//! about 2^-48 of π/2 per step), and give NaN for ±Inf and NaN; exp gives +Inf above
-//! 88.72, 0 below -103.9 and NaN for NaN; ln gives -Inf at 0, NaN below 0 and for NaN,
-//! +Inf at +Inf; atan2 follows `atan2`'s signs and limits (±0 and ±Inf included), with
-//! atan2(±0, ±0) = ±0 or ±π as IEEE gives it.
+//! about 2^-70 π per step) and are computed at 0 beyond |x| = 1.3e7 (about 2^22 π, where
+//! consecutive f32 values are whole radians apart), NaN for ±Inf and NaN; exp gives +Inf
+//! above 88.72, flushes results below 2^-125 (x < -86.9) to 0 and gives NaN for NaN; ln
+//! gives -Inf at 0, NaN below 0 and for NaN, +Inf at +Inf, and scales subnormals into the
+//! normal range first; atan2 follows `atan2`'s signs and limits (±0 and ±Inf included),
+//! with atan2(±0, ±0) = ±0 or ±π as IEEE gives it.
 
 /// The instructions the approximations use, with Cranelift's semantics.
 pub trait Ops {
@@ -91,6 +102,8 @@ pub trait Ops {
     fn iand(&mut self, a: Self::I, b: Self::I) -> Self::I;
     /// a | b.
     fn ior(&mut self, a: Self::I, b: Self::I) -> Self::I;
+    /// a ^ b.
+    fn ixor(&mut self, a: Self::I, b: Self::I) -> Self::I;
     /// a << s (s < 32).
     fn shl(&mut self, a: Self::I, s: u8) -> Self::I;
     /// a >> s, arithmetic (s < 32).
@@ -216,6 +229,9 @@ impl Ops for Scalar {
     fn ior(&mut self, a: i32, b: i32) -> i32 {
         a | b
     }
+    fn ixor(&mut self, a: i32, b: i32) -> i32 {
+        a ^ b
+    }
     fn shl(&mut self, a: i32, s: u8) -> i32 {
         a.wrapping_shl(s as u32)
     }
@@ -236,64 +252,96 @@ impl Ops for Scalar {
     }
 }
 
-/// π/2 split for the Cody-Waite reduction: the f32 nearest, then the remainders.
-const PIO2: [f32; 3] = [1.570_796_4, -4.371_139e-8, -1.715_124_6e-15];
+/// 1.5 * 2^23: adding it rounds an f32 of magnitude below 2^22 to the nearest integer
+/// (ties to even), which then sits in the low mantissa bits of the sum.
+const MAGIC: f32 = 12_582_912.0;
 
-/// sin(x) and cos(x).
-pub fn sin_cos<O: Ops>(o: &mut O, x: O::F) -> (O::F, O::F) {
-    let two_over_pi = o.c(std::f32::consts::FRAC_2_PI);
-    let t = o.mul(x, two_over_pi);
-    let k = o.nearest(t);
+/// π split for the Cody-Waite reduction: the f32 nearest, then the remainders.
+const PI3: [f32; 3] = [std::f32::consts::PI, -8.742_278e-8, -3.430_249e-15];
+
+/// Beyond this |x| (about 2^22 π) the reduction's quotient no longer fits the mantissa;
+/// sin and cos are computed at 0 there (and at NaN for ±Inf). f32 arguments that large
+/// are whole multiples of 1 radian apart, so their sine carries no information.
+const TRIG_MAX: f32 = 1.3e7;
+
+/// sin(r) on [-π/2, π/2]: r + r^3 (c3 + c5 r^2 + c7 r^4 + c9 r^6), a minimax fit (Lawson's
+/// algorithm on absolute error, coefficients rounded to f32).
+fn sin_poly<O: Ops>(o: &mut O, r: O::F) -> O::F {
+    let s = o.mul(r, r);
+    let q = horner(
+        o,
+        s,
+        &[
+            2.600_054_6e-6,
+            -1.980_661_5e-4,
+            8.333_017e-3,
+            -1.666_665_7e-1,
+        ],
+    );
+    let rs = o.mul(r, s);
+    o.fma(rs, q, r)
+}
+
+/// x with the arguments beyond [`TRIG_MAX`] replaced by 0 (NaN and ±Inf by NaN).
+fn trig_arg<O: Ops>(o: &mut O, x: O::F) -> O::F {
+    let ax = o.abs(x);
+    let max = o.c(TRIG_MAX);
+    let big = o.lt(max, ax);
+    let zero = o.c(0.0);
+    let x0 = o.mul(x, zero);
+    o.select(big, x0, x)
+}
+
+/// x - kπ for an integer-valued k (three-part Cody-Waite, exact to about 2^-70 k).
+fn reduce_pi<O: Ops>(o: &mut O, x: O::F, k: O::F) -> O::F {
     let nk = o.neg(k);
-    let (p1, p2, p3) = (o.c(PIO2[0]), o.c(PIO2[1]), o.c(PIO2[2]));
-    let r = o.fma(nk, p1, x);
-    let r = o.fma(nk, p2, r);
-    let r = o.fma(nk, p3, r);
-    let z = o.mul(r, r);
-    // Cephes sinf: r + r z (s1 + z (s2 + z s3)).
-    let s = horner(o, z, &[-1.951_529_6e-4, 8.332_161e-3, -1.666_665_5e-1]);
-    let rz = o.mul(r, z);
-    let s = o.fma(rz, s, r);
-    // Cephes cosf: 1 - z/2 + z^2 (c1 + z (c2 + z c3)).
-    let c = horner(o, z, &[2.443_315_7e-5, -1.388_731_6e-3, 4.166_664_6e-2]);
-    let zz = o.mul(z, z);
-    let half = o.c(-0.5);
-    let one = o.c(1.0);
-    let c0 = o.fma(half, z, one);
-    let c = o.fma(zz, c, c0);
-    // The quadrant: k mod 4.
-    let q = o.to_int(k);
-    let three = o.ic(3);
-    let q = o.iand(q, three);
-    let one_i = o.ic(1);
-    let odd = o.iand(q, one_i);
-    let odd = o.inz(odd);
-    let sin = o.select(odd, c, s);
-    let cos = o.select(odd, s, c);
-    let two = o.ic(2);
-    let sin_neg = o.iand(q, two);
-    let sin_neg = o.inz(sin_neg);
-    let q1 = o.iadd(q, one_i);
-    let cos_neg = o.iand(q1, two);
-    let cos_neg = o.inz(cos_neg);
-    let ns = o.neg(sin);
-    let nc = o.neg(cos);
-    (o.select(sin_neg, ns, sin), o.select(cos_neg, nc, cos))
+    let [a, b, c] = PI3.map(|p| o.c(p));
+    let r = o.fma(nk, a, x);
+    let r = o.fma(nk, b, r);
+    o.fma(nk, c, r)
 }
 
-/// sin(x).
+/// `v` with its sign flipped when the integer in the low mantissa bits of `t` (a sum with
+/// [`MAGIC`]) is odd.
+fn flip_if_odd<O: Ops>(o: &mut O, v: O::F, t: O::F) -> O::F {
+    let tb = o.bits(t);
+    let sign = o.shl(tb, 31);
+    let vb = o.bits(v);
+    let vb = o.ixor(vb, sign);
+    o.float_of_bits(vb)
+}
+
+/// sin(x) = (-1)^k sin(x - kπ), k the integer nearest x/π.
 pub fn sin<O: Ops>(o: &mut O, x: O::F) -> O::F {
-    sin_cos(o, x).0
+    let x = trig_arg(o, x);
+    let inv_pi = o.c(std::f32::consts::FRAC_1_PI);
+    let magic = o.c(MAGIC);
+    let t = o.fma(x, inv_pi, magic);
+    let k = o.sub(t, magic);
+    let r = reduce_pi(o, x, k);
+    let s = sin_poly(o, r);
+    flip_if_odd(o, s, t)
 }
 
-/// cos(x).
+/// cos(x) = (-1)^q sin(x - (q - 1/2)π), q the integer nearest x/π + 1/2.
 pub fn cos<O: Ops>(o: &mut O, x: O::F) -> O::F {
-    sin_cos(o, x).1
+    let x = trig_arg(o, x);
+    let inv_pi = o.c(std::f32::consts::FRAC_1_PI);
+    let half = o.c(0.5);
+    let magic = o.c(MAGIC);
+    let t = o.fma(x, inv_pi, half);
+    let t = o.add(t, magic);
+    let q = o.sub(t, magic);
+    let j = o.sub(q, half);
+    let r = reduce_pi(o, x, j);
+    let s = sin_poly(o, r);
+    flip_if_odd(o, s, t)
 }
 
 /// tan(x) = sin(x) / cos(x).
 pub fn tan<O: Ops>(o: &mut O, x: O::F) -> O::F {
-    let (s, c) = sin_cos(o, x);
+    let s = sin(o, x);
+    let c = cos(o, x);
     o.div(s, c)
 }
 
@@ -307,66 +355,97 @@ fn horner<O: Ops>(o: &mut O, z: O::F, cs: &[f32]) -> O::F {
     p
 }
 
-/// e^x.
+/// The same polynomial as [`horner`] (coefficients highest first) in Estrin's scheme:
+/// pairs a_2i + a_2i+1 z, then pairs of those with z^2, and so on, a dependency chain of
+/// about log2(n) multiply-adds instead of n. `zz` is z^2.
+fn estrin<O: Ops>(o: &mut O, z: O::F, zz: O::F, cs: &[f32]) -> O::F {
+    let mut terms: Vec<O::F> = cs
+        .rchunks(2)
+        .map(|pair| match pair {
+            [hi, lo] => {
+                let (hi, lo) = (o.c(*hi), o.c(*lo));
+                o.fma(hi, z, lo)
+            }
+            [only] => o.c(*only),
+            _ => unreachable!("rchunks(2) gives one or two"),
+        })
+        .collect();
+    let mut x = zz;
+    while terms.len() > 1 {
+        terms = terms
+            .chunks(2)
+            .map(|pair| match pair {
+                [lo, hi] => o.fma(*hi, x, *lo),
+                [only] => *only,
+                _ => unreachable!("chunks(2) gives one or two"),
+            })
+            .collect();
+        if terms.len() > 1 {
+            x = o.mul(x, x);
+        }
+    }
+    terms[0]
+}
+
+/// Above this e^x overflows (ln of the largest f32).
+const EXP_HI: f32 = 88.722_84;
+/// Below this e^x is under 2^-125 and is flushed to 0 (the scale 2^(k-1) must be a normal
+/// float).
+const EXP_LO: f32 = -86.9;
+
+/// e^x = 2^k e^r, k the integer nearest x log2(e), r = x - k ln 2 in [-ln2/2, ln2/2], e^r =
+/// 1 + r + r^2 (a0 + a1 r + ... + a4 r^4) (a minimax fit of relative error).
 ///
-/// The clamps to the finite range are selects at the end, off the critical path.
+/// Results below 2^-125 (x < -86.9) are flushed to 0; above ln(f32::MAX) they are +Inf;
+/// NaN stays NaN.
 pub fn exp<O: Ops>(o: &mut O, x: O::F) -> O::F {
     let log2e = o.c(std::f32::consts::LOG2_E);
-    let t = o.mul(x, log2e);
-    let k = o.nearest(t);
+    let magic = o.c(MAGIC);
+    let t = o.fma(x, log2e, magic);
+    let k = o.sub(t, magic);
     let nk = o.neg(k);
-    // ln 2 = C1 + C2 (Cephes).
+    // ln 2 = C1 + C2 (Cephes): C1 has trailing zero bits, so k C1 is exact.
     let (c1, c2) = (o.c(0.693_359_4), o.c(-2.121_944_4e-4));
     let r = o.fma(nk, c1, x);
     let r = o.fma(nk, c2, r);
-    // Cephes' degree-5 polynomial in a shorter dependency chain than Horner's:
-    // (a0 + a1 r) + r^2 ((a2 + a3 r) + r^2 (a4 + a5 r)).
-    let [a5, a4, a3, a2, a1, a0] = [
-        1.987_569_1e-4,
-        1.398_199_9e-3,
-        8.333_452e-3,
-        4.166_579_6e-2,
-        1.666_666_5e-1,
-        0.5, // Cephes 5.0000001201e-1, the same f32
-    ]
-    .map(|c| o.c(c));
     let rr = o.mul(r, r);
-    let q0 = o.fma(a1, r, a0);
-    let q1 = o.fma(a3, r, a2);
-    let q2 = o.fma(a5, r, a4);
-    let q = o.fma(q2, rr, q1);
-    let p = o.fma(q, rr, q0);
-    let e = o.fma(p, rr, r);
+    let p = estrin(
+        o,
+        r,
+        rr,
+        &[
+            1.381_446_7e-3,
+            8.368_781e-3,
+            4.166_839_3e-2,
+            1.666_652e-1,
+            4.999_999_4e-1,
+        ],
+    );
+    let e = o.fma(rr, p, r);
     let one = o.c(1.0);
     let e = o.add(e, one);
-    // 2^k as two factors, so that k down to -150 stays representable.
-    let ki = o.to_int(k);
-    let k1 = o.sshr(ki, 1);
-    let k2 = o.isub(ki, k1);
-    let bias = o.ic(127);
-    let s1 = o.iadd(k1, bias);
-    let s1 = o.shl(s1, 23);
-    let s1 = o.float_of_bits(s1);
-    let s2 = o.iadd(k2, bias);
-    let s2 = o.shl(s2, 23);
-    let s2 = o.float_of_bits(s2);
-    let e = o.mul(e, s1);
-    let e = o.mul(e, s2);
-    // Out of range: +Inf above ln(f32::MAX), 0 below -103.97; NaN stays NaN.
-    let (lo, hi) = (o.c(-103.972_08), o.c(88.722_84));
+    // 2^(k-1) from k in the low bits of t (a sum with MAGIC, whose low 22 mantissa bits
+    // are 0): the exponent field k - 1 + 127; then the factor 2.
+    let tb = o.bits(t);
+    let bias = o.ic(126);
+    let sb = o.iadd(tb, bias);
+    let sb = o.shl(sb, 23);
+    let scale = o.float_of_bits(sb);
+    let e = o.mul(e, scale);
+    let e = o.add(e, e);
+    let (lo, hi) = (o.c(EXP_LO), o.c(EXP_HI));
     let inf = o.c(f32::INFINITY);
     let over = o.lt(hi, x);
     let e = o.select(over, inf, e);
     let under = o.lt(x, lo);
     let zero = o.c(0.0);
-    let e = o.select(under, zero, e);
-    let nan = o.ne(x, x);
-    o.select(nan, x, e)
+    o.select(under, zero, e)
 }
 
-/// ln(x).
-pub fn ln<O: Ops>(o: &mut O, x: O::F) -> O::F {
-    // Subnormals are scaled into the normal range first.
+/// ln(x) for x >= 0 (and NaN): x = 2^e m with m in [2/3, 4/3), ln x = e ln 2 + ln(1 + f),
+/// f = m - 1, ln(1 + f) = f + f^2 P(f) (P of degree 7, a minimax fit of absolute error).
+/// Subnormals are scaled into the normal range first; ln(0) = -Inf, ln(+Inf) = +Inf.
+fn ln_nonneg<O: Ops>(o: &mut O, x: O::F) -> O::F {
     let tiny = o.c(f32::MIN_POSITIVE);
     let small = o.lt(x, tiny);
     let scale = o.c(8_388_608.0);
@@ -375,74 +454,60 @@ pub fn ln<O: Ops>(o: &mut O, x: O::F) -> O::F {
     let m23 = o.c(-23.0);
     let zero = o.c(0.0);
     let eadj = o.select(small, m23, zero);
+    // e = floor(log2(xs / (2/3))): the bits of xs less those of 2/3, shifted.
     let b = o.bits(xs);
-    let eb = o.sshr(b, 23);
-    let ff = o.ic(0xff);
-    let eb = o.iand(eb, ff);
-    let bias = o.ic(127);
-    let eb = o.isub(eb, bias);
-    let e = o.to_float(eb);
-    let e = o.add(e, eadj);
-    let mm = o.ic(0x007f_ffff);
-    let mb = o.iand(b, mm);
-    let one_bits = o.ic(0x3f80_0000);
-    let mb = o.ior(mb, one_bits);
+    let two_thirds = o.ic(0x3f2a_aaab);
+    let i = o.isub(b, two_thirds);
+    let eb = o.sshr(i, 23);
+    let es = o.shl(eb, 23);
+    let mb = o.isub(b, es);
     let m = o.float_of_bits(mb);
-    // m in [1, 2); above sqrt(2) use m / 2 and e + 1, so that f = m - 1 is in
-    // [sqrt(1/2) - 1, sqrt(2) - 1].
-    let sqrt2 = o.c(std::f32::consts::SQRT_2);
-    let big = o.lt(sqrt2, m);
-    let half = o.c(0.5);
-    let mh = o.mul(m, half);
-    let m = o.select(big, mh, m);
     let one = o.c(1.0);
-    let e1 = o.add(e, one);
-    let e = o.select(big, e1, e);
     let f = o.sub(m, one);
-    let z = o.mul(f, f);
-    let p = horner(
+    let ff = o.mul(f, f);
+    let p = estrin(
         o,
         f,
+        ff,
         &[
-            7.037_683_6e-2,
-            -1.151_461e-1,
-            1.167_699_9e-1,
-            -1.242_014_1e-1,
-            1.424_932_3e-1,
-            -1.666_805_8e-1,
-            2.000_071_4e-1,
-            -2.499_999_4e-1,
-            3.333_333e-1,
+            1.459_294_4e-1,
+            -1.563_629_5e-1,
+            1.386_523_4e-1,
+            -1.636_396_8e-1,
+            2.002_057_6e-1,
+            -2.501_108_3e-1,
+            3.333_299_2e-1,
+            -4.999_987_8e-1,
         ],
     );
-    let fz = o.mul(f, z);
-    let y = o.mul(fz, p);
-    let c2 = o.c(-2.121_944_4e-4);
-    let y = o.fma(e, c2, y);
-    let mhalf = o.c(-0.5);
-    let y = o.fma(mhalf, z, y);
-    let r = o.add(f, y);
-    let c1 = o.c(0.693_359_4);
-    let r = o.fma(e, c1, r);
-    // Special values.
-    let inf = o.c(f32::INFINITY);
-    let is_inf = o.eq(x, inf);
-    let r = o.select(is_inf, inf, r);
+    let y = o.fma(ff, p, f);
+    let e = o.to_float(eb);
+    let e = o.add(e, eadj);
+    let ln2 = o.c(std::f32::consts::LN_2);
+    let y = o.fma(e, ln2, y);
+    // 0 gives -Inf; +Inf and NaN give themselves.
     let is_zero = o.eq(x, zero);
     let ninf = o.c(f32::NEG_INFINITY);
-    let r = o.select(is_zero, ninf, r);
+    let y = o.select(is_zero, ninf, y);
+    let inf = o.c(f32::INFINITY);
+    let finite = o.lt(x, inf);
+    o.select(finite, y, x)
+}
+
+/// ln(x): [`ln_nonneg`], NaN below 0.
+pub fn ln<O: Ops>(o: &mut O, x: O::F) -> O::F {
+    let y = ln_nonneg(o, x);
+    let zero = o.c(0.0);
     let neg = o.lt(x, zero);
     let nan = o.c(f32::NAN);
-    let r = o.select(neg, nan, r);
-    let is_nan = o.ne(x, x);
-    o.select(is_nan, x, r)
+    o.select(neg, nan, y)
 }
 
 /// x^y for x > 0 as e^(y ln x); for x < 0 the power of |x|, negated for odd integer y (the
 /// caller applies its node's guards for zero and negative bases).
 pub fn pow<O: Ops>(o: &mut O, x: O::F, y: O::F) -> O::F {
     let ax = o.abs(x);
-    let l = ln(o, ax);
+    let l = ln_nonneg(o, ax);
     let t = o.mul(y, l);
     let p = exp(o, t);
     // Odd integer y: floor(y / 2) * 2 != y and floor(y) == y.
@@ -460,12 +525,15 @@ pub fn pow<O: Ops>(o: &mut O, x: O::F, y: O::F) -> O::F {
     o.select(flip, np, p)
 }
 
-/// atan2(y, x).
+/// atan2(y, x): t = min(|x|, |y|) / max(|x|, |y|) in [0, 1], atan(t) = t + t^3 Q(t^2) (Q of
+/// degree 6, a minimax fit of absolute error), then the octant: π/2 - a when |y| > |x|,
+/// π - a for a negative x (-0 included), the sign of y.
 pub fn atan2<O: Ops>(o: &mut O, y: O::F, x: O::F) -> O::F {
     let ax = o.abs(x);
     let ay = o.abs(y);
-    let mx = o.max(ax, ay);
-    let mn = o.min(ax, ay);
+    let steep = o.lt(ax, ay);
+    let mx = o.select(steep, ay, ax);
+    let mn = o.select(steep, ax, ay);
     let t = o.div(mn, mx);
     // Equal magnitudes (both infinite too) give 1; both zero give 0.
     let one = o.c(1.0);
@@ -474,32 +542,26 @@ pub fn atan2<O: Ops>(o: &mut O, y: O::F, x: O::F) -> O::F {
     let zero = o.c(0.0);
     let z0 = o.eq(mx, zero);
     let t = o.select(z0, zero, t);
-    // Cephes atanf on [0, 1]: above tan(pi/8) use (t - 1) / (t + 1) and add pi/4.
-    let tp8 = o.c(0.414_213_57);
-    let upper = o.lt(tp8, t);
-    let tm = o.sub(t, one);
-    let tpl = o.add(t, one);
-    let tr = o.div(tm, tpl);
-    let t = o.select(upper, tr, t);
-    let qp = o.c(std::f32::consts::FRAC_PI_4);
-    let off = o.select(upper, qp, zero);
     let z = o.mul(t, t);
-    let p = horner(
+    let zz = o.mul(z, z);
+    let p = estrin(
         o,
         z,
+        zz,
         &[
-            8.053_744_5e-2,
-            -1.387_768_6e-1,
-            1.997_771_1e-1,
-            -3.333_295e-1,
+            -4.355_400_3e-3,
+            2.304_011_8e-2,
+            -5.777_356_4e-2,
+            9.794_233e-2,
+            -1.397_658_1e-1,
+            1.996_270_4e-1,
+            -3.333_166e-1,
         ],
     );
     let tz = o.mul(t, z);
     let a = o.fma(tz, p, t);
-    let a = o.add(a, off);
     // Octant fixes.
     let hp = o.c(std::f32::consts::FRAC_PI_2);
-    let steep = o.lt(ax, ay);
     let ha = o.sub(hp, a);
     let a = o.select(steep, ha, a);
     let pi = o.c(std::f32::consts::PI);
@@ -518,24 +580,69 @@ pub fn atan2<O: Ops>(o: &mut O, y: O::F, x: O::F) -> O::F {
     o.select(yn, y, a)
 }
 
-/// asin(x) = atan2(x, sqrt((1 - x)(1 + x))).
-pub fn asin<O: Ops>(o: &mut O, x: O::F) -> O::F {
-    let one = o.c(1.0);
-    let a = o.sub(one, x);
-    let b = o.add(one, x);
-    let ab = o.mul(a, b);
-    let c = o.sqrt(ab);
-    atan2(o, x, c)
+/// asin of s in [-1/2, 1/2] given z = s^2 (or of sqrt(z) for s = sqrt(z)): s + s z P(z),
+/// Cephes' asinf polynomial.
+fn asin_poly<O: Ops>(o: &mut O, s: O::F, z: O::F) -> O::F {
+    let p = horner(
+        o,
+        z,
+        &[
+            4.216_32e-2,
+            2.418_131_2e-2,
+            4.547_002_6e-2,
+            7.495_300_3e-2,
+            1.666_675_2e-1,
+        ],
+    );
+    let sz = o.mul(s, z);
+    o.fma(sz, p, s)
 }
 
-/// acos(x) = atan2(sqrt((1 - x)(1 + x)), x).
-pub fn acos<O: Ops>(o: &mut O, x: O::F) -> O::F {
+/// For |x| > 1/2 (`big`): z = (1 - |x|) / 2 and s = sqrt(z); else z = x^2 and s = x.
+fn asin_arg<O: Ops>(o: &mut O, x: O::F) -> (O::B, O::F, O::F) {
+    let a = o.abs(x);
+    let half = o.c(0.5);
+    let big = o.lt(half, a);
     let one = o.c(1.0);
-    let a = o.sub(one, x);
-    let b = o.add(one, x);
-    let ab = o.mul(a, b);
-    let s = o.sqrt(ab);
-    atan2(o, s, x)
+    let d = o.sub(one, a);
+    let zb = o.mul(d, half);
+    let sb = o.sqrt(zb);
+    let zs = o.mul(x, x);
+    let z = o.select(big, zb, zs);
+    let s = o.select(big, sb, x);
+    (big, s, z)
+}
+
+/// asin(x) (Cephes asinf): for |x| > 1/2, π/2 - 2 asin(sqrt((1 - |x|) / 2)) with the sign
+/// of x. NaN outside [-1, 1].
+pub fn asin<O: Ops>(o: &mut O, x: O::F) -> O::F {
+    let (big, s, z) = asin_arg(o, x);
+    let r = asin_poly(o, s, z);
+    let hp = o.c(std::f32::consts::FRAC_PI_2);
+    let m2 = o.c(-2.0);
+    let rb = o.fma(m2, r, hp);
+    // The upper range computed |asin|: give it x's sign.
+    let xb = o.bits(x);
+    let xneg = o.ineg(xb);
+    let nrb = o.neg(rb);
+    let rb = o.select(xneg, nrb, rb);
+    o.select(big, rb, r)
+}
+
+/// acos(x) (Cephes acosf): 2 asin(sqrt((1 - x) / 2)) above 1/2, π - that below -1/2,
+/// π/2 - asin(x) between. NaN outside [-1, 1].
+pub fn acos<O: Ops>(o: &mut O, x: O::F) -> O::F {
+    let (big, s, z) = asin_arg(o, x);
+    let r = asin_poly(o, s, z);
+    let hp = o.c(std::f32::consts::FRAC_PI_2);
+    let mid = o.sub(hp, r);
+    let r2 = o.add(r, r);
+    let pi = o.c(std::f32::consts::PI);
+    let low = o.sub(pi, r2);
+    let xb = o.bits(x);
+    let xneg = o.ineg(xb);
+    let b = o.select(xneg, low, r2);
+    o.select(big, b, mid)
 }
 
 #[cfg(test)]
@@ -579,10 +686,10 @@ mod tests {
         let n = 2_000_000;
         let (a, _) = err1(s(sin), f64::sin, -1e4, 1e4, n, false);
         println!("sin |x|<=1e4: abs {a:.2e}");
-        assert!(a <= 1e-7, "sin {a:e}");
+        assert!(a <= 1.5e-7, "sin {a:e}");
         let (a, _) = err1(s(cos), f64::cos, -1e4, 1e4, n, false);
         println!("cos |x|<=1e4: abs {a:.2e}");
-        assert!(a <= 1e-7, "cos {a:e}");
+        assert!(a <= 1.5e-7, "cos {a:e}");
         let (_, r) = err1(
             |x| {
                 let v = tan(&mut Scalar, x);
@@ -600,12 +707,12 @@ mod tests {
         );
         println!("tan: rel {r:.2e}");
         assert!(r <= 2.5e-7, "tan {r:e}");
-        let (_, r) = err1(s(exp), f64::exp, -87.0, 88.0, n, false);
+        let (_, r) = err1(s(exp), f64::exp, -86.9, 88.7, n, false);
         println!("exp: rel {r:.2e}");
-        assert!(r <= 1e-7, "exp {r:e}");
+        assert!(r <= 1.2e-7, "exp {r:e}");
         let (a, r) = err1(s(ln), f64::ln, 1e-30, 1e30, n, true);
         println!("ln: abs {a:.2e} rel {r:.2e}");
-        assert!(r <= 1e-7, "ln {r:e}");
+        assert!(r <= 1.3e-7, "ln {r:e}");
         let (a, _) = err1(
             s(ln),
             f64::ln,
@@ -663,7 +770,9 @@ mod tests {
         assert_eq!(exp(o, 100.0), f32::INFINITY);
         assert_eq!(exp(o, -200.0), 0.0);
         assert!(exp(o, f32::NAN).is_nan());
-        assert!(exp(o, -100.0) > 0.0, "subnormal results");
+        // Results below 2^-125 are flushed to 0.
+        assert_eq!(exp(o, -100.0), 0.0);
+        assert!(exp(o, -86.8) > 0.0);
         assert_eq!(ln(o, 1.0), 0.0);
         assert_eq!(ln(o, 0.0), f32::NEG_INFINITY);
         assert!(ln(o, -1.0).is_nan());

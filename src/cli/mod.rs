@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 
 use crate::bake::{self, Baked};
 
+pub mod plot;
 pub mod repl;
 
 /// An image file format for bakes.

@@ -68,108 +68,378 @@ struct FunctionCx<'a, 'b> {
     out_slot: StackSlot,
     /// Inline approximations of transcendental functions ([`OptLevel::Fast`]).
     fast: bool,
+    /// Emit them on 128-bit vectors ([`ClifOps`]).
+    wide: bool,
 }
 
 /// [`mxjit_runtime::approx::Ops`] as CLIF instructions: the fast-math approximations
 /// emitted inline, instruction for instruction as the runtime evaluates them.
-struct ClifOps<'x, 'b>(&'x mut FunctionBuilder<'b>);
+///
+/// With `wide` (x86-64 with SSE4.1 and FMA, and other targets) every value lives in lane 0 of
+/// a 128-bit vector (f32x4, i32x4 and i32x4 masks): the same IEEE operations on the same
+/// lane, so the same bits, but a select is a branch-free bit blend (`bitselect`) of a compare
+/// mask instead of a conditional branch, which mispredicts on the quadrant, exponent and
+/// octant selects of random inputs. Without `wide` the values are scalars (`select`).
+struct ClifOps<'x, 'b> {
+    b: &'x mut FunctionBuilder<'b>,
+    wide: bool,
+}
+
+impl<'x, 'b> ClifOps<'x, 'b> {
+    /// Runs `f` on `args` (f32 scalars) and returns its f32 result: in lane 0 of vectors when
+    /// `wide`.
+    fn run<const N: usize>(
+        b: &'x mut FunctionBuilder<'b>,
+        wide: bool,
+        args: [Value; N],
+        f: impl FnOnce(&mut ClifOps<'x, 'b>, [Value; N]) -> Value,
+    ) -> Value {
+        let args = if wide {
+            args.map(|a| b.ins().scalar_to_vector(types::F32X4, a))
+        } else {
+            args
+        };
+        let mut o = ClifOps { b, wide };
+        let r = f(&mut o, args);
+        if wide {
+            o.b.ins().extractlane(r, 0)
+        } else {
+            r
+        }
+    }
+
+    /// The approximation of `op` on vectors `args` (the wide form).
+    fn core(b: &'x mut FunctionBuilder<'b>, op: Op, args: &[Value]) -> Value {
+        use mxjit_runtime::approx;
+        let o = &mut ClifOps { b, wide: true };
+        match op {
+            Op::Sin => approx::sin(o, args[0]),
+            Op::Cos => approx::cos(o, args[0]),
+            Op::Tan => approx::tan(o, args[0]),
+            Op::Exp => approx::exp(o, args[0]),
+            Op::Ln => approx::ln(o, args[0]),
+            Op::Asin => approx::asin(o, args[0]),
+            Op::Acos => approx::acos(o, args[0]),
+            Op::Atan2 => approx::atan2(o, args[0], args[1]),
+            _ => approx::pow(o, args[0], args[1]),
+        }
+    }
+
+    fn splat(&mut self, ty: types::Type, bits: u32) -> Value {
+        let data: Vec<u8> = (0..4).flat_map(|_| bits.to_le_bytes()).collect();
+        let h = self.b.func.dfg.constants.insert(data.into());
+        self.b.ins().vconst(ty, h)
+    }
+
+    fn itype(&self) -> types::Type {
+        if self.wide {
+            types::I32X4
+        } else {
+            types::I32
+        }
+    }
+
+    fn ftype(&self) -> types::Type {
+        if self.wide {
+            types::F32X4
+        } else {
+            types::F32
+        }
+    }
+
+    /// An integer compare against 0 as a B (a mask when wide).
+    fn icmp0(&mut self, cc: IntCC, a: Value) -> Value {
+        if self.wide {
+            let z = self.splat(types::I32X4, 0);
+            self.b.ins().icmp(cc, a, z)
+        } else {
+            self.b.ins().icmp_imm_s(cc, a, 0)
+        }
+    }
+}
 
 impl mxjit_runtime::approx::Ops for ClifOps<'_, '_> {
     type F = Value;
     type I = Value;
     type B = Value;
     fn c(&mut self, x: f32) -> Value {
-        self.0.ins().f32const(x)
+        if self.wide {
+            self.splat(types::F32X4, x.to_bits())
+        } else {
+            self.b.ins().f32const(x)
+        }
     }
     fn ic(&mut self, x: i32) -> Value {
-        self.0.ins().iconst(types::I32, x as i64)
+        if self.wide {
+            self.splat(types::I32X4, x as u32)
+        } else {
+            self.b.ins().iconst(types::I32, x as i64)
+        }
     }
     fn add(&mut self, a: Value, b: Value) -> Value {
-        self.0.ins().fadd(a, b)
+        self.b.ins().fadd(a, b)
     }
     fn sub(&mut self, a: Value, b: Value) -> Value {
-        self.0.ins().fsub(a, b)
+        self.b.ins().fsub(a, b)
     }
     fn mul(&mut self, a: Value, b: Value) -> Value {
-        self.0.ins().fmul(a, b)
+        self.b.ins().fmul(a, b)
     }
     fn div(&mut self, a: Value, b: Value) -> Value {
-        self.0.ins().fdiv(a, b)
+        self.b.ins().fdiv(a, b)
     }
     fn fma(&mut self, a: Value, b: Value, c: Value) -> Value {
-        self.0.ins().fma(a, b, c)
+        self.b.ins().fma(a, b, c)
     }
     fn neg(&mut self, a: Value) -> Value {
-        self.0.ins().fneg(a)
+        self.b.ins().fneg(a)
     }
     fn abs(&mut self, a: Value) -> Value {
-        self.0.ins().fabs(a)
+        self.b.ins().fabs(a)
     }
     fn sqrt(&mut self, a: Value) -> Value {
-        self.0.ins().sqrt(a)
+        self.b.ins().sqrt(a)
     }
     fn nearest(&mut self, a: Value) -> Value {
-        self.0.ins().nearest(a)
+        self.b.ins().nearest(a)
     }
     fn floor(&mut self, a: Value) -> Value {
-        self.0.ins().floor(a)
+        self.b.ins().floor(a)
     }
     fn min(&mut self, a: Value, b: Value) -> Value {
-        self.0.ins().fmin(a, b)
+        self.b.ins().fmin(a, b)
     }
     fn max(&mut self, a: Value, b: Value) -> Value {
-        self.0.ins().fmax(a, b)
+        self.b.ins().fmax(a, b)
     }
     fn lt(&mut self, a: Value, b: Value) -> Value {
-        self.0.ins().fcmp(FloatCC::LessThan, a, b)
+        self.b.ins().fcmp(FloatCC::LessThan, a, b)
     }
     fn eq(&mut self, a: Value, b: Value) -> Value {
-        self.0.ins().fcmp(FloatCC::Equal, a, b)
+        self.b.ins().fcmp(FloatCC::Equal, a, b)
     }
     fn ne(&mut self, a: Value, b: Value) -> Value {
-        self.0.ins().fcmp(FloatCC::NotEqual, a, b)
+        self.b.ins().fcmp(FloatCC::NotEqual, a, b)
     }
     fn and(&mut self, a: Value, b: Value) -> Value {
-        self.0.ins().band(a, b)
+        self.b.ins().band(a, b)
     }
     fn select(&mut self, c: Value, a: Value, b: Value) -> Value {
-        self.0.ins().select(c, a, b)
+        if self.wide {
+            let m = self.b.ins().bitcast(types::F32X4, MemFlagsData::new(), c);
+            self.b.ins().bitselect(m, a, b)
+        } else {
+            self.b.ins().select(c, a, b)
+        }
     }
     fn bits(&mut self, a: Value) -> Value {
-        self.0.ins().bitcast(types::I32, MemFlagsData::new(), a)
+        let t = self.itype();
+        self.b.ins().bitcast(t, MemFlagsData::new(), a)
     }
     fn float_of_bits(&mut self, a: Value) -> Value {
-        self.0.ins().bitcast(types::F32, MemFlagsData::new(), a)
+        let t = self.ftype();
+        self.b.ins().bitcast(t, MemFlagsData::new(), a)
     }
     fn iadd(&mut self, a: Value, b: Value) -> Value {
-        self.0.ins().iadd(a, b)
+        self.b.ins().iadd(a, b)
     }
     fn isub(&mut self, a: Value, b: Value) -> Value {
-        self.0.ins().isub(a, b)
+        self.b.ins().isub(a, b)
     }
     fn iand(&mut self, a: Value, b: Value) -> Value {
-        self.0.ins().band(a, b)
+        self.b.ins().band(a, b)
     }
     fn ior(&mut self, a: Value, b: Value) -> Value {
-        self.0.ins().bor(a, b)
+        self.b.ins().bor(a, b)
+    }
+    fn ixor(&mut self, a: Value, b: Value) -> Value {
+        self.b.ins().bxor(a, b)
     }
     fn shl(&mut self, a: Value, s: u8) -> Value {
-        self.0.ins().ishl_imm_u(a, s as i64)
+        self.b.ins().ishl_imm_u(a, s as i64)
     }
     fn sshr(&mut self, a: Value, s: u8) -> Value {
-        self.0.ins().sshr_imm_u(a, s as i64)
+        self.b.ins().sshr_imm_u(a, s as i64)
     }
     fn inz(&mut self, a: Value) -> Value {
-        self.0.ins().icmp_imm_s(IntCC::NotEqual, a, 0)
+        self.icmp0(IntCC::NotEqual, a)
     }
     fn ineg(&mut self, a: Value) -> Value {
-        self.0.ins().icmp_imm_s(IntCC::SignedLessThan, a, 0)
+        self.icmp0(IntCC::SignedLessThan, a)
     }
     fn to_int(&mut self, a: Value) -> Value {
-        self.0.ins().fcvt_to_sint_sat(types::I32, a)
+        let t = self.itype();
+        self.b.ins().fcvt_to_sint_sat(t, a)
     }
     fn to_float(&mut self, a: Value) -> Value {
-        self.0.ins().fcvt_from_sint(types::F32, a)
+        let t = self.ftype();
+        self.b.ins().fcvt_from_sint(t, a)
+    }
+}
+
+/// Whether the ISA runs [`ClifOps`] on vectors: x86-64 with SSE4.1 (`roundps`) and FMA
+/// (`vfmadd`), or any other target (whose vector units have both).
+fn wide_ops(isa: &dyn cranelift_codegen::isa::TargetIsa) -> bool {
+    if isa.name() != "x64" {
+        return true;
+    }
+    let flags = isa.isa_flags();
+    let on = |name: &str| {
+        flags
+            .iter()
+            .any(|f| f.name == name && f.as_bool().unwrap_or(false))
+    };
+    on("has_sse41") && on("has_fma")
+}
+
+/// power's OIIO safe_pow guards around `p`, the power of `a` and `e`: e == 0 gives 1, then
+/// a == 0 or a negative a with a non-integer e gives 0.
+fn power_guards(b: &mut FunctionBuilder, a: Value, e: Value, p: Value) -> Value {
+    let zero = b.ins().f32const(0.0);
+    let one = b.ins().f32const(1.0);
+    let fl = b.ins().floor(e);
+    let frac = b.ins().fcmp(FloatCC::NotEqual, fl, e);
+    let neg = b.ins().fcmp(FloatCC::LessThan, a, zero);
+    let bad = b.ins().band(neg, frac);
+    let x0 = b.ins().fcmp(FloatCC::Equal, a, zero);
+    let z = b.ins().bor(x0, bad);
+    let r = b.ins().select(z, zero, p);
+    let y0 = b.ins().fcmp(FloatCC::Equal, e, zero);
+    b.ins().select(y0, one, r)
+}
+
+/// A splatted f32x4 constant.
+fn vconst_f32(b: &mut FunctionBuilder, x: f32) -> Value {
+    let data: Vec<u8> = (0..4).flat_map(|_| x.to_bits().to_le_bytes()).collect();
+    let h = b.func.dfg.constants.insert(data.into());
+    b.ins().vconst(types::F32X4, h)
+}
+
+/// Lane-wise `c ? x : y` of f32x4 values for an i32x4 compare mask `c`.
+fn vselect(b: &mut FunctionBuilder, c: Value, x: Value, y: Value) -> Value {
+    let m = b.ins().bitcast(types::F32X4, MemFlagsData::new(), c);
+    b.ins().bitselect(m, x, y)
+}
+
+/// [`min_max`] lane-wise on f32x4.
+fn vmin_max(b: &mut FunctionBuilder, x: Value, y: Value, min: bool) -> Value {
+    let lt = if min {
+        b.ins().fcmp(FloatCC::LessThan, y, x)
+    } else {
+        b.ins().fcmp(FloatCC::LessThan, x, y)
+    };
+    let x_nan = b.ins().fcmp(FloatCC::Unordered, x, x);
+    let take_y = b.ins().bor(x_nan, lt);
+    vselect(b, take_y, y, x)
+}
+
+/// The guard before an approximation, on f32x4 arguments: asin and acos clamp to [-1, 1]
+/// (GLSL clamp, as the precise lowering).
+fn approx_pre(b: &mut FunctionBuilder, op: Op, raw: &[Value]) -> Vec<Value> {
+    match op {
+        Op::Asin | Op::Acos => {
+            let (lo, hi) = (vconst_f32(b, -1.0), vconst_f32(b, 1.0));
+            let m = vmin_max(b, raw[0], lo, false);
+            vec![vmin_max(b, m, hi, true)]
+        }
+        _ => raw.to_vec(),
+    }
+}
+
+/// The guard after an approximation `r` of f32x4 arguments `raw`: safe_ln's floor,
+/// atan2(0, 0) = 0 and power's OIIO safe_pow guards ([`power_guards`]), as the scalar fast
+/// lowering has them.
+fn approx_post(b: &mut FunctionBuilder, op: Op, raw: &[Value], r: Value) -> Value {
+    match op {
+        Op::Ln => {
+            let zero = vconst_f32(b, 0.0);
+            let le = b.ins().fcmp(FloatCC::LessThanOrEqual, raw[0], zero);
+            let floor = vconst_f32(b, (f32::MIN_POSITIVE as f64).ln() as f32);
+            vselect(b, le, floor, r)
+        }
+        Op::Atan2 => {
+            let zero = vconst_f32(b, 0.0);
+            let y0 = b.ins().fcmp(FloatCC::Equal, raw[0], zero);
+            let x0 = b.ins().fcmp(FloatCC::Equal, raw[1], zero);
+            let both = b.ins().band(y0, x0);
+            vselect(b, both, zero, r)
+        }
+        Op::Power => {
+            let (a, e) = (raw[0], raw[1]);
+            let zero = vconst_f32(b, 0.0);
+            let one = vconst_f32(b, 1.0);
+            let fl = b.ins().floor(e);
+            let frac = b.ins().fcmp(FloatCC::NotEqual, fl, e);
+            let neg = b.ins().fcmp(FloatCC::LessThan, a, zero);
+            let bad = b.ins().band(neg, frac);
+            let x0 = b.ins().fcmp(FloatCC::Equal, a, zero);
+            let z = b.ins().bor(x0, bad);
+            let r = vselect(b, z, zero, r);
+            let y0 = b.ins().fcmp(FloatCC::Equal, e, zero);
+            vselect(b, y0, one, r)
+        }
+        _ => r,
+    }
+}
+
+/// The functions fast mode approximates inline ([`mxjit_runtime::approx`]).
+fn approximated(op: Op) -> bool {
+    matches!(
+        op,
+        Op::Sin
+            | Op::Cos
+            | Op::Tan
+            | Op::Exp
+            | Op::Ln
+            | Op::Asin
+            | Op::Acos
+            | Op::Atan2
+            | Op::Power
+    )
+}
+
+/// How fast mode on vectors lowers a graph: each node's depth (1 + its deepest argument's;
+/// 0 for leaves), the approximated function of each node that has one (a float-based
+/// type), and the lowering order: by depth, then node order.
+struct ApproxPlan {
+    depth: Vec<u32>,
+    kind: Vec<Option<Op>>,
+    order: Vec<usize>,
+}
+
+impl ApproxPlan {
+    /// The plan, or `None` when no two approximated lanes share a function and a depth (the
+    /// node order is then kept: it keeps fewer values live).
+    fn of(graph: &Graph) -> Option<ApproxPlan> {
+        let n = graph.nodes.len();
+        let mut depth = vec![0u32; n];
+        let mut kind = vec![None; n];
+        let mut lanes: std::collections::HashMap<(u32, Op), usize> = Default::default();
+        for (i, node) in graph.nodes.iter().enumerate() {
+            let args = node.expr.args();
+            depth[i] = args
+                .iter()
+                .map(|a| depth[a.0 as usize] + 1)
+                .max()
+                .unwrap_or(0);
+            if let Expr::Op { op, .. } = &node.expr {
+                let floats = args
+                    .iter()
+                    .all(|a| graph.nodes[a.0 as usize].ty.lanes().is_some());
+                if approximated(*op) && floats {
+                    if let Some(l) = node.ty.lanes() {
+                        kind[i] = Some(*op);
+                        *lanes.entry((depth[i], *op)).or_default() += l;
+                    }
+                }
+            }
+        }
+        if !lanes.values().any(|&l| l >= 2) {
+            return None;
+        }
+        let mut order: Vec<usize> = (0..n).collect();
+        order.sort_by_key(|&i| (depth[i], i));
+        Some(ApproxPlan { depth, kind, order })
     }
 }
 
@@ -357,6 +627,7 @@ fn lower(
     let arg_slot = slot(&mut b, arg_words);
     let out_slot = slot(&mut b, out_words);
     let frontend = module.isa().frontend_config();
+    let wide = wide_ops(module.isa());
     let mut fx = FunctionCx {
         b,
         module,
@@ -373,11 +644,46 @@ fn lower(
         arg_slot,
         out_slot,
         fast,
+        wide,
     };
-    for i in 0..graph.nodes.len() {
+    // Fast mode on vectors: approximated nodes of one function at one depth are lowered
+    // together, four lanes per vector ([`FunctionCx::lower_approx_group`]), in an order by
+    // depth that makes them adjacent. Every other mode lowers in node order.
+    let n = graph.nodes.len();
+    let plan = if fast && wide {
+        ApproxPlan::of(graph)
+    } else {
+        None
+    };
+    let order: Vec<usize> = match &plan {
+        Some(p) => p.order.clone(),
+        None => (0..n).collect(),
+    };
+    fx.vals = vec![Lanes::Null; n];
+    let mut done = vec![false; n];
+    for (pos, &i) in order.iter().enumerate() {
+        if done[i] {
+            continue;
+        }
         fx.b.set_srcloc(cranelift_codegen::ir::SourceLoc::new(i as u32));
-        let v = fx.lower_node(Handle(i as u32))?;
-        fx.vals.push(v);
+        if let Some(p) = &plan {
+            if let Some(op) = p.kind[i] {
+                let group: Vec<usize> = order[pos..]
+                    .iter()
+                    .copied()
+                    .take_while(|&j| p.depth[j] == p.depth[i])
+                    .filter(|&j| !done[j] && p.kind[j] == Some(op))
+                    .collect();
+                let vs = fx.lower_approx_group(op, &group)?;
+                for (j, v) in group.into_iter().zip(vs) {
+                    fx.vals[j] = v;
+                    done[j] = true;
+                }
+                continue;
+            }
+        }
+        fx.vals[i] = fx.lower_node(Handle(i as u32))?;
+        done[i] = true;
     }
     fx.b.set_srcloc(cranelift_codegen::ir::SourceLoc::default());
     let out_ptr = p[2];
@@ -761,6 +1067,59 @@ impl FunctionCx<'_, '_> {
             // The host evaluates an opaque shader's inputs; the shader itself has no value.
             Expr::Opaque { .. } => Ok(Lanes::Null),
         }
+    }
+
+    /// Lowers the nodes of `group` (each approximated with `op` in fast mode; their
+    /// arguments are lowered) together: every lane of every node is one site, the sites go
+    /// four at a time through one vector evaluation of the approximation (lane k of the
+    /// vectors holds site k; unused lanes hold 0), with the node's guards before and after
+    /// ([`approx_pre`], [`approx_post`]) on the same vectors. Each lane computes exactly what
+    /// a node lowered alone computes (the fast arms of [`FunctionCx::op`]).
+    fn lower_approx_group(&mut self, op: Op, group: &[usize]) -> Result<Vec<Lanes>, CodegenError> {
+        struct Site {
+            node: usize,
+            raw: Vec<Value>,
+        }
+        let mut sites = vec![];
+        let mut lanes_of = vec![];
+        for (gi, &j) in group.iter().enumerate() {
+            let node = &self.graph.nodes[j];
+            let n = node.ty.lanes().unwrap_or(1);
+            let name = node.name.clone();
+            let args: Vec<Lanes> = node
+                .expr
+                .args()
+                .to_vec()
+                .into_iter()
+                .map(|a| self.floats_of(a, &name))
+                .collect::<Result<_, _>>()?;
+            lanes_of.push(n);
+            for l in 0..n {
+                let raw: Vec<Value> = args.iter().map(|a| self.lane(a, l)).collect();
+                sites.push(Site { node: gi, raw });
+            }
+        }
+        let mut results: Vec<Vec<Value>> =
+            lanes_of.iter().map(|&n| Vec::with_capacity(n)).collect();
+        for chunk in sites.chunks(4) {
+            let arity = chunk[0].raw.len();
+            let mut raw = Vec::with_capacity(arity);
+            for a in 0..arity {
+                let mut v = self.b.ins().scalar_to_vector(types::F32X4, chunk[0].raw[a]);
+                for (k, site) in chunk.iter().enumerate().skip(1) {
+                    v = self.b.ins().insertlane(v, site.raw[a], k as u8);
+                }
+                raw.push(v);
+            }
+            let core = approx_pre(&mut self.b, op, &raw);
+            let r = ClifOps::core(&mut self.b, op, &core);
+            let r = approx_post(&mut self.b, op, &raw, r);
+            for (k, site) in chunk.iter().enumerate() {
+                let x = self.b.ins().extractlane(r, k as u8);
+                results[site.node].push(x);
+            }
+        }
+        Ok(results.into_iter().map(Lanes::F).collect())
     }
 
     fn constant(&mut self, v: &MxValue) -> Result<Lanes, CodegenError> {
@@ -1218,24 +1577,17 @@ impl FunctionCx<'_, '_> {
                 );
                 let n = ty.lanes().unwrap_or(1);
                 let mut out = Vec::with_capacity(n);
+                let wide = self.wide;
                 for i in 0..n {
                     let (a, e) = (self.lane(&x, i), self.lane(&y, i));
                     let p = if self.fast {
-                        mxjit_runtime::approx::pow(&mut ClifOps(&mut self.b), a, e)
+                        ClifOps::run(&mut self.b, wide, [a, e], |o, [a, e]| {
+                            mxjit_runtime::approx::pow(o, a, e)
+                        })
                     } else {
                         self.lib_call("mxr_pow_f32", &[a, e])?[0]
                     };
-                    let zero = self.f32const(0.0);
-                    let one = self.f32const(1.0);
-                    let fl = self.b.ins().floor(e);
-                    let frac = self.b.ins().fcmp(FloatCC::NotEqual, fl, e);
-                    let neg = self.b.ins().fcmp(FloatCC::LessThan, a, zero);
-                    let bad = self.b.ins().band(neg, frac);
-                    let x0 = self.b.ins().fcmp(FloatCC::Equal, a, zero);
-                    let z = self.b.ins().bor(x0, bad);
-                    let r = self.b.ins().select(z, zero, p);
-                    let y0 = self.b.ins().fcmp(FloatCC::Equal, e, zero);
-                    out.push(self.b.ins().select(y0, one, r));
+                    out.push(power_guards(&mut self.b, a, e, p));
                 }
                 Ok(Lanes::F(out))
             }
@@ -1341,14 +1693,15 @@ impl FunctionCx<'_, '_> {
                 if self.fast && ty.lanes().is_some() =>
             {
                 use mxjit_runtime::approx;
+                let wide = self.wide;
                 self.map1(ty, args, name, move |b, x| match op {
-                    Op::Sin => approx::sin(&mut ClifOps(b), x),
-                    Op::Cos => approx::cos(&mut ClifOps(b), x),
-                    Op::Tan => approx::tan(&mut ClifOps(b), x),
-                    Op::Exp => approx::exp(&mut ClifOps(b), x),
+                    Op::Sin => ClifOps::run(b, wide, [x], |o, [x]| approx::sin(o, x)),
+                    Op::Cos => ClifOps::run(b, wide, [x], |o, [x]| approx::cos(o, x)),
+                    Op::Tan => ClifOps::run(b, wide, [x], |o, [x]| approx::tan(o, x)),
+                    Op::Exp => ClifOps::run(b, wide, [x], |o, [x]| approx::exp(o, x)),
                     Op::Ln => {
                         // safe_ln: x <= 0 gives ln of the smallest normal float.
-                        let l = approx::ln(&mut ClifOps(b), x);
+                        let l = ClifOps::run(b, wide, [x], |o, [x]| approx::ln(o, x));
                         let zero = b.ins().f32const(0.0);
                         let le = b.ins().fcmp(FloatCC::LessThanOrEqual, x, zero);
                         let floor = b.ins().f32const((f32::MIN_POSITIVE as f64).ln() as f32);
@@ -1360,16 +1713,19 @@ impl FunctionCx<'_, '_> {
                         let m = min_max(b, x, lo, false);
                         let c = min_max(b, m, hi, true);
                         if op == Op::Asin {
-                            approx::asin(&mut ClifOps(b), c)
+                            ClifOps::run(b, wide, [c], |o, [c]| approx::asin(o, c))
                         } else {
-                            approx::acos(&mut ClifOps(b), c)
+                            ClifOps::run(b, wide, [c], |o, [c]| approx::acos(o, c))
                         }
                     }
                 })
             }
             Op::Atan2 if self.fast && ty.lanes().is_some() => {
-                self.map2(ty, args, name, |b, y, x| {
-                    let a = mxjit_runtime::approx::atan2(&mut ClifOps(b), y, x);
+                let wide = self.wide;
+                self.map2(ty, args, name, move |b, y, x| {
+                    let a = ClifOps::run(b, wide, [y, x], |o, [y, x]| {
+                        mxjit_runtime::approx::atan2(o, y, x)
+                    });
                     // atan2(0, 0) is 0 (the interpreter's guard).
                     let zero = b.ins().f32const(0.0);
                     let y0 = b.ins().fcmp(FloatCC::Equal, y, zero);
@@ -1391,6 +1747,53 @@ impl FunctionCx<'_, '_> {
                 for i in 0..n {
                     let x = self.lane(&a, i);
                     out.push(self.lib_call(sym, &[x])?[0]);
+                }
+                Ok(Lanes::F(out))
+            }
+            // Precise asin, acos, ln and atan2: the interpreter's guards around the same libm
+            // functions it calls (math.rs), so that the bits agree.
+            Op::Asin | Op::Acos | Op::Ln if ty.lanes().is_some() => {
+                let a = self.floats_of(args[0], name)?;
+                let n = ty.lanes().unwrap_or(1);
+                let mut out = Vec::with_capacity(n);
+                for i in 0..n {
+                    let x = self.lane(&a, i);
+                    out.push(if op == Op::Ln {
+                        // safe_ln: x <= 0 gives ln of the smallest normal float.
+                        let l = self.lib_call("mxr_ln_f32", &[x])?[0];
+                        let zero = self.b.ins().f32const(0.0);
+                        let le = self.b.ins().fcmp(FloatCC::LessThanOrEqual, x, zero);
+                        let floor = self.b.ins().f32const(f32::MIN_POSITIVE.ln());
+                        self.b.ins().select(le, floor, l)
+                    } else {
+                        // GLSL clamp to [-1, 1] first.
+                        let (lo, hi) = (self.b.ins().f32const(-1.0), self.b.ins().f32const(1.0));
+                        let m = min_max(&mut self.b, x, lo, false);
+                        let c = min_max(&mut self.b, m, hi, true);
+                        let sym = if op == Op::Asin {
+                            "mxr_asin_f32"
+                        } else {
+                            "mxr_acos_f32"
+                        };
+                        self.lib_call(sym, &[c])?[0]
+                    });
+                }
+                Ok(Lanes::F(out))
+            }
+            Op::Atan2 if ty.lanes().is_some() => {
+                let y = self.floats_of(args[0], name)?;
+                let x = self.floats_of(args[1], name)?;
+                let n = ty.lanes().unwrap_or(1);
+                let mut out = Vec::with_capacity(n);
+                for i in 0..n {
+                    let (yi, xi) = (self.lane(&y, i), self.lane(&x, i));
+                    let a = self.lib_call("mxr_atan2_f32", &[yi, xi])?[0];
+                    // atan2(0, 0) is 0 (the interpreter's guard).
+                    let zero = self.b.ins().f32const(0.0);
+                    let y0 = self.b.ins().fcmp(FloatCC::Equal, yi, zero);
+                    let x0 = self.b.ins().fcmp(FloatCC::Equal, xi, zero);
+                    let both = self.b.ins().band(y0, x0);
+                    out.push(self.b.ins().select(both, zero, a));
                 }
                 Ok(Lanes::F(out))
             }
