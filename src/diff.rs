@@ -247,11 +247,13 @@ pub fn ulp_distance(a: f32, b: f32) -> u64 {
 // Points
 // ---------------------------------------------------------------------------------------------
 
-/// splitmix64: a small, well-mixed generator with a fixed sequence per seed.
-struct SplitMix(u64);
+/// splitmix64: a small, well-mixed generator with a fixed sequence per seed (the state is
+/// the seed).
+pub struct SplitMix(pub u64);
 
 impl SplitMix {
-    fn next(&mut self) -> u64 {
+    /// The next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
         self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
         let mut z = self.0;
         z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
@@ -260,13 +262,13 @@ impl SplitMix {
     }
 
     /// Uniform in [lo, hi).
-    fn range(&mut self, lo: f32, hi: f32) -> f32 {
-        let unit = (self.next() >> 11) as f64 / (1u64 << 53) as f64;
+    pub fn range(&mut self, lo: f32, hi: f32) -> f32 {
+        let unit = (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
         (lo as f64 + (hi as f64 - lo as f64) * unit) as f32
     }
 
     /// A random unit vector (rejection sampling in the unit ball).
-    fn unit_vector(&mut self) -> [f32; 3] {
+    pub fn unit_vector(&mut self) -> [f32; 3] {
         for _ in 0..64 {
             let v = [0; 3].map(|_| self.range(-1.0, 1.0));
             let l2 = dot(v, v);
@@ -421,11 +423,11 @@ fn with_geomprops<'p>(
                 let value = match ty {
                     Type::Integer => GeomPropValue::Integer(match x {
                         Some(x) => x as i32,
-                        None => (rng.next() % 21) as i32 - 10,
+                        None => (rng.next_u64() % 21) as i32 - 10,
                     }),
                     Type::Boolean => GeomPropValue::Boolean(match x {
                         Some(x) => x != 0.0,
-                        None => rng.next() & 1 == 1,
+                        None => rng.next_u64() & 1 == 1,
                     }),
                     t => match t.lanes() {
                         Some(n) if n <= 4 => GeomPropValue::Floats(

@@ -43,41 +43,6 @@ const F64_TOL: f64 = 1e-3;
 /// The graphs every peer must have.
 const GRAPHS: [&str; 3] = ["arithmetic", "noise", "trig"];
 
-/// splitmix64: a small, fixed-seed generator.
-struct Rng(u64);
-
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in [0, 1).
-    fn unit(&mut self) -> f32 {
-        (self.next_u64() >> 40) as f32 / (1u64 << 24) as f32
-    }
-
-    /// Uniform in [lo, hi).
-    fn range(&mut self, lo: f32, hi: f32) -> f32 {
-        lo + (hi - lo) * self.unit()
-    }
-
-    /// A random unit vector (rejection sampling in the unit ball).
-    fn unit_vector(&mut self) -> [f32; 3] {
-        loop {
-            let v = [0; 3].map(|_| self.range(-1.0, 1.0));
-            let n2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-            if n2 > 1e-4 && n2 <= 1.0 {
-                let n = n2.sqrt();
-                return v.map(|x| x / n);
-            }
-        }
-    }
-}
-
 /// The points: the 64 x 64 bake, then the random points; then the extreme points, after
 /// index `ordinary` (the returned count of ordinary points).
 fn points() -> (Vec<ShadingContext>, usize) {
@@ -87,10 +52,10 @@ fn points() -> (Vec<ShadingContext>, usize) {
             pts.push(ShadingContext::bake_pixel_quad(col, row, GRID, GRID));
         }
     }
-    let mut rng = Rng(0x5eed_0007);
+    let mut rng = mxjit::diff::SplitMix(0x5eed_0007);
     for _ in 0..RANDOM {
         let mut c = ShadingContext::default();
-        let uv = [rng.unit(), rng.unit()];
+        let uv = [rng.range(0.0, 1.0), rng.range(0.0, 1.0)];
         let p = [0; 3].map(|_| rng.range(-2.0, 2.0));
         let n = rng.unit_vector();
         for t in c.texcoord.iter_mut() {

@@ -211,9 +211,11 @@ pub fn point(i: usize, side: usize) -> ShadingContext {
 }
 
 /// How each result lane reads as a number.
-#[derive(Clone, Copy, PartialEq)]
-enum Lane {
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Lane {
+    /// A float (a boolean is 0.0 or 1.0).
     Float,
+    /// An integer's i32 bits.
     Int,
 }
 
@@ -233,85 +235,73 @@ fn lane_layout(g: &Graph) -> Vec<(String, Vec<Lane>)> {
         .collect()
 }
 
-/// Writes interpreter results in the compiled layout.
-fn write_words<R: mxjit_runtime::Real>(vs: &[V<'_, R>], out: &mut [f32]) {
+/// One result word of an interpreter: a float lane or an integer.
+enum Word<R> {
+    F(R),
+    I(i32),
+}
+
+/// Calls `put(k, word)` for every lane `k` of interpreter results `vs` in the compiled
+/// layout: float lanes, an integer, a boolean as 0 or 1, a shader's color then
+/// transparency, zeros for a value-less shader (as the JIT writes), nothing for a string.
+fn for_each_word<R: mxjit_runtime::Real>(
+    vs: &[V<'_, R>],
+    layout: &[(String, Vec<Lane>)],
+    mut put: impl FnMut(usize, Word<R>),
+) {
     let mut k = 0;
-    for v in vs {
+    let mut put = |w| {
+        put(k, w);
+        k += 1;
+    };
+    for (v, (_, lanes)) in vs.iter().zip(layout) {
         match v {
-            V::F { .. } => {
-                for x in v.lanes() {
-                    out[k] = x.to_f64() as f32;
-                    k += 1;
-                }
-            }
-            V::I(i) => {
-                out[k] = f32::from_bits(*i as u32);
-                k += 1;
-            }
-            V::B(b) => {
-                out[k] = *b as u8 as f32;
-                k += 1;
-            }
+            V::F { .. } => v.lanes().iter().for_each(|x| put(Word::F(*x))),
+            V::I(i) => put(Word::I(*i)),
+            V::B(b) => put(Word::F(if *b { R::ONE } else { R::ZERO })),
             V::Shader {
                 color,
                 transparency,
-            } => {
-                for x in color.iter().chain(transparency) {
-                    out[k] = x.to_f64() as f32;
-                    k += 1;
-                }
-            }
-            // A shader with no value: six zeros, as the JIT writes.
-            V::Null => {
-                if let Some(z) = out.get_mut(k..k + 6) {
-                    z.fill(0.0);
-                }
-                k += 6;
-            }
-            V::S(_) => {}
+            } => color
+                .iter()
+                .chain(transparency)
+                .for_each(|x| put(Word::F(*x))),
+            V::Null | V::S(_) => lanes.iter().for_each(|_| put(Word::F(R::ZERO))),
         }
     }
 }
 
-/// The f64 lanes of `Interp::<f64>`'s results (integers as their value).
-fn write_f64(vs: &[V<'_, f64>], layout: &[(String, Vec<Lane>)], out: &mut [f64]) {
-    let mut k = 0;
-    for (v, (_, lanes)) in vs.iter().zip(layout) {
-        match v {
-            V::F { .. } => v.lanes().iter().for_each(|x| {
-                out[k] = *x;
-                k += 1;
-            }),
-            V::I(i) => {
-                out[k] = *i as f64;
-                k += 1;
-            }
-            V::B(b) => {
-                out[k] = *b as u8 as f64;
-                k += 1;
-            }
-            V::Shader {
-                color,
-                transparency,
-            } => color.iter().chain(transparency).for_each(|x| {
-                out[k] = *x;
-                k += 1;
-            }),
-            _ => {
-                out[k..k + lanes.len()].fill(0.0);
-                k += lanes.len();
-            }
+/// Writes interpreter results as the JIT's words (integers as their bits).
+fn write_words<R: mxjit_runtime::Real>(
+    vs: &[V<'_, R>],
+    layout: &[(String, Vec<Lane>)],
+    out: &mut [f32],
+) {
+    for_each_word(vs, layout, |k, w| {
+        out[k] = match w {
+            Word::F(x) => x.to_f64() as f32,
+            Word::I(i) => f32::from_bits(i as u32),
         }
-    }
+    });
+}
+
+/// Writes `Interp::<f64>`'s results as f64 values (integers as their value).
+fn write_f64(vs: &[V<'_, f64>], layout: &[(String, Vec<Lane>)], out: &mut [f64]) {
+    for_each_word(vs, layout, |k, w| {
+        out[k] = match w {
+            Word::F(x) => x,
+            Word::I(i) => i as f64,
+        }
+    });
 }
 
 /// One mode's evaluator of a graph: `eval` writes every output's lanes in the compiled
 /// layout (`CompiledMaterial::outputs`).
 pub enum Evaluator<'g> {
-    /// `Interp::<f64>` (results rounded to f32).
-    Interp64(Interp<'g, f64>),
-    /// `Interp::<f32>`.
-    Interp32(Interp<'g, f32>),
+    /// `Interp::<f64>` (results rounded to f32) and the graph's lane layout.
+    Interp64(Interp<'g, f64>, Vec<(String, Vec<Lane>)>),
+    /// `Interp::<f32>` and the graph's lane layout.
+    Interp32(Interp<'g, f32>, Vec<(String, Vec<Lane>)>),
     /// A JIT mode's compiled material.
     Jit(CompiledMaterial),
     /// A hand-written peer.
@@ -328,12 +318,14 @@ impl<'g> Evaluator<'g> {
         store: &Arc<TextureStore>,
     ) -> Result<Option<Evaluator<'g>>, String> {
         Ok(Some(match mode {
-            Mode::Interp64 => {
-                Evaluator::Interp64(Interp::with_store(g, store).map_err(|e| e.to_string())?)
-            }
-            Mode::Interp32 => {
-                Evaluator::Interp32(Interp::with_store(g, store).map_err(|e| e.to_string())?)
-            }
+            Mode::Interp64 => Evaluator::Interp64(
+                Interp::with_store(g, store).map_err(|e| e.to_string())?,
+                lane_layout(g),
+            ),
+            Mode::Interp32 => Evaluator::Interp32(
+                Interp::with_store(g, store).map_err(|e| e.to_string())?,
+                lane_layout(g),
+            ),
             Mode::JitNone | Mode::Jit | Mode::JitFast => {
                 let opt = mode.opt().unwrap_or(OptLevel::Speed);
                 let bound = crate::texture::bind(g, store).map_err(|e| e.to_string())?;
@@ -351,8 +343,8 @@ impl<'g> Evaluator<'g> {
     /// Evaluates at `ctx` into `out` (the graph's lanes long).
     pub fn eval(&mut self, ctx: &ShadingContext, out: &mut [f32]) {
         match self {
-            Evaluator::Interp64(it) => write_words(&it.eval(ctx), out),
-            Evaluator::Interp32(it) => write_words(&it.eval(ctx), out),
+            Evaluator::Interp64(it, l) => write_words(&it.eval(ctx), l, out),
+            Evaluator::Interp32(it, l) => write_words(&it.eval(ctx), l, out),
             Evaluator::Jit(cm) => cm.eval_into(ctx, out),
             Evaluator::Rust(f) => f(ctx, out),
         }

@@ -295,17 +295,29 @@ fn wide_ops(isa: &dyn cranelift_codegen::isa::TargetIsa) -> bool {
 /// power's OIIO safe_pow guards around `p`, the power of `a` and `e`: e == 0 gives 1, then
 /// a == 0 or a negative a with a non-integer e gives 0.
 fn power_guards(b: &mut FunctionBuilder, a: Value, e: Value, p: Value) -> Value {
-    let zero = b.ins().f32const(0.0);
-    let one = b.ins().f32const(1.0);
+    power_guards_with(b, a, e, p, |b, x| b.ins().f32const(x), scalar_select)
+}
+
+/// [`power_guards`] with constants from `konst` and the select `sel` (scalar or lane-wise).
+fn power_guards_with(
+    b: &mut FunctionBuilder,
+    a: Value,
+    e: Value,
+    p: Value,
+    konst: fn(&mut FunctionBuilder, f32) -> Value,
+    sel: Select,
+) -> Value {
+    let zero = konst(b, 0.0);
+    let one = konst(b, 1.0);
     let fl = b.ins().floor(e);
     let frac = b.ins().fcmp(FloatCC::NotEqual, fl, e);
     let neg = b.ins().fcmp(FloatCC::LessThan, a, zero);
     let bad = b.ins().band(neg, frac);
     let x0 = b.ins().fcmp(FloatCC::Equal, a, zero);
     let z = b.ins().bor(x0, bad);
-    let r = b.ins().select(z, zero, p);
+    let r = sel(b, z, zero, p);
     let y0 = b.ins().fcmp(FloatCC::Equal, e, zero);
-    b.ins().select(y0, one, r)
+    sel(b, y0, one, r)
 }
 
 /// A splatted f32x4 constant.
@@ -321,26 +333,14 @@ fn vselect(b: &mut FunctionBuilder, c: Value, x: Value, y: Value) -> Value {
     b.ins().bitselect(m, x, y)
 }
 
-/// [`min_max`] lane-wise on f32x4.
-fn vmin_max(b: &mut FunctionBuilder, x: Value, y: Value, min: bool) -> Value {
-    let lt = if min {
-        b.ins().fcmp(FloatCC::LessThan, y, x)
-    } else {
-        b.ins().fcmp(FloatCC::LessThan, x, y)
-    };
-    let x_nan = b.ins().fcmp(FloatCC::Unordered, x, x);
-    let take_y = b.ins().bor(x_nan, lt);
-    vselect(b, take_y, y, x)
-}
-
 /// The guard before an approximation, on f32x4 arguments: asin and acos clamp to [-1, 1]
 /// (GLSL clamp, as the precise lowering).
 fn approx_pre(b: &mut FunctionBuilder, op: Op, raw: &[Value]) -> Vec<Value> {
     match op {
         Op::Asin | Op::Acos => {
             let (lo, hi) = (vconst_f32(b, -1.0), vconst_f32(b, 1.0));
-            let m = vmin_max(b, raw[0], lo, false);
-            vec![vmin_max(b, m, hi, true)]
+            let m = min_max_with(b, raw[0], lo, false, vselect);
+            vec![min_max_with(b, m, hi, true, vselect)]
         }
         _ => raw.to_vec(),
     }
@@ -364,20 +364,7 @@ fn approx_post(b: &mut FunctionBuilder, op: Op, raw: &[Value], r: Value) -> Valu
             let both = b.ins().band(y0, x0);
             vselect(b, both, zero, r)
         }
-        Op::Power => {
-            let (a, e) = (raw[0], raw[1]);
-            let zero = vconst_f32(b, 0.0);
-            let one = vconst_f32(b, 1.0);
-            let fl = b.ins().floor(e);
-            let frac = b.ins().fcmp(FloatCC::NotEqual, fl, e);
-            let neg = b.ins().fcmp(FloatCC::LessThan, a, zero);
-            let bad = b.ins().band(neg, frac);
-            let x0 = b.ins().fcmp(FloatCC::Equal, a, zero);
-            let z = b.ins().bor(x0, bad);
-            let r = vselect(b, z, zero, r);
-            let y0 = b.ins().fcmp(FloatCC::Equal, e, zero);
-            vselect(b, y0, one, r)
-        }
+        Op::Power => power_guards_with(b, raw[0], raw[1], r, vconst_f32, vselect),
         _ => r,
     }
 }
@@ -501,6 +488,11 @@ fn safe_div(b: &mut FunctionBuilder, x: Value, y: Value) -> Value {
 /// `isnan(x) | (y < x)` (min) or `isnan(x) | (x < y)` (max), else `x`; the NaN test is left
 /// out when `x` is a constant number.
 fn min_max(b: &mut FunctionBuilder, x: Value, y: Value, min: bool) -> Value {
+    min_max_with(b, x, y, min, scalar_select)
+}
+
+/// [`min_max`] with the select `sel` (scalar or lane-wise).
+fn min_max_with(b: &mut FunctionBuilder, x: Value, y: Value, min: bool, sel: Select) -> Value {
     let lt = if min {
         b.ins().fcmp(FloatCC::LessThan, y, x)
     } else {
@@ -512,7 +504,15 @@ fn min_max(b: &mut FunctionBuilder, x: Value, y: Value, min: bool) -> Value {
         let x_nan = b.ins().fcmp(FloatCC::Unordered, x, x);
         b.ins().bor(x_nan, lt)
     };
-    b.ins().select(take_y, y, x)
+    sel(b, take_y, y, x)
+}
+
+/// `c ? x : y`: [`scalar_select`] or [`vselect`].
+type Select = fn(&mut FunctionBuilder, Value, Value, Value) -> Value;
+
+/// `select` of scalars.
+fn scalar_select(b: &mut FunctionBuilder, c: Value, x: Value, y: Value) -> Value {
+    b.ins().select(c, x, y)
 }
 
 fn err(msg: impl Into<String>) -> CodegenError {
