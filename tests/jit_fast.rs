@@ -7,7 +7,7 @@ mod common;
 
 use std::sync::Arc;
 
-use mxjit::codegen::{CompiledMaterial, OptLevel};
+use mxjit::codegen::{self, CompiledMaterial, Isa, OptLevel};
 use mxjit::ir::{self, Request};
 use mxjit::library::Library;
 use mxjit::ops::Op;
@@ -97,6 +97,17 @@ fn inputs() -> Vec<f32> {
 
 #[test]
 fn inline_approximations_equal_the_runtime_bit_for_bit() {
+    check_inline("host");
+}
+
+/// The same on the baseline ISA (x86-64: SSE2 only), where the approximations are emitted
+/// on scalars with branches for selects and libm calls for fma, floor and nearest.
+#[test]
+fn inline_approximations_equal_the_runtime_bit_for_bit_on_the_baseline_isa() {
+    codegen::with_isa(Isa::Baseline, || check_inline("baseline"));
+}
+
+fn check_inline(isa: &str) {
     let o = &mut Scalar;
     let ln_floor = (f32::MIN_POSITIVE as f64).ln() as f32;
     // GLSL clamp as the interpreter and the precise lowering compute it: max(NaN, -1) is -1.
@@ -204,7 +215,7 @@ fn inline_approximations_equal_the_runtime_bit_for_bit() {
             checked += 1;
         }
     }
-    eprintln!("jit_fast: {checked} evaluations equal the runtime's approximations");
+    eprintln!("jit_fast ({isa} ISA): {checked} evaluations equal the runtime's approximations");
 }
 
 #[test]
@@ -303,4 +314,49 @@ fn every_probe_compiles_fast_and_agrees_where_nothing_is_approximated() {
         "jit_fast: {compiled} probes compiled in both modes; {equal} without approximated nodes equal bit for bit; {differing} with them differ somewhere"
     );
     assert!(compiled > 600, "{compiled}");
+}
+
+/// Every probe compiled for the baseline ISA gives the host ISA's bits, precise and fast, at
+/// ordinary and extreme shading points.
+#[test]
+fn the_baseline_isa_gives_the_host_isa_bits() {
+    let files = common::probe_documents();
+    let mut points: Vec<ShadingContext> = (0..16)
+        .map(|i| ShadingContext::bake_pixel(i % 4, i / 4, 4, 4))
+        .collect();
+    points.extend(
+        mxjit::diff::EXTREMES
+            .iter()
+            .map(|&x| ShadingContext::filled(x)),
+    );
+    let mut compiled = 0;
+    for f in &files {
+        let doc = Arc::new(mxjit::front::load_file(f, &Default::default()).unwrap());
+        let lib = Library::stdlib().for_document(&doc).unwrap();
+        let g = ir::build(&lib, &doc, &Request::All, &Default::default()).unwrap();
+        for opt in [OptLevel::Speed, OptLevel::Fast] {
+            let Ok(host) = CompiledMaterial::compile(&g, opt) else {
+                continue;
+            };
+            let base = codegen::with_isa(Isa::Baseline, || CompiledMaterial::compile(&g, opt))
+                .unwrap_or_else(|e| panic!("{}: baseline {opt:?}: {e}", f.display()));
+            let (mut a, mut b) = (vec![0f32; host.lanes()], vec![0f32; base.lanes()]);
+            for ctx in &points {
+                host.eval_into(ctx, &mut a);
+                base.eval_into(ctx, &mut b);
+                for (k, (x, y)) in a.iter().zip(&b).enumerate() {
+                    assert!(
+                        same(*x, *y),
+                        "{} {opt:?} lane {k}: host {x:e}, baseline {y:e}",
+                        f.display()
+                    );
+                }
+            }
+            compiled += 1;
+        }
+    }
+    eprintln!(
+        "jit_fast: {compiled} probe compiles give the same bits on the host and baseline ISAs"
+    );
+    assert!(compiled > 1200, "{compiled}");
 }

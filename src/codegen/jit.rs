@@ -546,8 +546,15 @@ fn isa(
     for (k, v) in [("opt_level", level), ("enable_verifier", verifier)] {
         flags.set(k, v).map_err(|e| err(e.to_string()))?;
     }
-    cranelift_native::builder()
-        .map_err(|e| err(e.to_string()))?
+    let host = cranelift_native::builder().map_err(|e| err(e.to_string()))?;
+    let builder = match super::current_isa() {
+        super::Isa::Host => host,
+        // The target's default flags: no optional feature.
+        super::Isa::Baseline => {
+            cranelift_codegen::isa::lookup(host.triple().clone()).map_err(|e| err(e.to_string()))?
+        }
+    };
+    builder
         .finish(settings::Flags::new(flags))
         .map_err(|e| err(e.to_string()))
 }
@@ -1888,6 +1895,32 @@ impl FunctionCx<'_, '_> {
                 "{name}: {} ({ty}) is not compiled yet",
                 op.name()
             ))),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_baseline_isa_has_no_optional_feature() {
+        let base =
+            super::super::with_isa(super::super::Isa::Baseline, || isa(OptLevel::Fast)).unwrap();
+        let host = isa(OptLevel::Fast).unwrap();
+        if cfg!(target_arch = "x86_64") {
+            let on = |i: &dyn cranelift_codegen::isa::TargetIsa, name: &str| {
+                i.isa_flags()
+                    .iter()
+                    .any(|f| f.name == name && f.as_bool().unwrap_or(false))
+            };
+            for f in ["has_sse41", "has_avx", "has_fma"] {
+                assert!(!on(&*base, f), "baseline {f}");
+            }
+            assert!(!wide_ops(&*base));
+            let host_wide =
+                std::is_x86_feature_detected!("sse4.1") && std::is_x86_feature_detected!("fma");
+            assert_eq!(wide_ops(&*host), host_wide);
         }
     }
 }

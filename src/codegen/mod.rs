@@ -33,6 +33,42 @@ pub enum OptLevel {
     Fast,
 }
 
+/// Which CPU features generated code may use.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Isa {
+    /// Every feature of the host CPU Cranelift detects (on x86-64: SSE4.1, AVX, AVX2, FMA,
+    /// ...), the default.
+    #[default]
+    Host,
+    /// The target's baseline: on x86-64 SSE2 only (no SSE4.1, AVX or FMA: rounding and fused
+    /// multiply-adds become calls to libm's `floorf`, `nearbyintf`, `fmaf`, ...). Results are
+    /// the same bits as with [`Isa::Host`].
+    Baseline,
+}
+
+thread_local! {
+    static ISA: std::cell::Cell<Isa> = const { std::cell::Cell::new(Isa::Host) };
+}
+
+/// Runs `f` with every compile on the calling thread targeting `isa` (then restores the
+/// previous choice).
+pub fn with_isa<T>(isa: Isa, f: impl FnOnce() -> T) -> T {
+    let old = ISA.with(|c| c.replace(isa));
+    struct Restore(Isa);
+    impl Drop for Restore {
+        fn drop(&mut self) {
+            ISA.with(|c| c.set(self.0));
+        }
+    }
+    let _restore = Restore(old);
+    f()
+}
+
+/// The ISA compiles on the calling thread target ([`with_isa`]).
+pub fn current_isa() -> Isa {
+    ISA.with(|c| c.get())
+}
+
 /// Why a graph could not be compiled.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[error("{message}")]
