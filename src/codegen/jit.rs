@@ -464,6 +464,21 @@ fn known_f32(b: &FunctionBuilder, v: Value) -> Option<f32> {
     }
 }
 
+/// The value of `v` when it is an `iconst`.
+fn known_i32(b: &FunctionBuilder, v: Value) -> Option<i32> {
+    use cranelift_codegen::ir::{InstructionData, Opcode, ValueDef};
+    match b.func.dfg.value_def(v) {
+        ValueDef::Result(inst, 0) => match b.func.dfg.insts[inst] {
+            InstructionData::UnaryImm {
+                opcode: Opcode::Iconst,
+                imm,
+            } => Some(imm.bits() as i32),
+            _ => None,
+        },
+        _ => None,
+    }
+}
+
 /// True when `v` is a constant that is not NaN.
 fn known_number(b: &FunctionBuilder, v: Value) -> bool {
     known_f32(b, v).is_some_and(|x| !x.is_nan())
@@ -1554,6 +1569,178 @@ impl FunctionCx<'_, '_> {
             }
             // smoothstep as docs/semantics.md gives it: 1 at or past `high`, 0 at or below
             // `low`, else t*(t*(3 - 2t)) of the clamped ratio (argument order: in, low, high).
+            // place2d (linalg.rs): p = texcoord - pivot; operationorder 0 (or less):
+            // rotate(p / scale) - offset + pivot; 1: rotate(p - offset) / scale + pivot;
+            // other orders 0. The rotation is mx_rotate_vector2's with the runtime's sin and
+            // cos of the angle in radians.
+            Op::Place2d if args.len() == 6 && ty.lanes() == Some(2) => {
+                let v2 = |fx: &mut Self, h: Handle| -> Result<[Value; 2], CodegenError> {
+                    let l = fx.floats_of(h, name)?;
+                    Ok([fx.lane(&l, 0), fx.lane(&l, 1)])
+                };
+                let (t, pivot, scale, offset) = (
+                    v2(self, args[0])?,
+                    v2(self, args[1])?,
+                    v2(self, args[2])?,
+                    v2(self, args[4])?,
+                );
+                let rot = self.floats_of(args[3], name)?;
+                let rot = self.lane(&rot, 0);
+                let which = match self.arg(args[5]) {
+                    Lanes::I(v) => *v,
+                    _ => return Err(err(format!("{name}: operationorder is not an integer"))),
+                };
+                let known = known_i32(&self.b, which);
+                let k = self.f32const((std::f64::consts::PI / 180.0) as f32);
+                let rad = self.b.ins().fmul(rot, k);
+                let sa = self.lib_call("mxr_sin_f32", &[rad])?[0];
+                let ca = self.lib_call("mxr_cos_f32", &[rad])?[0];
+                let b = &mut self.b;
+                let sub = |b: &mut FunctionBuilder, x: [Value; 2], y: [Value; 2]| {
+                    [b.ins().fsub(x[0], y[0]), b.ins().fsub(x[1], y[1])]
+                };
+                let add = |b: &mut FunctionBuilder, x: [Value; 2], y: [Value; 2]| {
+                    [b.ins().fadd(x[0], y[0]), b.ins().fadd(x[1], y[1])]
+                };
+                let div = |b: &mut FunctionBuilder, x: [Value; 2], y: [Value; 2]| {
+                    [safe_div(b, x[0], y[0]), safe_div(b, x[1], y[1])]
+                };
+                let rotate = |b: &mut FunctionBuilder, v: [Value; 2]| {
+                    let (c0, s1) = (b.ins().fmul(ca, v[0]), b.ins().fmul(sa, v[1]));
+                    let nsa = b.ins().fneg(sa);
+                    let (s0, c1) = (b.ins().fmul(nsa, v[0]), b.ins().fmul(ca, v[1]));
+                    [b.ins().fadd(c0, s1), b.ins().fadd(s0, c1)]
+                };
+                let p = sub(b, t, pivot);
+                let first = |b: &mut FunctionBuilder| {
+                    let q = div(b, p, scale);
+                    let q = rotate(b, q);
+                    let q = sub(b, q, offset);
+                    add(b, q, pivot)
+                };
+                let second = |b: &mut FunctionBuilder| {
+                    let q = sub(b, p, offset);
+                    let q = rotate(b, q);
+                    let q = div(b, q, scale);
+                    add(b, q, pivot)
+                };
+                let out = match known {
+                    Some(w) if w <= 0 => first(b),
+                    Some(1) => second(b),
+                    Some(_) => [b.ins().f32const(0.0), b.ins().f32const(0.0)],
+                    None => {
+                        let (f, g) = (first(b), second(b));
+                        let zero = b.ins().f32const(0.0);
+                        let le0 = b.ins().icmp_imm_s(IntCC::SignedLessThanOrEqual, which, 0);
+                        let is1 = b.ins().icmp_imm_s(IntCC::Equal, which, 1);
+                        [0, 1].map(|i| {
+                            let r = b.ins().select(is1, g[i], zero);
+                            b.ins().select(le0, f[i], r)
+                        })
+                    }
+                };
+                Ok(Lanes::F(out.to_vec()))
+            }
+            // saturate (adjust.rs): l = luminance(rgb, lumacoeffs) = c0 w0 + (c1 w1 + c2 w2);
+            // rgb lanes l (1 - amount) + c amount, alpha c3 + amount (c3 - c3).
+            Op::Saturate if args.len() == 3 && matches!(ty.lanes(), Some(3) | Some(4)) => {
+                let c = self.floats_of(args[0], name)?;
+                let amount = self.floats_of(args[1], name)?;
+                let w = self.floats_of(args[2], name)?;
+                let c: Vec<Value> = (0..ty.lanes().unwrap_or(3))
+                    .map(|k| self.lane(&c, k))
+                    .collect();
+                let w: Vec<Value> = (0..3).map(|k| self.lane(&w, k)).collect();
+                let a = self.lane(&amount, 0);
+                let b = &mut self.b;
+                let (p0, p1, p2) = (
+                    b.ins().fmul(c[0], w[0]),
+                    b.ins().fmul(c[1], w[1]),
+                    b.ins().fmul(c[2], w[2]),
+                );
+                let p12 = b.ins().fadd(p1, p2);
+                let l = b.ins().fadd(p0, p12);
+                let one = b.ins().f32const(1.0);
+                let out = c
+                    .iter()
+                    .enumerate()
+                    .map(|(k, &ck)| {
+                        if k < 3 {
+                            let om = b.ins().fsub(one, a);
+                            let x = b.ins().fmul(l, om);
+                            let y = b.ins().fmul(ck, a);
+                            b.ins().fadd(x, y)
+                        } else {
+                            let d = b.ins().fsub(ck, ck);
+                            let m = b.ins().fmul(a, d);
+                            b.ins().fadd(ck, m)
+                        }
+                    })
+                    .collect();
+                Ok(Lanes::F(out))
+            }
+            // premult: (r a, g a, b a, a); unpremult: rgb / a with a == 0 giving 0.
+            Op::Premult | Op::Unpremult if ty.lanes() == Some(4) => {
+                let c = self.floats_of(args[0], name)?;
+                let c: Vec<Value> = (0..4).map(|k| self.lane(&c, k)).collect();
+                let b = &mut self.b;
+                let a = c[3];
+                let mut out: Vec<Value> = c[..3]
+                    .iter()
+                    .map(|&x| {
+                        if op == Op::Premult {
+                            b.ins().fmul(x, a)
+                        } else {
+                            // safe_div's guard is the interpreter's `a == 0 ? 0 : x / a`.
+                            safe_div(b, x, a)
+                        }
+                    })
+                    .collect();
+                out.push(a);
+                Ok(Lanes::F(out))
+            }
+            // over: (fg + bg (1 - fg.a)) mix + bg (1 - mix), lane by lane.
+            Op::Over if ty.lanes() == Some(4) && args.len() == 3 => {
+                let fg = self.floats_of(args[0], name)?;
+                let bg = self.floats_of(args[1], name)?;
+                let m = self.floats_of(args[2], name)?;
+                let fg: Vec<Value> = (0..4).map(|k| self.lane(&fg, k)).collect();
+                let bg: Vec<Value> = (0..4).map(|k| self.lane(&bg, k)).collect();
+                let m = self.lane(&m, 0);
+                let b = &mut self.b;
+                let one = b.ins().f32const(1.0);
+                let out = (0..4)
+                    .map(|k| {
+                        let ia = b.ins().fsub(one, fg[3]);
+                        let t = b.ins().fmul(bg[k], ia);
+                        let t = b.ins().fadd(fg[k], t);
+                        let t = b.ins().fmul(t, m);
+                        let im = b.ins().fsub(one, m);
+                        let u = b.ins().fmul(bg[k], im);
+                        b.ins().fadd(t, u)
+                    })
+                    .collect();
+                Ok(Lanes::F(out))
+            }
+            // contrast: (in - pivot) * amount + pivot.
+            Op::Contrast if ty.lanes().is_some() => {
+                self.map3(ty, args, name, |b, x, amount, pivot| {
+                    let d = b.ins().fsub(x, pivot);
+                    let m = b.ins().fmul(d, amount);
+                    b.ins().fadd(m, pivot)
+                })
+            }
+            // remap: outlow + safe_div((in - inlow) * (outhigh - outlow), inhigh - inlow).
+            Op::Remap if ty.lanes().is_some() && args.len() == 5 => {
+                self.map_lanes::<5>(ty, args, name, |b, [x, il, ih, ol, oh]| {
+                    let d = b.ins().fsub(x, il);
+                    let s = b.ins().fsub(oh, ol);
+                    let n = b.ins().fmul(d, s);
+                    let w = b.ins().fsub(ih, il);
+                    let q = safe_div(b, n, w);
+                    b.ins().fadd(ol, q)
+                })
+            }
             Op::Smoothstep if ty.lanes().is_some() => self.map3(ty, args, name, |b, x, lo, hi| {
                 let zero = b.ins().f32const(0.0);
                 let one = b.ins().f32const(1.0);
