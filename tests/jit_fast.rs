@@ -360,3 +360,70 @@ fn the_baseline_isa_gives_the_host_isa_bits() {
     );
     assert!(compiled > 1200, "{compiled}");
 }
+
+/// power with constant exponents (the fast JIT specialises non-integer ones, one node alone
+/// and six side by side) gives the bits of the guards around `approx::pow`.
+#[test]
+fn constant_exponents_equal_the_runtime_bit_for_bit() {
+    let o = &mut Scalar;
+    let reference = |o: &mut Scalar, x: f32, y: f32| {
+        if y == 0.0 {
+            1.0
+        } else if x == 0.0 || (x < 0.0 && y.floor() != y) {
+            0.0
+        } else {
+            approx::pow(o, x, y)
+        }
+    };
+    let all = [1.66f32, -0.37, 2.0, 3.0, 0.0, 1e-3, -2.5, 7.25];
+    // Six non-integer exponents: the whole vector takes the specialised path.
+    let nonint = [1.66f32, -0.37, 1e-3, -2.5, 7.25, 0.5];
+    let xs = inputs();
+    let mut checked = 0;
+    for (k, exps) in [(1usize, &all[..]), (6, &all[..]), (6, &nonint[..])] {
+        for (start, _) in exps.iter().enumerate() {
+            let es: Vec<f32> = (0..k).map(|j| exps[(start + j) % exps.len()]).collect();
+            let mut nodes = String::new();
+            let mut params = vec![];
+            for (j, e) in es.iter().enumerate() {
+                nodes.push_str(&format!(
+                    "  <power name=\"n{j}\" type=\"float\"><input name=\"in1\" type=\"float\" value=\"0.5\" /><input name=\"in2\" type=\"float\" value=\"{e}\" /></power>\n  <output name=\"out{j}\" type=\"float\" nodename=\"n{j}\" />\n"
+                ));
+                params.push(format!("n{j}/in1"));
+            }
+            let text = format!(
+                "<?xml version=\"1.0\"?>\n<materialx version=\"1.39\">\n{nodes}</materialx>\n"
+            );
+            let doc =
+                Arc::new(mxjit::front::load_str(&text, "pow.mtlx", &Default::default()).unwrap());
+            let lib = Library::stdlib().for_document(&doc).unwrap();
+            let opts = ir::BuildOptions {
+                params,
+                ..Default::default()
+            };
+            let g = ir::build(&lib, &doc, &Request::All, &opts).unwrap();
+            let mut cm = CompiledMaterial::compile(&g, OptLevel::Fast).unwrap();
+            let mut buf = vec![0f32; k];
+            for (i, _) in xs.iter().enumerate().step_by(3) {
+                let args: Vec<f32> = (0..k).map(|j| xs[(i + j * 5) % xs.len()]).collect();
+                for (j, a) in args.iter().enumerate() {
+                    cm.set_param(j, &Value::Floats(Type::Float, vec![*a]))
+                        .unwrap();
+                }
+                cm.eval_into(&ShadingContext::default(), &mut buf);
+                for j in 0..k {
+                    let want = reference(o, args[j], es[j]);
+                    assert!(
+                        same(buf[j], want),
+                        "power({:e}, {}) of {k}: jit {:e}, runtime {want:e}",
+                        args[j],
+                        es[j],
+                        buf[j]
+                    );
+                    checked += 1;
+                }
+            }
+        }
+    }
+    eprintln!("jit_fast: {checked} powers with constant exponents equal the runtime's");
+}

@@ -503,13 +503,19 @@ pub fn ln<O: Ops>(o: &mut O, x: O::F) -> O::F {
     o.select(neg, nan, y)
 }
 
-/// x^y for x > 0 as e^(y ln x); for x < 0 the power of |x|, negated for odd integer y (the
-/// caller applies its node's guards for zero and negative bases).
-pub fn pow<O: Ops>(o: &mut O, x: O::F, y: O::F) -> O::F {
+/// |x|^y = e^(y ln |x|): [`pow`] without the sign of negative bases (what it gives for
+/// every x when y is not an integer).
+pub fn pow_abs<O: Ops>(o: &mut O, x: O::F, y: O::F) -> O::F {
     let ax = o.abs(x);
     let l = ln_nonneg(o, ax);
     let t = o.mul(y, l);
-    let p = exp(o, t);
+    exp(o, t)
+}
+
+/// x^y for x > 0 as e^(y ln x); for x < 0 the power of |x|, negated for odd integer y (the
+/// caller applies its node's guards for zero and negative bases).
+pub fn pow<O: Ops>(o: &mut O, x: O::F, y: O::F) -> O::F {
+    let p = pow_abs(o, x, y);
     // Odd integer y: floor(y / 2) * 2 != y and floor(y) == y.
     let half = o.c(0.5);
     let h = o.mul(y, half);

@@ -125,6 +125,11 @@ impl<'x, 'b> ClifOps<'x, 'b> {
         }
     }
 
+    /// [`mxjit_runtime::approx::pow_abs`] on vectors.
+    fn pow_abs(b: &'x mut FunctionBuilder<'b>, x: Value, y: Value) -> Value {
+        mxjit_runtime::approx::pow_abs(&mut ClifOps { b, wide: true }, x, y)
+    }
+
     fn splat(&mut self, ty: types::Type, bits: u32) -> Value {
         let data: Vec<u8> = (0..4).flat_map(|_| bits.to_le_bytes()).collect();
         let h = self.b.func.dfg.constants.insert(data.into());
@@ -462,6 +467,12 @@ fn known_f32(b: &FunctionBuilder, v: Value) -> Option<f32> {
         },
         _ => None,
     }
+}
+
+/// True when `e` is a constant finite non-integer: power's guards then reduce to `x <= 0`
+/// giving 0 (neither `e == 0` nor an odd integer exponent can occur).
+fn nonint_exponent(b: &FunctionBuilder, e: Value) -> bool {
+    known_f32(b, e).is_some_and(|e| e.is_finite() && e.floor() != e)
 }
 
 /// The value of `v` when it is an `iconst`.
@@ -1123,6 +1134,8 @@ impl FunctionCx<'_, '_> {
         }
         let mut results: Vec<Vec<Value>> =
             lanes_of.iter().map(|&n| Vec::with_capacity(n)).collect();
+        // power with constant non-integer exponents in every lane: |x|^y, and 0 for x <= 0.
+        let nonint = op == Op::Power && sites.iter().all(|s| nonint_exponent(&self.b, s.raw[1]));
         for chunk in sites.chunks(4) {
             let arity = chunk[0].raw.len();
             let mut raw = Vec::with_capacity(arity);
@@ -1133,9 +1146,16 @@ impl FunctionCx<'_, '_> {
                 }
                 raw.push(v);
             }
-            let core = approx_pre(&mut self.b, op, &raw);
-            let r = ClifOps::core(&mut self.b, op, &core);
-            let r = approx_post(&mut self.b, op, &raw, r);
+            let r = if nonint {
+                let p = ClifOps::pow_abs(&mut self.b, raw[0], raw[1]);
+                let zero = vconst_f32(&mut self.b, 0.0);
+                let le = self.b.ins().fcmp(FloatCC::LessThanOrEqual, raw[0], zero);
+                vselect(&mut self.b, le, zero, p)
+            } else {
+                let core = approx_pre(&mut self.b, op, &raw);
+                let r = ClifOps::core(&mut self.b, op, &core);
+                approx_post(&mut self.b, op, &raw, r)
+            };
             for (k, site) in chunk.iter().enumerate() {
                 let x = self.b.ins().extractlane(r, k as u8);
                 results[site.node].push(x);
@@ -1774,6 +1794,17 @@ impl FunctionCx<'_, '_> {
                 let wide = self.wide;
                 for i in 0..n {
                     let (a, e) = (self.lane(&x, i), self.lane(&y, i));
+                    if self.fast && nonint_exponent(&self.b, e) {
+                        // A constant non-integer exponent: the guards reduce to a <= 0
+                        // giving 0 and the sign of negative bases never applies.
+                        let p = ClifOps::run(&mut self.b, wide, [a, e], |o, [a, e]| {
+                            mxjit_runtime::approx::pow_abs(o, a, e)
+                        });
+                        let zero = self.f32const(0.0);
+                        let le = self.b.ins().fcmp(FloatCC::LessThanOrEqual, a, zero);
+                        out.push(self.b.ins().select(le, zero, p));
+                        continue;
+                    }
                     let p = if self.fast {
                         ClifOps::run(&mut self.b, wide, [a, e], |o, [a, e]| {
                             mxjit_runtime::approx::pow(o, a, e)
