@@ -76,6 +76,7 @@ pub mod json;
 pub mod library;
 pub mod ops;
 pub mod resolve;
+pub mod stability;
 pub mod synth;
 pub mod texture;
 pub mod types;

@@ -148,6 +148,18 @@ enum Cmd {
         #[command(flatten)]
         lib: LibArgs,
     },
+    /// Numerical stability: run a table of stiff and extreme single-node cases through the
+    /// f64 and f32 interpreters and the JIT (see `mxjit::stability`); print a table and a
+    /// last line `N cases: P pass, F fail, K non-finite where finite expected`. The exit
+    /// status is 1 when a case marked stable fails.
+    Stability {
+        /// The case table.
+        #[arg(long, default_value = "tests/stability/cases.tsv")]
+        cases: PathBuf,
+        /// Print JSON instead of the table.
+        #[arg(long)]
+        json: bool,
+    },
     /// Edit and evaluate a graph interactively (`help` lists the commands). Reads commands
     /// from a pipe too; then the exit status is 1 if any command failed.
     Repl {
@@ -546,6 +558,34 @@ fn run(cli: Cli) -> Result<ExitCode, mxjit::diag::Error> {
             plot,
             lib,
         } => bench(docs, &modes, points, runs, json, plot, &lib),
+        Cmd::Stability { cases, json } => {
+            let text = match std::fs::read_to_string(&cases) {
+                Ok(t) => t,
+                Err(e) => {
+                    eprintln!("error: {}: {e}", cases.display());
+                    return Ok(ExitCode::FAILURE);
+                }
+            };
+            let table = match mxjit::stability::parse(&text, &cases.display().to_string()) {
+                Ok(t) => t,
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    return Ok(ExitCode::FAILURE);
+                }
+            };
+            let out = mxjit::stability::run(&table, &Library::stdlib());
+            if json {
+                print!("{}", mxjit::stability::json(&out));
+            } else {
+                print!("{}", mxjit::stability::table(&out));
+            }
+            let bad = out.iter().any(|o| !o.pass && !o.case.unstable);
+            Ok(if bad {
+                ExitCode::FAILURE
+            } else {
+                ExitCode::SUCCESS
+            })
+        }
         Cmd::Repl { doc, lib } => {
             let opts = load_options(&lib);
             let base = base_library(&lib, &opts)?;
