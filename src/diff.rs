@@ -547,7 +547,7 @@ impl Acc {
     /// Compares one output's JIT words with an interpreter's value at one point.
     fn output<R: Real>(&mut self, at: &str, ty: &Type, jit: &[f32], reference: Option<&V<'_, R>>) {
         self.stats.points += 1;
-        let Some(want) = reference.and_then(|v| reference_lanes(v, ty)) else {
+        let Some(want) = reference.and_then(|v| v.lanes_f64(ty)) else {
             self.stats.exact_mismatch += 1;
             self.score = f64::INFINITY;
             self.stats.worst = format!("{at}: the interpreter gives no value");
@@ -575,26 +575,6 @@ impl Acc {
 
 fn show32(x: f32) -> String {
     format!("{x:e} ({:#010x})", x.to_bits())
-}
-
-/// An interpreter value in the JIT's word layout, unrounded: float lanes, an integer's
-/// value, a boolean 1 or 0, a shader's color then transparency (six zeros for no value).
-fn reference_lanes<R: Real>(v: &V<'_, R>, ty: &Type) -> Option<Vec<f64>> {
-    Some(match v {
-        V::F { .. } => v.lanes().iter().map(|x| x.to_f64()).collect(),
-        V::I(i) => vec![*i as f64],
-        V::B(b) => vec![*b as u8 as f64],
-        V::Shader {
-            color,
-            transparency,
-        } => color
-            .iter()
-            .chain(transparency)
-            .map(|x| x.to_f64())
-            .collect(),
-        V::Null if ty.is_shader() => vec![0.0; 6],
-        V::S(_) | V::Null => return None,
-    })
 }
 
 /// Diffs each path of `doc`: the JIT against the f32 and f64 interpreters at the points of

@@ -38,7 +38,7 @@ use std::sync::Arc;
 use mxjit_runtime::ShadingContext;
 
 use crate::codegen::{CompiledMaterial, OptLevel};
-use crate::interp::{Interp, V};
+use crate::interp::Interp;
 use crate::ir::{BuildOptions, Request};
 use crate::library::Library;
 use crate::types::{Type, Value};
@@ -199,17 +199,6 @@ pub struct Outcome {
     pub failure: Option<String>,
 }
 
-/// The lanes of a value as f64 (integers and booleans as numbers, a shader's color).
-fn lanes<R: mxjit_runtime::Real>(v: &V<'_, R>) -> Vec<f64> {
-    match v {
-        V::F { .. } => v.lanes().iter().map(|x| x.to_f64()).collect(),
-        V::I(i) => vec![*i as f64],
-        V::B(b) => vec![*b as u8 as f64],
-        V::Shader { color, .. } => color.iter().map(|x| x.to_f64()).collect(),
-        _ => vec![],
-    }
-}
-
 /// A case's input value of type `ty`.
 fn value(ty: &Type, text: &str) -> Result<Value, String> {
     match ty {
@@ -345,14 +334,22 @@ pub fn run_case(case: &Case, lib: &Library) -> Outcome {
         for (k, v) in values.iter().enumerate() {
             it.set_param(k, v).map_err(|e| e.to_string())?;
         }
-        Ok(it.eval(&ctx).first().map(lanes).unwrap_or_default())
+        Ok(it
+            .eval(&ctx)
+            .first()
+            .and_then(|v| v.lanes_f64(&ty))
+            .unwrap_or_default())
     })();
     let r32 = (|| -> Result<Vec<f64>, String> {
         let mut it = Interp::<f32>::new(&g).map_err(|e| e.to_string())?;
         for (k, v) in values.iter().enumerate() {
             it.set_param(k, v).map_err(|e| e.to_string())?;
         }
-        Ok(it.eval(&ctx).first().map(lanes).unwrap_or_default())
+        Ok(it
+            .eval(&ctx)
+            .first()
+            .and_then(|v| v.lanes_f64(&ty))
+            .unwrap_or_default())
     })();
     let jit = (|| -> Result<Vec<f64>, String> {
         let mut cm = CompiledMaterial::compile(&g, OptLevel::Speed).map_err(|e| e.to_string())?;

@@ -63,6 +63,18 @@ fn compile_batch(category: &str, inputs: &[&str], k: usize) -> CompiledMaterial 
     CompiledMaterial::compile(&g, OptLevel::Fast).unwrap()
 }
 
+/// `approx::pow` behind power's guards (as the precise lowering): y == 0 gives 1, x == 0 or
+/// a negative x with a non-integer y give 0.
+fn guarded_pow(o: &mut Scalar, x: f32, y: f32) -> f32 {
+    if y == 0.0 {
+        1.0
+    } else if x == 0.0 || (x < 0.0 && y.floor() != y) {
+        0.0
+    } else {
+        approx::pow(o, x, y)
+    }
+}
+
 fn run(cm: &mut CompiledMaterial, args: &[f32]) -> f32 {
     for (k, a) in args.iter().enumerate() {
         cm.set_param(k, &Value::Floats(Type::Float, vec![*a]))
@@ -144,21 +156,7 @@ fn check_inline(isa: &str) {
                 }
             }),
         ),
-        (
-            "power",
-            &["in1", "in2"],
-            Box::new(|o, x, y| {
-                // The node's guards (as the precise lowering): y == 0 gives 1, x == 0 or a
-                // negative x with a non-integer y give 0.
-                if y == 0.0 {
-                    1.0
-                } else if x == 0.0 || (x < 0.0 && y.floor() != y) {
-                    0.0
-                } else {
-                    approx::pow(o, x, y)
-                }
-            }),
-        ),
+        ("power", &["in1", "in2"], Box::new(guarded_pow)),
     ];
     let xs = inputs();
     let mut checked = 0;
@@ -366,15 +364,7 @@ fn the_baseline_isa_gives_the_host_isa_bits() {
 #[test]
 fn constant_exponents_equal_the_runtime_bit_for_bit() {
     let o = &mut Scalar;
-    let reference = |o: &mut Scalar, x: f32, y: f32| {
-        if y == 0.0 {
-            1.0
-        } else if x == 0.0 || (x < 0.0 && y.floor() != y) {
-            0.0
-        } else {
-            approx::pow(o, x, y)
-        }
-    };
+    let reference = guarded_pow;
     let all = [1.66f32, -0.37, 2.0, 3.0, 0.0, 1e-3, -2.5, 7.25];
     // Six non-integer exponents: the whole vector takes the specialised path.
     let nonint = [1.66f32, -0.37, 1e-3, -2.5, 7.25, 0.5];

@@ -178,6 +178,27 @@ impl<'g, R: Real> V<'g, R> {
         })
     }
 
+    /// The value in the JIT's word layout, unrounded, for an output of type `ty`: float
+    /// lanes, an integer's value, a boolean 1 or 0, a shader's color then transparency (six
+    /// zeros for a shader with no value); `None` for strings and other values.
+    pub fn lanes_f64(&self, ty: &Type) -> Option<Vec<f64>> {
+        Some(match self {
+            V::F { .. } => self.lanes().iter().map(|x| x.to_f64()).collect(),
+            V::I(i) => vec![*i as f64],
+            V::B(b) => vec![*b as u8 as f64],
+            V::Shader {
+                color,
+                transparency,
+            } => color
+                .iter()
+                .chain(transparency)
+                .map(|x| x.to_f64())
+                .collect(),
+            V::Null if ty.is_shader() => vec![0.0; 6],
+            V::S(_) | V::Null => return None,
+        })
+    }
+
     /// Converts a document value that borrows nothing (not a string).
     pub fn from_owned(v: &Value) -> Option<V<'static, R>> {
         Some(match v {
