@@ -329,28 +329,8 @@ pub fn run_case(case: &Case, lib: &Library) -> Outcome {
         Err(e) => return fail(e),
     };
     let ctx = ShadingContext::default();
-    let r64 = (|| -> Result<Vec<f64>, String> {
-        let mut it = Interp::<f64>::new(&g).map_err(|e| e.to_string())?;
-        for (k, v) in values.iter().enumerate() {
-            it.set_param(k, v).map_err(|e| e.to_string())?;
-        }
-        Ok(it
-            .eval(&ctx)
-            .first()
-            .and_then(|v| v.lanes_f64(&ty))
-            .unwrap_or_default())
-    })();
-    let r32 = (|| -> Result<Vec<f64>, String> {
-        let mut it = Interp::<f32>::new(&g).map_err(|e| e.to_string())?;
-        for (k, v) in values.iter().enumerate() {
-            it.set_param(k, v).map_err(|e| e.to_string())?;
-        }
-        Ok(it
-            .eval(&ctx)
-            .first()
-            .and_then(|v| v.lanes_f64(&ty))
-            .unwrap_or_default())
-    })();
+    let r64 = interp_lanes::<f64>(&g, &values, &ty, &ctx);
+    let r32 = interp_lanes::<f32>(&g, &values, &ty, &ctx);
     let jit = (|| -> Result<Vec<f64>, String> {
         let mut cm = CompiledMaterial::compile(&g, OptLevel::Speed).map_err(|e| e.to_string())?;
         for (k, v) in values.iter().enumerate() {
@@ -394,6 +374,24 @@ pub fn run_case(case: &Case, lib: &Library) -> Outcome {
         pass: f64_ok && ok32 && okj,
         failure: None,
     }
+}
+
+/// The lanes of `Interp::<R>` on `g` with its parameters set to `values`.
+fn interp_lanes<R: mxjit_runtime::Real>(
+    g: &crate::ir::Graph,
+    values: &[Value],
+    ty: &Type,
+    ctx: &ShadingContext,
+) -> Result<Vec<f64>, String> {
+    let mut it = Interp::<R>::new(g).map_err(|e| e.to_string())?;
+    for (k, v) in values.iter().enumerate() {
+        it.set_param(k, v).map_err(|e| e.to_string())?;
+    }
+    Ok(it
+        .eval(ctx)
+        .first()
+        .and_then(|v| v.lanes_f64(ty))
+        .unwrap_or_default())
 }
 
 /// Runs every case.
