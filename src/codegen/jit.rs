@@ -1611,6 +1611,12 @@ impl FunctionCx<'_, '_> {
                     _ => return Err(err(format!("{name}: operationorder is not an integer"))),
                 };
                 let known = known_i32(&self.b, which);
+                // The interpreter's reduce_degrees, then radians.
+                let turn = self.f32const(360.0);
+                let turns = self.b.ins().fdiv(rot, turn);
+                let turns = self.b.ins().trunc(turns);
+                let whole = self.b.ins().fmul(turns, turn);
+                let rot = self.b.ins().fsub(rot, whole);
                 let k = self.f32const((std::f64::consts::PI / 180.0) as f32);
                 let rad = self.b.ins().fmul(rot, k);
                 let sa = self.lib_call("mxr_sin_f32", &[rad])?[0];

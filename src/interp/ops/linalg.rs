@@ -364,18 +364,29 @@ fn radians<R: Real>(deg: R) -> R {
     deg * R::lit(core::f64::consts::PI / 180.0)
 }
 
-/// mx_rotate_vector2: `(c*x + s*y, -s*x + c*y)`, angle in degrees.
+/// An angle in degrees less its whole turns, `a - 360 trunc(a / 360)`: exactly `a` below one
+/// turn (the reference's result), and for larger angles the same angle, reduced exactly
+/// before `radians` rounds it (docs/semantics.md: rotating by 1e7 degrees in f32 would
+/// otherwise be off by 3e-3).
+fn reduce_degrees<R: Real>(a: R) -> R {
+    let turn = R::lit(360.0);
+    a - (a / turn).trunc() * turn
+}
+
+/// mx_rotate_vector2: `(c*x + s*y, -s*x + c*y)`, angle in degrees (whole turns removed
+/// first, [`reduce_degrees`]).
 fn rotate2d<R: Real>(v: [R; 2], amount: R) -> [R; 2] {
-    let r = radians(amount);
+    let r = radians(reduce_degrees(amount));
     let (sa, ca) = (r.sin(), r.cos());
     [ca * v[0] + sa * v[1], -sa * v[0] + ca * v[1]]
 }
 
 /// mx_rotate_vector3: Rodrigues with `axis = normalize(axis)` (a zero axis gives 0),
-/// `v*c + cross(v, axis)*s + axis*dot(axis, v)*(1-c)`, angle in degrees.
+/// `v*c + cross(v, axis)*s + axis*dot(axis, v)*(1-c)`, angle in degrees (whole turns
+/// removed first, [`reduce_degrees`]).
 fn rotate3d<R: Real>(v: [R; 3], amount: R, axis: [R; 3]) -> [R; 3] {
     let axis = normalize3(axis);
-    let r = radians(amount);
+    let r = radians(reduce_degrees(amount));
     let (s, c) = (r.sin(), r.cos());
     let oc = R::ONE - c;
     let x = cross(v, axis);
