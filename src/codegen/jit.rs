@@ -1376,6 +1376,45 @@ impl FunctionCx<'_, '_> {
         s
     }
 
+    /// The interpreter's `rescale` (linalg.rs) of lanes `a` with squared length `d`:
+    /// (whether it applies, the scaled lanes, their squared length, the unscale factor),
+    /// computed branch-free.
+    fn rescale(&mut self, a: &[Value], d: Value) -> (Value, Vec<Value>, Value, Value) {
+        let tiny = self.f32const(f32::MIN_POSITIVE);
+        let inf = self.f32const(f32::INFINITY);
+        let small = self.b.ins().fcmp(FloatCC::LessThan, d, tiny);
+        let mut big = self.b.ins().fcmp(FloatCC::Equal, d, inf);
+        for x in a {
+            let ax = self.b.ins().fabs(*x);
+            let finite = self.b.ins().fcmp(FloatCC::LessThan, ax, inf);
+            big = self.b.ins().band(big, finite);
+        }
+        let need = self.b.ins().bor(small, big);
+        let (up, down) = (
+            self.f32const(2f32.powi(125)),
+            self.f32const(2f32.powi(-126)),
+        );
+        let (un_up, un_down) = (
+            self.f32const(2f32.powi(-125)),
+            self.f32const(2f32.powi(126)),
+        );
+        let s = self.b.ins().select(small, up, down);
+        let u = self.b.ins().select(small, un_up, un_down);
+        let w: Vec<Value> = a.iter().map(|x| self.b.ins().fmul(*x, s)).collect();
+        let dw = self.dot(&w, &w);
+        (need, w, dw, u)
+    }
+
+    /// GLSL `length` with the interpreter's rescale (linalg.rs `length`).
+    fn length(&mut self, a: &[Value]) -> Value {
+        let d = self.dot(a, a);
+        let (need, _, dw, u) = self.rescale(a, d);
+        let plain = self.b.ins().sqrt(d);
+        let r = self.b.ins().sqrt(dw);
+        let scaled = self.b.ins().fmul(r, u);
+        self.b.ins().select(need, scaled, plain)
+    }
+
     fn vector(&self, h: Handle, name: &str) -> Result<Vec<Value>, CodegenError> {
         match self.arg(h) {
             Lanes::F(l) => Ok(l.clone()),
@@ -1875,8 +1914,7 @@ impl FunctionCx<'_, '_> {
             }
             Op::Magnitude => {
                 let a = self.vector(args[0], name)?;
-                let d = self.dot(&a, &a);
-                Ok(Lanes::F(vec![self.b.ins().sqrt(d)]))
+                Ok(Lanes::F(vec![self.length(&a)]))
             }
             // NG_distance: magnitude(in1 - in2).
             Op::Distance => {
@@ -1886,13 +1924,21 @@ impl FunctionCx<'_, '_> {
                     .zip(&c)
                     .map(|(x, y)| self.b.ins().fsub(*x, *y))
                     .collect();
-                let s = self.dot(&d, &d);
-                Ok(Lanes::F(vec![self.b.ins().sqrt(s)]))
+                Ok(Lanes::F(vec![self.length(&d)]))
             }
-            // v * (1 / sqrt(dot(v, v))); the zero vector gives 0.
+            // v * (1 / sqrt(dot(v, v))); the zero vector gives 0; the vector scaled by a
+            // power of two first when its squares underflow or overflow (linalg.rs
+            // `normalize`).
             Op::Normalize => {
                 let a = self.vector(args[0], name)?;
                 let d = self.dot(&a, &a);
+                let (need, w, dw, _) = self.rescale(&a, d);
+                let a: Vec<Value> = a
+                    .iter()
+                    .zip(&w)
+                    .map(|(x, y)| self.b.ins().select(need, *y, *x))
+                    .collect();
+                let d = self.b.ins().select(need, dw, d);
                 let zero = self.f32const(0.0);
                 let one = self.f32const(1.0);
                 let is_zero = self.b.ins().fcmp(FloatCC::Equal, d, zero);

@@ -101,20 +101,60 @@ pub(super) fn dot<R: Real>(a: &[R], b: &[R]) -> R {
     s
 }
 
-/// GLSL `length(v) = sqrt(dot(v, v))`.
-pub(super) fn length<R: Real>(v: &[R]) -> R {
-    dot(v, v).sqrt()
+/// 2^125, 2^-125, 2^-126 and 2^126: exact scales for [`rescale`].
+const SCALE_UP: f64 = 4.253_529_586_511_731e37;
+const UNSCALE_UP: f64 = 2.350_988_701_644_575e-38;
+const SCALE_DOWN: f64 = 1.175_494_350_822_287_5e-38;
+const UNSCALE_DOWN: f64 = 8.507_059_173_023_462e37;
+
+/// For a vector whose squared length `d` left the range of normal f32 values: the squares
+/// underflowed (`d` below the smallest normal f32, the zero vector included) or overflowed
+/// (`d` infinite while every lane is finite). Then `Some((s, u))`: the vector times the
+/// power of two `s` has a squared length in range, and a length times `u` undoes it (both
+/// exact). `None` otherwise: the reference's formula applies unchanged (docs/semantics.md).
+pub(super) fn rescale<R: Real>(v: &[R], d: R) -> Option<(R, R)> {
+    if d < R::lit(f32::MIN_POSITIVE as f64) {
+        Some((R::lit(SCALE_UP), R::lit(UNSCALE_UP)))
+    } else if d == R::lit(f64::INFINITY) && v.iter().all(|x| x.is_finite()) {
+        Some((R::lit(SCALE_DOWN), R::lit(UNSCALE_DOWN)))
+    } else {
+        None
+    }
 }
 
-/// GLSL `normalize(v) = v * inversesqrt(dot(v, v))`; the zero vector gives 0.
+/// GLSL `length(v) = sqrt(dot(v, v))`, computed on the vector scaled by a power of two
+/// when the squares underflow or overflow ([`rescale`]).
+pub(super) fn length<R: Real>(v: &[R]) -> R {
+    let d = dot(v, v);
+    match rescale(v, d) {
+        Some((s, u)) => {
+            let w: Vec<R> = v.iter().map(|x| *x * s).collect();
+            dot(&w, &w).sqrt() * u
+        }
+        None => d.sqrt(),
+    }
+}
+
+/// GLSL `normalize(v) = v * inversesqrt(dot(v, v))`; the zero vector gives 0. When the
+/// squares underflow or overflow, the vector is first scaled by a power of two
+/// ([`rescale`]), which leaves its direction exact.
 pub(super) fn normalize<R: Real>(v: &[R]) -> [R; 4] {
     let mut out = [R::ZERO; 4];
-    let d = dot(v, v);
+    let mut w = [R::ZERO; 4];
+    let n = v.len().min(4);
+    w[..n].copy_from_slice(&v[..n]);
+    let mut d = dot(&w[..n], &w[..n]);
+    if let Some((s, _)) = rescale(&w[..n], d) {
+        for x in w[..n].iter_mut() {
+            *x = *x * s;
+        }
+        d = dot(&w[..n], &w[..n]);
+    }
     if d == R::ZERO {
         return out;
     }
     let s = R::ONE / d.sqrt();
-    for (o, x) in out.iter_mut().zip(v) {
+    for (o, x) in out.iter_mut().zip(&w[..n]) {
         *o = *x * s;
     }
     out
