@@ -235,64 +235,35 @@ fn lane_layout(g: &Graph) -> Vec<(String, Vec<Lane>)> {
         .collect()
 }
 
-/// One result word of an interpreter: a float lane or an integer.
-enum Word<R> {
-    F(R),
-    I(i32),
-}
-
-/// Calls `put(k, word)` for every lane `k` of interpreter results `vs` in the compiled
-/// layout: float lanes, an integer, a boolean as 0 or 1, a shader's color then
-/// transparency, zeros for a value-less shader (as the JIT writes), nothing for a string.
-fn for_each_word<R: mxjit_runtime::Real>(
-    vs: &[V<'_, R>],
-    layout: &[(String, Vec<Lane>)],
-    mut put: impl FnMut(usize, Word<R>),
-) {
-    let mut k = 0;
-    let mut put = |w| {
-        put(k, w);
-        k += 1;
-    };
-    for (v, (_, lanes)) in vs.iter().zip(layout) {
-        match v {
-            V::F { .. } => v.lanes().iter().for_each(|x| put(Word::F(*x))),
-            V::I(i) => put(Word::I(*i)),
-            V::B(b) => put(Word::F(if *b { R::ONE } else { R::ZERO })),
-            V::Shader {
-                color,
-                transparency,
-            } => color
-                .iter()
-                .chain(transparency)
-                .for_each(|x| put(Word::F(*x))),
-            V::Null | V::S(_) => lanes.iter().for_each(|_| put(Word::F(R::ZERO))),
-        }
-    }
-}
-
-/// Writes interpreter results as the JIT's words (integers as their bits).
+/// Writes interpreter results as the JIT's words ([`V::output_words`]; a value-less shader
+/// or a string as zeros over its lanes).
 fn write_words<R: mxjit_runtime::Real>(
     vs: &[V<'_, R>],
     layout: &[(String, Vec<Lane>)],
     out: &mut [f32],
 ) {
-    for_each_word(vs, layout, |k, w| {
-        out[k] = match w {
-            Word::F(x) => x.to_f64() as f32,
-            Word::I(i) => f32::from_bits(i as u32),
+    let mut k = 0;
+    for (v, (_, lanes)) in vs.iter().zip(layout) {
+        let n = lanes.len();
+        match v.output_words() {
+            Some(w) if w.len() == n => out[k..k + n].copy_from_slice(&w),
+            _ => out[k..k + n].fill(0.0),
         }
-    });
+        k += n;
+    }
 }
 
-/// Writes `Interp::<f64>`'s results as f64 values (integers as their value).
-fn write_f64(vs: &[V<'_, f64>], layout: &[(String, Vec<Lane>)], out: &mut [f64]) {
-    for_each_word(vs, layout, |k, w| {
-        out[k] = match w {
-            Word::F(x) => x,
-            Word::I(i) => i as f64,
+/// Writes `Interp::<f64>`'s results unrounded ([`V::lanes_f64`]: integers as their value).
+fn write_f64(vs: &[V<'_, f64>], g: &Graph, layout: &[(String, Vec<Lane>)], out: &mut [f64]) {
+    let mut k = 0;
+    for ((v, o), (_, lanes)) in vs.iter().zip(&g.outputs).zip(layout) {
+        let n = lanes.len();
+        match v.lanes_f64(&o.ty) {
+            Some(w) if w.len() == n => out[k..k + n].copy_from_slice(&w),
+            _ => out[k..k + n].fill(0.0),
         }
-    });
+        k += n;
+    }
 }
 
 /// One mode's evaluator of a graph: `eval` writes every output's lanes in the compiled
@@ -482,7 +453,7 @@ pub fn bench_graph(
     let mut reference = vec![0.0f64; n * lanes];
     if lanes > 0 {
         for (i, r) in reference.chunks_exact_mut(lanes).enumerate() {
-            write_f64(&it64.eval(&point(i, side)), &layout, r);
+            write_f64(&it64.eval(&point(i, side)), g, &layout, r);
         }
     }
 
