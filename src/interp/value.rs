@@ -162,20 +162,13 @@ impl<'g, R: Real> V<'g, R> {
     /// (`f32::from_bits`), a boolean 1.0 or 0.0, a shader's color then transparency; `None`
     /// for values with no lanes (strings, no value).
     pub fn output_words(&self) -> Option<Vec<f32>> {
-        Some(match self {
-            V::F { .. } => self.lanes().iter().map(|x| x.to_f64() as f32).collect(),
-            V::I(i) => vec![f32::from_bits(*i as u32)],
-            V::B(b) => vec![*b as u8 as f32],
-            V::Shader {
-                color,
-                transparency,
-            } => color
-                .iter()
-                .chain(transparency)
-                .map(|x| x.to_f64() as f32)
-                .collect(),
-            V::S(_) | V::Null => return None,
-        })
+        match self {
+            V::I(i) => Some(vec![f32::from_bits(*i as u32)]),
+            // A non-shader type: a value-less shader has no words here.
+            _ => self
+                .lanes_f64(&Type::Float)
+                .map(|l| l.into_iter().map(|x| x as f32).collect()),
+        }
     }
 
     /// The value in the JIT's word layout, unrounded, for an output of type `ty`: float
