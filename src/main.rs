@@ -149,9 +149,10 @@ enum Cmd {
         lib: LibArgs,
     },
     /// Numerical stability: run a table of stiff and extreme single-node cases through the
-    /// f64 and f32 interpreters and the JIT (see `mxjit::stability`); print a table and a
-    /// last line `N cases: P pass, F fail, K non-finite where finite expected`. The exit
-    /// status is 1 when a case marked stable fails.
+    /// f64 and f32 interpreters and the JIT, and the special-value sweep of every nodedef
+    /// (see `mxjit::stability`); print a table, the sweep's problems and a last line `N
+    /// cases: P pass, F fail, K non-finite where finite expected`. The exit status is 1 when
+    /// a case marked stable fails or a sweep point breaks a rule.
     Stability {
         /// The case table.
         #[arg(long, default_value = "tests/stability/cases.tsv")]
@@ -159,6 +160,9 @@ enum Cmd {
         /// Print JSON instead of the table.
         #[arg(long)]
         json: bool,
+        /// Run only the table, not the special-value sweep over every nodedef.
+        #[arg(long)]
+        no_sweep: bool,
     },
     /// Edit and evaluate a graph interactively (`help` lists the commands). Reads commands
     /// from a pipe too; then the exit status is 1 if any command failed.
@@ -558,7 +562,11 @@ fn run(cli: Cli) -> Result<ExitCode, mxjit::diag::Error> {
             plot,
             lib,
         } => bench(docs, &modes, points, runs, json, plot, &lib),
-        Cmd::Stability { cases, json } => {
+        Cmd::Stability {
+            cases,
+            json,
+            no_sweep,
+        } => {
             let text = match std::fs::read_to_string(&cases) {
                 Ok(t) => t,
                 Err(e) => {
@@ -573,13 +581,30 @@ fn run(cli: Cli) -> Result<ExitCode, mxjit::diag::Error> {
                     return Ok(ExitCode::FAILURE);
                 }
             };
-            let out = mxjit::stability::run(&table, &Library::stdlib());
-            if json {
-                print!("{}", mxjit::stability::json(&out));
+            let lib = Library::stdlib();
+            let out = mxjit::stability::run(&table, &lib);
+            let sweep = if no_sweep {
+                None
             } else {
-                print!("{}", mxjit::stability::table(&out));
+                use mxjit::stability::sweep;
+                let rows = match sweep::absorbing_table(sweep::SEMANTICS_MD) {
+                    Ok(r) => r,
+                    Err(e) => {
+                        eprintln!("error: {e}");
+                        return Ok(ExitCode::FAILURE);
+                    }
+                };
+                Some(sweep::run(&lib, &rows))
+            };
+            if json {
+                print!("{}", mxjit::stability::json(&out, sweep.as_ref()));
+            } else {
+                print!("{}", mxjit::stability::table(&out, sweep.as_ref()));
             }
-            let bad = out.iter().any(|o| !o.pass && !o.case.unstable);
+            let bad = out.iter().any(|o| !o.pass && !o.case.unstable)
+                || sweep
+                    .as_ref()
+                    .is_some_and(|s| s.failed_points > 0 || !s.stale_rows.is_empty());
             Ok(if bad {
                 ExitCode::FAILURE
             } else {

@@ -33,6 +33,8 @@
 //! lane must be the same non-finite value (NaN, or the same infinity). With a literal
 //! expectation the f64 interpreter must meet its finite lanes too.
 
+pub mod sweep;
+
 use std::sync::Arc;
 
 use mxjit_runtime::ShadingContext;
@@ -409,20 +411,31 @@ fn fmt_lanes(l: &[f64]) -> String {
         .join(",")
 }
 
-/// `N cases: P pass, F fail, K non-finite where finite expected`.
-pub fn summary(outcomes: &[Outcome]) -> String {
-    let pass = outcomes.iter().filter(|o| o.pass).count();
-    let nonfinite = outcomes.iter().filter(|o| o.nonfinite).count();
-    format!(
-        "{} cases: {pass} pass, {} fail, {nonfinite} non-finite where finite expected",
+/// `N cases: P pass, F fail, K non-finite where finite expected`, over the table's cases
+/// and, when given, the sweep's points (a point passes when it breaks no rule).
+pub fn summary(outcomes: &[Outcome], sweep: Option<&sweep::Sweep>) -> String {
+    let (mut n, mut pass, mut nonfinite) = (
         outcomes.len(),
-        outcomes.len() - pass
+        outcomes.iter().filter(|o| o.pass).count(),
+        outcomes.iter().filter(|o| o.nonfinite).count(),
+    );
+    if let Some(sw) = sweep {
+        // Problems outside any point (a nodedef that could not be built) count as one
+        // failed case each.
+        n += sw.points + sw.unbuilt.len();
+        pass += sw.points + sw.unbuilt.len() - sw.failed_points;
+        nonfinite += sw.nonfinite_points;
+    }
+    format!(
+        "{n} cases: {pass} pass, {} fail, {nonfinite} non-finite where finite expected",
+        n - pass
     )
 }
 
-/// The outcomes as a table (case, kind, reference, interp32, jit, error, pass), then the
-/// summary line.
-pub fn table(outcomes: &[Outcome]) -> String {
+/// The outcomes as a table (case, kind, reference, interp32, jit, error, pass), the
+/// table's summary line, and, when given, the sweep's problems and summary followed by the
+/// summary line of both.
+pub fn table(outcomes: &[Outcome], sweep: Option<&sweep::Sweep>) -> String {
     let mut s = String::from("case\tkind\treference\tinterp32\tjit\terror\tpass\n");
     for o in outcomes {
         let kind = match o.case.kind {
@@ -449,15 +462,21 @@ pub fn table(outcomes: &[Outcome]) -> String {
             }
         ));
     }
-    s.push_str(&summary(outcomes));
-    s.push('\n');
+    s.push_str(&format!("table: {}\n", summary(outcomes, None)));
+    if let Some(sw) = sweep {
+        s.push_str(&sweep::report(sw));
+        s.push_str(&summary(outcomes, Some(sw)));
+        s.push('\n');
+    }
     s
 }
 
 /// The outcomes as JSON: `{"cases": [{"name", "kind", "nodedef", "line", "unstable",
-/// "reference", "interp32", "jit", "error", "nonfinite", "pass", "failure"}], "summary"}`
-/// (non-finite numbers as the strings "nan", "inf" and "-inf").
-pub fn json(outcomes: &[Outcome]) -> String {
+/// "reference", "interp32", "jit", "error", "nonfinite", "pass", "failure"}], "sweep":
+/// {"nodedefs", "points", "failed_points", "nonfinite_points", "absorbed", "stale_rows",
+/// "problems": [{"nodedef", "point", "rule", "detail"}], "summary"}, "summary"}` (non-finite
+/// numbers as the strings "nan", "inf" and "-inf"; "sweep" only when the sweep ran).
+pub fn json(outcomes: &[Outcome], sweep: Option<&sweep::Sweep>) -> String {
     use crate::json::string;
     let num = |x: f64| {
         if x.is_nan() {
@@ -496,9 +515,35 @@ pub fn json(outcomes: &[Outcome]) -> String {
             o.failure.as_deref().map(string).unwrap_or_else(|| "null".into()),
         ));
     }
+    s.push_str("\n  ],\n");
+    if let Some(sw) = sweep {
+        s.push_str(&format!(
+            "  \"sweep\": {{\"nodedefs\": {}, \"points\": {}, \"failed_points\": {}, \"nonfinite_points\": {}, \"absorbed\": {}, \"stale_rows\": {}, \"problems\": [",
+            sw.nodedefs,
+            sw.points,
+            sw.failed_points,
+            sw.nonfinite_points,
+            sw.absorbed.len(),
+            sw.stale_rows.len()
+        ));
+        for (i, p) in sw.problems.iter().enumerate() {
+            s.push_str(&format!(
+                "{}\n    {{\"nodedef\": {}, \"point\": {}, \"rule\": \"{}\", \"detail\": {}}}",
+                if i > 0 { "," } else { "" },
+                string(&p.nodedef),
+                string(&p.point),
+                p.rule,
+                string(&p.detail)
+            ));
+        }
+        s.push_str(&format!(
+            "\n  ], \"summary\": {}}},\n",
+            string(&sw.summary())
+        ));
+    }
     s.push_str(&format!(
-        "\n  ],\n  \"summary\": {}\n}}\n",
-        string(&summary(outcomes))
+        "  \"summary\": {}\n}}\n",
+        string(&summary(outcomes, sweep))
     ));
     s
 }

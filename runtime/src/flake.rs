@@ -73,8 +73,8 @@ fn dot3<T: Real>(a: [T; 3], b: [T; 3]) -> T {
 ///
 /// As in the reference, when the sampled `xi1` is exactly 1.0 (bits01 can
 /// return 1.0; probability about 2^-25 per flake) `tan θ` is infinite and the
-/// normal is NaN. Non-finite or out-of-range positions give no flake, or the
-/// flake of a saturated cell, and never panic.
+/// normal is NaN. A `position / size` lane that is NaN, infinite or of magnitude
+/// 2^31 or more gives no flake.
 pub fn flake3d<T: Real>(
     size: T,
     roughness: T,
@@ -89,6 +89,20 @@ pub fn flake3d<T: Real>(
     let reach2 = flake_diameter * flake_diameter * T::lit(3.0);
 
     let pp = position.map(|x| x / size);
+    let no_flake = Flake {
+        id: 0,
+        rand: T::ZERO,
+        presence: T::ZERO,
+        flakenormal: normal,
+    };
+    // Lattice coordinates that are NaN, infinite or beyond the i32 range (size 0 among
+    // them) name no cell: no flake. Without this test f32 and f64 disagree there (a tiny
+    // size overflows `position / size` to infinity in f32, whose cell offsets are NaN, and
+    // not in f64, whose cells all round to the same huge value).
+    let limit = T::lit(2147483648.0);
+    if !pp.iter().all(|x| x.abs() < limit) {
+        return no_flake;
+    }
     let base = pp.map(|x| x.floor());
 
     let mut flake_priority = T::ZERO;
@@ -123,12 +137,7 @@ pub fn flake3d<T: Real>(
     }
 
     if flake_priority <= T::ZERO {
-        return Flake {
-            id: 0,
-            rand: T::ZERO,
-            presence: T::ZERO,
-            flakenormal: normal,
-        };
+        return no_flake;
     }
 
     let bits = cell_hash3_4([flake_cell[0], flake_cell[1], flake_cell[2], T::TWO]);

@@ -322,13 +322,22 @@ impl<T: Real> Leaves<T> for Scalar {
     }
 }
 
+/// The most octaves one fractal noise evaluation runs (see [`fbm_loop`]). With
+/// `lacunarity >= 2` every finite coordinate overflows to infinity before it,
+/// and with `|diminish| <= 0.9` the amplitude reaches exactly 0 before it, so
+/// ordinary documents never meet the clamp.
+pub const MAX_OCTAVES: i32 = 1024;
+
 /// Shared fbm loop: `Σ_{i<octaves} amp_i * noise(p_i)` with `amp_0 = 1`,
 /// `amp *= diminish` and `p *= lacunarity` after each octave.
 ///
-/// There is no clamp on `octaves` (`<= 0` gives 0; the cost is linear in
-/// `octaves`). The loop stops early once the amplitude is exactly 0: every
-/// later term would be `±0` (noise values are always finite), and adding `±0`
-/// to the running sum (which starts at `+0` and so is never `-0`) changes
+/// `octaves <= 0` gives 0, and `octaves` is clamped to [`MAX_OCTAVES`], so that
+/// one evaluation costs at most that many noise calls whatever the document
+/// says (the reference loops `octaves` times: with `octaves = 2^31 - 1` and a
+/// `diminish` whose repeated products never reach 0, e.g. 1, that is hours per
+/// shading point). The loop also stops early once the amplitude is exactly 0:
+/// every later term would be `±0` (noise values are always finite), and adding
+/// `±0` to the running sum (which starts at `+0` and so is never `-0`) changes
 /// nothing, so the result is bit-identical to running all octaves.
 #[inline(always)]
 fn fbm_loop<T: Real, const D: usize, const C: usize>(
@@ -341,6 +350,7 @@ fn fbm_loop<T: Real, const D: usize, const C: usize>(
     let mut result = [T::ZERO; C];
     let mut amplitude = T::ONE;
     let mut i = 0;
+    let octaves = octaves.min(MAX_OCTAVES);
     while i < octaves {
         let n = noise(p);
         for c in 0..C {
