@@ -330,13 +330,22 @@ pub fn run_case(case: &Case, lib: &Library) -> Outcome {
         Ok(g) => g,
         Err(e) => return fail(e),
     };
+    // The graph's parameters are in its own order: set each by its element path.
+    let mut indexed = vec![];
+    for ((name, _), v) in case.inputs.iter().zip(values) {
+        match g.params.iter().position(|p| p.name == format!("n/{name}")) {
+            Some(k) => indexed.push((k, v)),
+            None => return fail(format!("input {name} is not a parameter of the graph")),
+        }
+    }
+    let values = indexed;
     let ctx = ShadingContext::default();
     let r64 = interp_lanes::<f64>(&g, &values, &ty, &ctx);
     let r32 = interp_lanes::<f32>(&g, &values, &ty, &ctx);
     let jit = (|| -> Result<Vec<f64>, String> {
         let mut cm = CompiledMaterial::compile(&g, OptLevel::Speed).map_err(|e| e.to_string())?;
-        for (k, v) in values.iter().enumerate() {
-            cm.set_param(k, v).map_err(|e| e.to_string())?;
+        for (k, v) in &values {
+            cm.set_param(*k, v).map_err(|e| e.to_string())?;
         }
         let v = cm.eval(&ctx).into_iter().next().flatten();
         Ok(match v {
@@ -381,13 +390,13 @@ pub fn run_case(case: &Case, lib: &Library) -> Outcome {
 /// The lanes of `Interp::<R>` on `g` with its parameters set to `values`.
 fn interp_lanes<R: mxjit_runtime::Real>(
     g: &crate::ir::Graph,
-    values: &[Value],
+    values: &[(usize, Value)],
     ty: &Type,
     ctx: &ShadingContext,
 ) -> Result<Vec<f64>, String> {
     let mut it = Interp::<R>::new(g).map_err(|e| e.to_string())?;
-    for (k, v) in values.iter().enumerate() {
-        it.set_param(k, v).map_err(|e| e.to_string())?;
+    for (k, v) in values {
+        it.set_param(*k, v).map_err(|e| e.to_string())?;
     }
     Ok(it
         .eval(ctx)

@@ -26,13 +26,6 @@
 //! because the reference bake lacks vertex colors or named properties (`geomcolor`,
 //! `geompropvalue`) get a synthesized one-node probe; the extreme contexts then carry named
 //! properties `gp_<type>` of value x.
-//!
-//! One substitution, counted and printed: a noise `octaves` above [`OCTAVE_CAP`] with a
-//! `diminish` whose magnitude is above 0.5 is evaluated as [`OCTAVE_CAP`]. The fbm loop
-//! (runtime `fbm_loop`, as the reference GLSL) runs `octaves` times and stops early only
-//! when the amplitude becomes exactly 0, which repeated multiplication by such a diminish
-//! never gives (it stays at the smallest subnormal, or grows); both evaluators would run
-//! about 2^31 noise octaves per point, which no test can wait for.
 
 use std::collections::{HashMap, HashSet};
 use std::fmt::Write as _;
@@ -55,9 +48,6 @@ const XS: [f32; 15] = mxjit::diff::EXTREMES;
 
 /// The fixed integer set.
 const INTS: [i32; 5] = [0, 1, -1, i32::MIN, i32::MAX];
-
-/// Largest `octaves` evaluated when `diminish` cannot make the fbm loop stop early.
-const OCTAVE_CAP: i32 = 64;
 
 /// How a parameter is set from one number of the fixed sets.
 #[derive(Clone, Debug)]
@@ -383,34 +373,12 @@ fn settings(specs: &[ParamSpec]) -> Vec<Setting> {
     out
 }
 
-/// Applies the octave cap of the module documentation; true when it changed `values`.
-fn cap_octaves(specs: &[ParamSpec], values: &mut [Value]) -> bool {
-    let find = |n: &str| specs.iter().position(|s| s.input == n);
-    let (Some(o), Some(d)) = (find("octaves"), find("diminish")) else {
-        return false;
-    };
-    // |d| <= 0.5 takes the amplitude to 0 (0.5 * 2^-149 rounds to even, 0); for
-    // 0.5 < |d| < 1 it sticks at the smallest subnormal, which is never 0.
-    let stops = match &values[d] {
-        Value::Floats(_, l) => l.iter().all(|x| x.abs() <= 0.5),
-        _ => true,
-    };
-    match values[o] {
-        Value::Integer(n) if n > OCTAVE_CAP && !stops => {
-            values[o] = Value::Integer(OCTAVE_CAP);
-            true
-        }
-        _ => false,
-    }
-}
-
 #[derive(Default)]
 struct Tally {
     covered: Vec<String>,
     skipped: Vec<(String, String)>,
     settings: usize,
     evaluations: usize,
-    capped: usize,
     mismatches: Vec<String>,
     failures: Vec<String>,
     /// Parameter passes whose JIT results were the same at every setting and point.
@@ -436,10 +404,7 @@ fn run_graph(name: &str, p: &Prepared, t: &mut Tally) -> Result<(), String> {
     }
     let mut buf = vec![0f32; cms[0].1.lanes()];
     let mut distinct: HashSet<Vec<u32>> = HashSet::new();
-    for mut s in settings(&p.specs) {
-        if cap_octaves(&p.specs, &mut s.values) {
-            t.capped += 1;
-        }
+    for s in settings(&p.specs) {
         for (k, v) in s.values.iter().enumerate() {
             for (_, cm) in &mut cms {
                 cm.set_param(p.index[k], v).unwrap();
@@ -571,7 +536,6 @@ fn every_probe_matches_the_interpreter_at_extreme_inputs() {
         t.skipped.extend(p.skipped);
         t.settings += p.settings;
         t.evaluations += p.evaluations;
-        t.capped += p.capped;
         t.mismatches.extend(p.mismatches);
         t.failures.extend(p.failures);
         t.constant.extend(p.constant);
@@ -587,15 +551,13 @@ fn every_probe_matches_the_interpreter_at_extreme_inputs() {
     println!(
         "jit_extreme: {} nodedefs: {} probes covered ({} of them synthesized), {} skipped; \
          {} (probe pass x parameter setting) runs, {} evaluations (runs x points, each by \
-         the interpreter and by the JIT at both optimisation levels), {} octave-capped \
-         settings, {} mismatches; {:.1} s with {} workers",
+         the interpreter and by the JIT at both optimisation levels), {} mismatches; {:.1} s with {} workers",
         listed.len(),
         t.covered.len(),
         synthesized_count,
         t.skipped.len(),
         t.settings,
         t.evaluations,
-        t.capped,
         t.mismatches.len(),
         start.elapsed().as_secs_f64(),
         workers

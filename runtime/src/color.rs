@@ -7,14 +7,19 @@ use crate::real::{glsl_max, glsl_min, Real};
 /// `mx_hsvtorgb`: HSV (hue in turns) to RGB, Foley & van Dam.
 ///
 /// `s < 0.0001` gives `(v, v, v)`. Otherwise `h = 6 * (h - floor(h))`,
-/// `hi = int(trunc(h))` (saturating; `hi >= 5`, which includes `h` rounding up to
-/// 6.0, gives `(v, p, q)`).
+/// `hi = int(trunc(h))` (saturating; `hi >= 5` gives `(v, p, q)`).
+///
+/// One departure from the reference: where `h - floor(h)` rounds up to 1.0 (a hue
+/// in (-2^-25, 0), or just below any integer), `h` is 6.0, which the reference
+/// takes as sextant 5 with `f = 0`, magenta for red. Here it wraps to sextant 0
+/// (`h = 0`), the colour of the hue it is within one rounding of.
 pub fn hsvtorgb<T: Real>(hsv: [T; 3]) -> [T; 3] {
     let [h, s, v] = hsv;
     if s < T::lit(0.0001) {
         return [v, v, v];
     }
     let h = T::lit(6.0) * (h - h.floor());
+    let h = if h >= T::lit(6.0) { h - T::lit(6.0) } else { h };
     let hi = h.trunc().to_i32_sat();
     let f = h - T::from_i32(hi);
     let p = v * (T::ONE - s);

@@ -323,9 +323,13 @@ impl<T: Real> Leaves<T> for Scalar {
 }
 
 /// The most octaves one fractal noise evaluation runs (see [`fbm_loop`]). With
-/// `lacunarity >= 2` every finite coordinate overflows to infinity before it,
-/// and with `|diminish| <= 0.9` the amplitude reaches exactly 0 before it, so
-/// ordinary documents never meet the clamp.
+/// `|diminish| <= 0.5` the amplitude reaches exactly 0 within 150 octaves, so
+/// the clamp changes nothing. Above 0.5 the amplitude sticks at the smallest
+/// subnormal (0.6 * 2^-149 rounds back to 2^-149) or grows, and without the
+/// clamp the loop runs all `octaves`. The terms left out are below
+/// `|diminish|^1024` each (2^-155 for 0.9), so only a `diminish` within about
+/// 0.01 of 1 or above it changes the result (the reference sums every octave;
+/// at `octaves = 2^31 - 1` that takes hours per shading point).
 pub const MAX_OCTAVES: i32 = 1024;
 
 /// Shared fbm loop: `Σ_{i<octaves} amp_i * noise(p_i)` with `amp_0 = 1`,
@@ -354,7 +358,13 @@ fn fbm_loop<T: Real, const D: usize, const C: usize>(
     while i < octaves {
         let n = noise(p);
         for c in 0..C {
-            result[c] = result[c] + amplitude * n[c];
+            // A zero noise value adds nothing (the sum starts at +0, so adding ±0 never
+            // changes it); skipping it keeps an infinite amplitude (a `diminish` above 1
+            // after some 128 octaves in f32) from giving `inf * 0 = NaN` where f64 stays
+            // finite, e.g. at integer coordinates, where Perlin noise is 0.
+            if n[c] != T::ZERO {
+                result[c] = result[c] + amplitude * n[c];
+            }
         }
         amplitude = amplitude * diminish;
         p = amap(p, |x| x * lacunarity);

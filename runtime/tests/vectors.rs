@@ -278,8 +278,11 @@ fn hsv_roundtrip_and_cases() {
     // Magenta: h = (g - b)/delta / 6 = -1/6 -> 5/6.
     let m = rgbtohsv([1.0f32, 0.0, 1.0]);
     assert!((m[0] - 5.0 / 6.0).abs() < 1e-7 && m[1] == 1.0 && m[2] == 1.0);
-    // hue of -1e-10 wraps to 6.0 in f32: the (v, p, q) sextant.
-    assert_eq!(hsvtorgb([-1e-10f32, 0.5, 1.0]), [1.0, 0.5, 1.0]);
+    // A hue of -1e-10 makes `6 (h - floor(h))` exactly 6.0 in f32. The reference takes
+    // that as the (v, p, q) sextant, magenta (1, 0.5, 1); it wraps to sextant 0 here, the
+    // colour of hue 0 (docs/semantics.md, fixed instabilities).
+    assert_eq!(hsvtorgb([-1e-10f32, 0.5, 1.0]), [1.0, 0.5, 0.5]);
+    assert_eq!(hsvtorgb([0.0f32, 0.5, 1.0]), [1.0, 0.5, 0.5]);
     let mut seed = 7u64;
     for _ in 0..500 {
         let c = [0, 1, 2].map(|_| {

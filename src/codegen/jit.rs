@@ -1670,11 +1670,20 @@ impl FunctionCx<'_, '_> {
                 let div = |b: &mut FunctionBuilder, x: [Value; 2], y: [Value; 2]| {
                     [safe_div(b, x[0], y[0]), safe_div(b, x[1], y[1])]
                 };
+                // The interpreter's rotate2d: a reduced angle of exactly 0 keeps `v`.
+                let zero_angle = {
+                    let z = b.ins().f32const(0.0);
+                    b.ins().fcmp(FloatCC::Equal, rad, z)
+                };
                 let rotate = |b: &mut FunctionBuilder, v: [Value; 2]| {
                     let (c0, s1) = (b.ins().fmul(ca, v[0]), b.ins().fmul(sa, v[1]));
                     let nsa = b.ins().fneg(sa);
                     let (s0, c1) = (b.ins().fmul(nsa, v[0]), b.ins().fmul(ca, v[1]));
-                    [b.ins().fadd(c0, s1), b.ins().fadd(s0, c1)]
+                    let (r0, r1) = (b.ins().fadd(c0, s1), b.ins().fadd(s0, c1));
+                    [
+                        b.ins().select(zero_angle, v[0], r0),
+                        b.ins().select(zero_angle, v[1], r1),
+                    ]
                 };
                 let p = sub(b, t, pivot);
                 let first = |b: &mut FunctionBuilder| {

@@ -528,6 +528,18 @@ fn sweep_graph(
         (Err(e), _) | (_, Err(e)) => return unbuilt(sw, e.to_string()),
     };
     let types: Vec<Type> = g.outputs.iter().map(|o| o.ty.clone()).collect();
+    // The graph's parameter index of each spec (its parameters are in its own order).
+    let mut index = vec![];
+    for s in &specs {
+        match g
+            .params
+            .iter()
+            .position(|p| p.name == format!("n/{}", s.input))
+        {
+            Some(k) => index.push(k),
+            None => return unbuilt(sw, format!("input {} is not a parameter", s.input)),
+        }
+    }
     let mut buf = vec![0f32; cm.lanes()];
     let pts = match only {
         None => points(&specs),
@@ -540,7 +552,7 @@ fn sweep_graph(
         sw.points += 1;
         let mut problems = vec![];
         let mut set_err = None;
-        for (k, v) in pt.values.iter().enumerate() {
+        for (&k, v) in index.iter().zip(&pt.values) {
             if let Err(e) = i64.set_param(k, v) {
                 set_err = Some(e.to_string());
             }

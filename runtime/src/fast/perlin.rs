@@ -53,7 +53,8 @@ pub fn perlin3_vec3_f32(p: [f32; 3]) -> [f32; 3] {
 
 /// [`crate::noise::fbm3_vec3`] for f32. With AVX2 (detected at run time) eight octaves
 /// are evaluated side by side, one per lane, and then summed in octave order exactly as the
-/// scalar loop sums them (the same positions, amplitudes and early stop); otherwise the
+/// scalar loop sums them (the same positions, amplitudes, octave clamp, skipped zero terms
+/// and early stop); otherwise the
 /// loop calls [`perlin3_vec3_f32`] per octave.
 #[inline]
 pub fn fbm3_vec3_f32(p: [f32; 3], octaves: i32, lacunarity: f32, diminish: f32) -> [f32; 3] {
@@ -70,10 +71,14 @@ pub fn fbm3_vec3_f32(p: [f32; 3], octaves: i32, lacunarity: f32, diminish: f32) 
 /// The scalar fbm loop ([`crate::noise::fbm3_vec3`]) over [`perlin3_vec3_f32`].
 pub fn fbm3_vec3_by_octave(p: [f32; 3], octaves: i32, lacunarity: f32, diminish: f32) -> [f32; 3] {
     let (mut p, mut result, mut amplitude, mut i) = (p, [0f32; 3], 1f32, 0);
+    let octaves = octaves.min(crate::noise::MAX_OCTAVES);
     while i < octaves {
         let n = perlin3_vec3_f32(p);
         for c in 0..3 {
-            result[c] += amplitude * n[c];
+            // As the scalar loop: a zero noise value adds nothing.
+            if n[c] != 0.0 {
+                result[c] += amplitude * n[c];
+            }
         }
         amplitude *= diminish;
         p = [p[0] * lacunarity, p[1] * lacunarity, p[2] * lacunarity];
@@ -246,6 +251,7 @@ pub mod avx2 {
     #[allow(clippy::needless_range_loop)]
     pub unsafe fn fbm3_vec3(p: [f32; 3], octaves: i32, lacunarity: f32, diminish: f32) -> [f32; 3] {
         let (mut p, mut result, mut amplitude, mut i) = (p, [0f32; 3], 1f32, 0);
+        let octaves = octaves.min(crate::noise::MAX_OCTAVES);
         while i < octaves {
             // The positions of the next eight octaves, multiplied as the scalar loop does.
             let mut q = [[0f32; 8]; 3];
@@ -272,7 +278,9 @@ pub mod avx2 {
             // The scalar loop's steps, octave by octave.
             for k in 0..8 {
                 for c in 0..3 {
-                    result[c] += amplitude * n[c][k];
+                    if n[c][k] != 0.0 {
+                        result[c] += amplitude * n[c][k];
+                    }
                 }
                 amplitude *= diminish;
                 p = [p[0] * lacunarity, p[1] * lacunarity, p[2] * lacunarity];

@@ -35,8 +35,10 @@ pub(super) const OPS: &[Op] = &[
     Op::Mix,
 ];
 
-/// `M_FLOAT_EPS` of `lib/mx_math.glsl`.
-const EPS: f64 = 1e-8;
+/// `M_FLOAT_EPS` of `lib/mx_math.glsl`, as the reference's f32 literal: the f64
+/// evaluator compares against the same number as the f32 ones, so that an input of
+/// "1e-8" (f32 9.99999994e-9) is guarded in neither precision rather than in f64 only.
+const EPS: f64 = 1e-8f32 as f64;
 
 /// Evaluates one of [`OPS`].
 pub(super) fn eval<'g, R: Real>(op: Op, cx: &Cx<'_, 'g, R>) -> V<'g, R> {

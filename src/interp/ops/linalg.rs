@@ -414,19 +414,28 @@ fn reduce_degrees<R: Real>(a: R) -> R {
 }
 
 /// mx_rotate_vector2: `(c*x + s*y, -s*x + c*y)`, angle in degrees (whole turns removed
-/// first, [`reduce_degrees`]).
+/// first, [`reduce_degrees`]). A reduced angle of exactly 0 gives `v` itself: the formula
+/// would give `v` too (up to the sign of a zero lane) but for an infinite lane, whose
+/// product with `sin 0 = 0` is NaN in the other lane.
 fn rotate2d<R: Real>(v: [R; 2], amount: R) -> [R; 2] {
     let r = radians(reduce_degrees(amount));
+    if r == R::ZERO {
+        return v;
+    }
     let (sa, ca) = (r.sin(), r.cos());
     [ca * v[0] + sa * v[1], -sa * v[0] + ca * v[1]]
 }
 
 /// mx_rotate_vector3: Rodrigues with `axis = normalize(axis)` (a zero axis gives 0),
 /// `v*c + cross(v, axis)*s + axis*dot(axis, v)*(1-c)`, angle in degrees (whole turns
-/// removed first, [`reduce_degrees`]).
+/// removed first, [`reduce_degrees`]). A reduced angle of exactly 0 gives `v`, as in
+/// [`rotate2d`].
 fn rotate3d<R: Real>(v: [R; 3], amount: R, axis: [R; 3]) -> [R; 3] {
     let axis = normalize3(axis);
     let r = radians(reduce_degrees(amount));
+    if r == R::ZERO {
+        return v;
+    }
     let (s, c) = (r.sin(), r.cos());
     let oc = R::ONE - c;
     let x = cross(v, axis);

@@ -223,20 +223,45 @@ pub(super) fn matmul<'g, R: Real>(n: usize, a: &[R], b: &[R]) -> V<'g, R> {
 }
 
 /// The inverse of an `n` x `n` row-major matrix as the reference GLSL `inverse()` computes
-/// it (adjugate divided by the determinant); a singular matrix (determinant 0) gives the
-/// identity (OSL/Imath `inverse()`).
+/// it (adjugate divided by the determinant), after scaling each row by a power of two that
+/// brings its largest finite magnitude into [1, 2); a singular matrix (the scaled
+/// determinant is 0) gives the identity (OSL/Imath `inverse()`).
+///
+/// The scaling is exact, and every term of the expansion is a product of entries of
+/// distinct rows, so wherever the plain expansion neither overflows nor underflows the
+/// result is bit for bit the reference's. Where it would, the scaled one does not: for
+/// `diag(1e20, 1e20, 1e-20)` the cofactor `1e40` overflowed f32, and for `diag(1e25, 1e25,
+/// 1e-25, 1e-25)` the determinant underflowed to 0 (an identity "inverse").
 pub(super) fn inverse<R: Real>(n: usize, m: &[R]) -> [R; 16] {
     let mut out = [R::ZERO; 16];
     if m.len() < n * n {
         return out;
     }
+    let mut d = [R::ONE; 4];
+    let mut ms = [R::ZERO; 16];
+    for r in 0..n {
+        let big = (0..n)
+            .map(|c| m[r * n + c].to_f64().abs())
+            .filter(|x| x.is_finite())
+            .fold(0.0, f64::max);
+        if big > 0.0 {
+            // 2^-e with e the exponent of `big`, kept where f32 holds 2^-e as a normal
+            // number (a subnormal row is scaled up by 2^126 at most).
+            let e = (big.log2().floor() as i32).clamp(-126, 126);
+            d[r] = R::lit(2f64.powi(-e));
+        }
+        for c in 0..n {
+            ms[r * n + c] = m[r * n + c] * d[r];
+        }
+    }
     let r = if n == 3 {
-        super::linalg::inverse33(m)
+        super::linalg::inverse33(&ms[..9])
     } else {
-        super::linalg::inverse44(m)
+        super::linalg::inverse44(&ms[..16])
     };
     match r {
-        Some(r) => out = r,
+        // M = D^-1 M', so M^-1 = M'^-1 D: column j times d[j].
+        Some(r) => (0..n * n).for_each(|k| out[k] = r[k] * d[k % n]),
         None => (0..n).for_each(|i| out[i * n + i] = R::ONE),
     }
     out
