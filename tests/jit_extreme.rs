@@ -49,22 +49,9 @@ const XS: [f32; 15] = mxjit::diff::EXTREMES;
 /// The fixed integer set.
 const INTS: [i32; 5] = [0, 1, -1, i32::MIN, i32::MAX];
 
-/// How a parameter is set from one number of the fixed sets.
-#[derive(Clone, Debug)]
-enum Kind {
-    Floats(Type, usize),
-    Int,
-    Bool,
-}
-
-#[derive(Clone, Debug)]
-struct ParamSpec {
-    /// Input name on `probe/node`.
-    input: String,
-    kind: Kind,
-    /// The ordinary value.
-    ordinary: Value,
-}
+// A parameter of `probe/node` and how it is set from one number of the fixed sets: the
+// special-value sweep's own types.
+use mxjit::stability::sweep::{ParamKind as Kind, ParamSpec};
 
 fn set_from(kind: &Kind, x: f32) -> Value {
     match kind {

@@ -126,19 +126,26 @@ pub fn absorbing_table(semantics_md: &str) -> Result<Vec<Absorbing>, String> {
     Ok(rows)
 }
 
-/// How a parameter is set.
+/// How a parameter of a one-node sweep document is set (also used by tests/jit_extreme.rs).
 #[derive(Clone, Debug)]
-enum ParamKind {
+pub enum ParamKind {
+    /// A float-based value of this type and lane count, every lane set alike.
     Floats(Type, usize),
+    /// An integer.
     Int,
+    /// A boolean.
     Bool,
 }
 
+/// One input of the node under test made a run-time parameter.
 #[derive(Clone, Debug)]
-struct ParamSpec {
-    input: String,
-    kind: ParamKind,
-    ordinary: Value,
+pub struct ParamSpec {
+    /// The input's name on the node.
+    pub input: String,
+    /// How it is set.
+    pub kind: ParamKind,
+    /// Its value at the ordinary point.
+    pub ordinary: Value,
 }
 
 /// A rule broken at one point.
@@ -318,7 +325,7 @@ struct Point {
     ctx: ShadingContext,
     /// Every special value of the point is finite (rule S4 applies).
     finite: bool,
-    /// The input set to NaN alone (rule S5 applies), or `*` for every float input.
+    /// The input set to NaN alone (rule S5 applies).
     nan_input: Option<String>,
 }
 
