@@ -429,10 +429,10 @@ pub fn summary(outcomes: &[Outcome], sweep: Option<&sweep::Sweep>) -> String {
         outcomes.iter().filter(|o| o.nonfinite).count(),
     );
     if let Some(sw) = sweep {
-        // Problems outside any point (a nodedef that could not be built) count as one
+        // A nodedef that could not be swept and a stale NaN-absorbing row count as one
         // failed case each.
-        n += sw.points + sw.unbuilt.len();
-        pass += sw.points + sw.unbuilt.len() - sw.failed_points;
+        n += sw.points + sw.unbuilt.len() + sw.stale_rows.len();
+        pass += (sw.points + sw.unbuilt.len()).saturating_sub(sw.failed_points);
         nonfinite += sw.nonfinite_points;
     }
     format!(

@@ -10,7 +10,7 @@ use crate::real::{glsl_max, glsl_min, Real};
 /// `hi = int(trunc(h))` (saturating; `hi >= 5` gives `(v, p, q)`).
 ///
 /// One departure from the reference: where `h - floor(h)` rounds up to 1.0 (a hue
-/// in (-2^-25, 0), or just below any integer), `h` is 6.0, which the reference
+/// in [-2^-25, 0) in f32; for other hues the subtraction is exact), `h` is 6.0, which the reference
 /// takes as sextant 5 with `f = 0`, magenta for red. Here it wraps to sextant 0
 /// (`h = 0`), the colour of the hue it is within one rounding of.
 pub fn hsvtorgb<T: Real>(hsv: [T; 3]) -> [T; 3] {

@@ -37,9 +37,10 @@
 //! range (NaN, ±inf, `|x| >= 2^31`) the lattice index saturates and the
 //! fractional part is taken as 0 (see [`hash::floorfrac`]), so all noise
 //! functions return finite values there (GLSL leaves these cases undefined).
-//! Lattice neighbours wrap like GLSL `int`. Fractal noise does not clamp
-//! `octaves`; its cost is linear in `octaves` (it stops early, with an
-//! identical result, once the amplitude underflows to 0).
+//! Lattice neighbours wrap like GLSL `int`. Fractal noise clamps `octaves` to
+//! [`noise::MAX_OCTAVES`] (1024), so its cost is bounded; it stops early, with
+//! an identical result, once the amplitude underflows to 0, and skips terms
+//! whose noise value is 0.
 #![deny(missing_docs)]
 
 pub mod abi;

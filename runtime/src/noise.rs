@@ -322,14 +322,16 @@ impl<T: Real> Leaves<T> for Scalar {
     }
 }
 
-/// The most octaves one fractal noise evaluation runs (see [`fbm_loop`]). With
-/// `|diminish| <= 0.5` the amplitude reaches exactly 0 within 150 octaves, so
-/// the clamp changes nothing. Above 0.5 the amplitude sticks at the smallest
-/// subnormal (0.6 * 2^-149 rounds back to 2^-149) or grows, and without the
-/// clamp the loop runs all `octaves`. The terms left out are below
-/// `|diminish|^1024` each (2^-155 for 0.9), so only a `diminish` within about
-/// 0.01 of 1 or above it changes the result (the reference sums every octave;
-/// at `octaves = 2^31 - 1` that takes hours per shading point).
+/// The most octaves one fractal noise evaluation runs (see [`fbm_loop`]). In
+/// f32 with `|diminish| <= 0.5` the amplitude reaches exactly 0 within 150
+/// octaves, so the clamp changes nothing (in f64 it takes up to 1075 octaves,
+/// and the terms cut are below 2^-1024). Above 0.5 the f32 amplitude sticks at
+/// the smallest subnormal (0.6 * 2^-149 rounds back to 2^-149) or grows, and
+/// without the clamp the loop would run all `octaves`. For `|diminish| < 1`
+/// the terms left out are below `|diminish|^1024` each (2^-155 for 0.9), so
+/// only a `diminish` within about 0.01 of 1, or above 1, changes the result
+/// noticeably (the reference sums every octave; at `octaves = 2^31 - 1` that
+/// takes hours per shading point).
 pub const MAX_OCTAVES: i32 = 1024;
 
 /// Shared fbm loop: `Σ_{i<octaves} amp_i * noise(p_i)` with `amp_0 = 1`,

@@ -13,9 +13,10 @@
 //!   (NaN, +inf, -inf, finite), except where the f64 value lies beyond the f32 range and the
 //!   f32 lane is the infinity of its sign (f32 overflow); integer and boolean lanes are equal;
 //! - **S4** finite inputs (±0, subnormals, integers) give no NaN, in either precision;
-//! - **S5** a NaN input leaves NaN in some output lane, unless the nodedef's node and input
-//!   are listed in the NaN-absorbing table of docs/semantics.md (a finite result is then
-//!   that table's documented value); every row of that table must be met by the sweep.
+//! - **S5** a NaN in one input (the others at their defaults) leaves NaN in some output lane,
+//!   unless the nodedef's node and input are listed in the NaN-absorbing table of
+//!   docs/semantics.md, whose result column documents the value (the sweep checks the
+//!   listing, not the value); every listed pair that is an input of its node must be met.
 
 use std::collections::BTreeSet;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -423,7 +424,9 @@ pub fn run_only(lib: &Library, table: &[Absorbing], keep: impl Fn(&NodeDef) -> b
         sw.nodedefs += 1;
         let r = catch_unwind(AssertUnwindSafe(|| sweep_nodedef(lib, nd, table, &mut sw)));
         if r.is_err() {
+            // Counted as a nodedef that could not be swept (one failed case).
             sw.failed_points += 1;
+            sw.unbuilt.push((nd.name.clone(), "panicked".into()));
             sw.problems.push(Problem {
                 nodedef: nd.name.clone(),
                 point: "-".into(),
@@ -590,7 +593,15 @@ fn sweep_graph(
         for (slot, w) in cm.outputs().iter().zip(&v32) {
             let Some(w) = w.output_words() else { continue };
             let got = &buf[slot.offset..slot.offset + slot.lanes];
-            if got.len() != w.len() || !got.iter().zip(&w).all(|(a, b)| same_bits(*a, *b)) {
+            // An integer's word holds its bits, which may look like a NaN: compare bits.
+            let same = |a: f32, b: f32| {
+                if slot.ty == Type::Integer {
+                    a.to_bits() == b.to_bits()
+                } else {
+                    same_bits(a, b)
+                }
+            };
+            if got.len() != w.len() || !got.iter().zip(&w).all(|(a, b)| same(*a, *b)) {
                 problems.push(("S2", format!("{}: jit {got:?}, interp32 {w:?}", slot.name)));
             }
         }
@@ -598,6 +609,13 @@ fn sweep_graph(
         let mut nonfinite = false;
         for (((a, b), t), o) in l64.iter().zip(&l32).zip(&types).zip(&g.outputs) {
             let (Some(a), Some(b)) = (a, b) else { continue };
+            if a.len() != b.len() {
+                problems.push((
+                    "S3",
+                    format!("{}: f64 has {} lanes, f32 {}", o.name, a.len(), b.len()),
+                ));
+                continue;
+            }
             let exact = matches!(t, Type::Integer | Type::Boolean);
             for (k, (&x, &y)) in a.iter().zip(b).enumerate() {
                 if exact {

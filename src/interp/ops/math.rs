@@ -227,9 +227,10 @@ pub(super) fn matmul<'g, R: Real>(n: usize, a: &[R], b: &[R]) -> V<'g, R> {
 /// brings its largest finite magnitude into [1, 2); a singular matrix (the scaled
 /// determinant is 0) gives the identity (OSL/Imath `inverse()`).
 ///
-/// The scaling is exact, and every term of the expansion is a product of entries of
-/// distinct rows, so wherever the plain expansion neither overflows nor underflows the
-/// result is bit for bit the reference's. Where it would, the scaled one does not: for
+/// The scaling is exact unless it makes an entry subnormal (one 2^126 or more below its
+/// row's largest), and every term of the expansion is a product of entries of distinct
+/// rows, so wherever neither the plain expansion nor the scaling overflows or underflows
+/// the result is bit for bit the reference's. Where it would, the scaled one does not: for
 /// `diag(1e20, 1e20, 1e-20)` the cofactor `1e40` overflowed f32, and for `diag(1e25, 1e25,
 /// 1e-25, 1e-25)` the determinant underflowed to 0 (an identity "inverse").
 pub(super) fn inverse<R: Real>(n: usize, m: &[R]) -> [R; 16] {
