@@ -18,10 +18,13 @@ fn mxjit(args: &[&str]) -> (bool, String, String) {
 }
 
 #[test]
-fn library_lists_703_nodedefs() {
+fn library_lists_the_703_stdlib_nodedefs_and_the_5_pbr_shader_interfaces() {
     let (ok, out, _) = mxjit(&["library"]);
     assert!(ok);
-    assert_eq!(out.lines().count(), 703);
+    assert_eq!(out.lines().count(), 703 + 5);
+    assert!(out.lines().any(
+        |l| l.starts_with("ND_standard_surface_surfaceshader	standard_surface	surfaceshader	")
+    ));
     assert!(out
         .lines()
         .any(|l| l == "ND_add_color3FA\tadd\tcolor3\tin1:color3=0,0,0 in2:float=0"));

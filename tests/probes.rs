@@ -299,10 +299,17 @@ fn probes_match_the_reference_goldens() {
     let index = read_index();
     let tols = read_tolerances(&probes_dir().join("tolerances.tsv"));
     let base = Library::stdlib();
+    // Every stdlib nodedef; the embedded pbr shader interfaces are opaque (the host's) and
+    // have no probe.
+    let stdlib = base
+        .nodedefs()
+        .iter()
+        .filter(|nd| nd.origin == mxjit::library::nodedef::DefOrigin::Builtin)
+        .count();
     assert_eq!(
         index.len(),
-        base.nodedefs().len(),
-        "index.tsv must list every nodedef (run scripts/make_probes.py)"
+        stdlib,
+        "index.tsv must list every stdlib nodedef (run scripts/make_probes.py)"
     );
     let mut expected: Vec<String> = index
         .iter()

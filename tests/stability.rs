@@ -52,7 +52,13 @@ fn the_special_value_sweep_breaks_no_rule() {
     let sw = sweep::run(&lib, &rows);
     let report = sweep::report(&sw);
     println!("{report}");
-    assert_eq!(sw.nodedefs, lib.nodedefs().len());
+    // Every stdlib nodedef (the embedded pbr shader interfaces are opaque: the host's).
+    let stdlib = lib
+        .nodedefs()
+        .iter()
+        .filter(|nd| nd.origin == mxjit::library::nodedef::DefOrigin::Builtin)
+        .count();
+    assert_eq!((sw.nodedefs, stdlib), (703, 703));
     assert!(sw.unbuilt.is_empty(), "{:?}", sw.unbuilt);
     assert!(
         sw.problems.is_empty() && sw.stale_rows.is_empty(),

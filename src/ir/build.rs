@@ -46,6 +46,13 @@ pub struct BuildOptions {
     /// color space (default true). Off, color textures give their files' values, as a
     /// shader generator without a color management system does (the reference oracle).
     pub color_management: bool,
+    /// Hand the inputs of opaque surface shaders to the host (default false): for every
+    /// requested output that is an opaque shader (standard_surface, open_pbr_surface,
+    /// gltf_pbr, UsdPreviewSurface, ...), or a `surfacematerial` whose `surfaceshader` is
+    /// one, each of the shader's value inputs (float-based, integer, boolean; not closures
+    /// or strings) becomes one more output, named `<output>/<input>` (`M_marble/base_color`),
+    /// after the requested outputs. Those are what a renderer's own BSDF reads.
+    pub shader_inputs: bool,
 }
 
 impl Default for BuildOptions {
@@ -56,6 +63,7 @@ impl Default for BuildOptions {
             max_nesting: 10_000,
             max_nodes: 10_000_000,
             color_management: true,
+            shader_inputs: false,
         }
     }
 }
@@ -206,6 +214,9 @@ pub fn build(
         });
     }
     b.check_opaque_data()?;
+    if opts.shader_inputs {
+        b.add_shader_inputs();
+    }
     let mut g = b.graph;
     g.eliminate_dead();
     debug_assert_eq!(g.validate(), Ok(()));
@@ -222,6 +233,43 @@ pub(crate) fn find_path(doc: &Document, path: &str) -> Option<ElemId> {
 }
 
 impl<'a> Builder<'a> {
+    /// The outputs of [`BuildOptions::shader_inputs`].
+    fn add_shader_inputs(&mut self) {
+        let mut extra = vec![];
+        for o in &self.graph.outputs {
+            let mut h = o.value;
+            if let Expr::Op {
+                op: Op::SurfaceMaterial,
+                args,
+                ..
+            } = &self.graph.node(h).expr
+            {
+                match args.first() {
+                    Some(a) => h = *a,
+                    None => continue,
+                }
+            }
+            let n = self.graph.node(h);
+            let Expr::Opaque { names, args, .. } = &n.expr else {
+                continue;
+            };
+            if !crate::library::is_closure(&n.ty) {
+                continue;
+            }
+            for (input, a) in names.iter().zip(args.iter()) {
+                let ty = self.graph.node(*a).ty.clone();
+                if ty.lanes().is_some() || matches!(ty, Type::Integer | Type::Boolean) {
+                    extra.push(Output {
+                        name: format!("{}/{input}", o.name),
+                        ty,
+                        value: *a,
+                    });
+                }
+            }
+        }
+        self.graph.outputs.extend(extra);
+    }
+
     /// A data-typed opaque node may only feed closure-typed opaque nodes (never an output
     /// or an evaluated node).
     fn check_opaque_data(&self) -> Result<()> {

@@ -4,6 +4,7 @@
 //! order) with one [`Impl`] each, chosen in one place ([`Library::implementation`]).
 
 pub mod nodedef;
+pub mod pbr;
 pub mod stdlib;
 
 use std::collections::HashMap;
@@ -54,10 +55,11 @@ pub struct Library {
 }
 
 impl Library {
-    /// The embedded stdlib alone.
+    /// The embedded stdlib, followed by the embedded interfaces of the pbr surface shaders
+    /// ([`pbr`]: opaque, the host receives their inputs).
     pub fn stdlib() -> Library {
         let mut lib = Library::default();
-        for nd in stdlib::nodedefs() {
+        for nd in stdlib::nodedefs().into_iter().chain(pbr::nodedefs()) {
             lib.push(nd);
         }
         for g in stdlib::geompropdefs() {
@@ -429,7 +431,8 @@ mod tests {
 
     /// The implementation coverage list: every embedded nodedef has exactly one
     /// implementation kind, chosen by `Library::implementation`: a native op, or one of the
-    /// built-in nodegraphs (tiledimage, triplanarprojection, latlongimage).
+    /// built-in nodegraphs (tiledimage, triplanarprojection, latlongimage); the embedded pbr
+    /// shader interfaces are opaque.
     #[test]
     fn every_stdlib_nodedef_has_an_implementation() {
         let lib = Library::stdlib();
@@ -438,6 +441,8 @@ mod tests {
             .filter(|i| {
                 let nd = lib.get(DefId(*i));
                 match lib.implementation(DefId(*i)) {
+                    Some(Impl::Opaque) => nd.origin != DefOrigin::Pbr,
+                    _ if nd.origin == DefOrigin::Pbr => true,
                     Some(Impl::Native(_)) => graphs.contains(&nd.node.as_str()),
                     Some(Impl::Graph { .. }) => !graphs.contains(&nd.node.as_str()),
                     _ => true,
@@ -449,6 +454,11 @@ mod tests {
             missing.is_empty(),
             "nodedefs without an implementation: {missing:?}"
         );
-        assert_eq!(lib.nodedefs().len(), 703);
+        let builtin = lib
+            .nodedefs()
+            .iter()
+            .filter(|d| d.origin == DefOrigin::Builtin);
+        assert_eq!(builtin.count(), 703);
+        assert_eq!(lib.nodedefs().len(), 703 + pbr::nodedefs().len());
     }
 }

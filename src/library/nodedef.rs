@@ -59,6 +59,9 @@ impl PortDef {
 pub enum DefOrigin {
     /// The project's embedded stdlib.
     Builtin,
+    /// The project's embedded interfaces of pbr surface shaders (`standard_surface`, ...,
+    /// see `library::pbr`): no implementation, so they stay opaque.
+    Pbr,
     /// A document or library file, at this element.
     Source(Span),
 }

@@ -421,6 +421,11 @@ pub fn run(lib: &Library, table: &[Absorbing]) -> Sweep {
 pub fn run_only(lib: &Library, table: &[Absorbing], keep: impl Fn(&NodeDef) -> bool) -> Sweep {
     let mut sw = Sweep::default();
     for nd in lib.nodedefs().iter().filter(|nd| keep(nd)) {
+        if nd.origin != crate::library::nodedef::DefOrigin::Builtin {
+            // The embedded pbr shader interfaces are opaque: the host evaluates them, and
+            // their inputs reach it as they are (`BuildOptions::shader_inputs`).
+            continue;
+        }
         sw.nodedefs += 1;
         let r = catch_unwind(AssertUnwindSafe(|| sweep_nodedef(lib, nd, table, &mut sw)));
         if r.is_err() {
@@ -437,7 +442,11 @@ pub fn run_only(lib: &Library, table: &[Absorbing], keep: impl Fn(&NodeDef) -> b
     }
     // A row names several nodes and inputs; a pair that is not an input of the node is not
     // a claim, but a node no nodedef has is a typo.
-    let swept: Vec<&Arc<NodeDef>> = lib.nodedefs().iter().filter(|nd| keep(nd)).collect();
+    let swept: Vec<&Arc<NodeDef>> = lib
+        .nodedefs()
+        .iter()
+        .filter(|nd| keep(nd) && nd.origin == crate::library::nodedef::DefOrigin::Builtin)
+        .collect();
     let exists = |r: &Absorbing| {
         swept
             .iter()
