@@ -75,6 +75,9 @@ pub mod ir;
 pub mod json;
 pub mod library;
 pub mod ops;
+/// A small CPU path tracer (BVH, next-event estimation with MIS) whose surfaces a host shades.
+#[cfg(feature = "render")]
+pub mod render;
 pub mod resolve;
 pub mod stability;
 pub mod synth;

@@ -148,6 +148,32 @@ enum Cmd {
         #[command(flatten)]
         lib: LibArgs,
     },
+    /// Path-trace a scene file (`mxjit::render::scene` documents the format): each material
+    /// an object uses is compiled once and called at every hit; prints what was loaded and
+    /// compiled against what the documents hold, and the material closures' share of the
+    /// render time. Writes PNG (sRGB) or EXR (linear) by the output's extension.
+    Render {
+        /// The scene file.
+        scene: PathBuf,
+        /// Output image (.png or .exr).
+        #[arg(short, long, default_value = "render.png")]
+        output: PathBuf,
+        /// Samples per pixel (overrides the scene's).
+        #[arg(long)]
+        samples: Option<u32>,
+        /// Random seed (overrides the scene's).
+        #[arg(long)]
+        seed: Option<u64>,
+        /// Worker threads (default: one per core).
+        #[arg(long)]
+        threads: Option<usize>,
+        /// Evaluate materials with the f32 interpreter instead of the JIT (slow; the image
+        /// is the JIT's bit for bit).
+        #[arg(long)]
+        interp: bool,
+        #[command(flatten)]
+        lib: LibArgs,
+    },
     /// Numerical stability: run a table of stiff and extreme single-node cases through the
     /// f64 and f32 interpreters and the JIT, and the special-value sweep of every nodedef
     /// (see `mxjit::stability`); print a table, the sweep's problems and a last line `N
@@ -562,6 +588,72 @@ fn run(cli: Cli) -> Result<ExitCode, mxjit::diag::Error> {
             plot,
             lib,
         } => bench(docs, &modes, points, runs, json, plot, &lib),
+        Cmd::Render {
+            scene,
+            output,
+            samples,
+            seed,
+            threads,
+            interp,
+            lib,
+        } => {
+            use mxjit::render::bind::{self, Engine, Materials};
+            let opts = load_options(&lib);
+            let base = base_library(&lib, &opts)?;
+            let engine = if interp { Engine::Interp } else { Engine::Jit };
+            let mut materials = Materials::new(base, engine, lib.path.clone());
+            let bar = std::io::stderr().is_terminal().then(|| {
+                let bar = ProgressBar::new(0);
+                if let Ok(style) = ProgressStyle::with_template(
+                    "{bar:40} {pos}/{len} tiles, {elapsed} elapsed, {eta} left",
+                ) {
+                    bar.set_style(style);
+                }
+                bar
+            });
+            let progress = |done: usize, all: usize| {
+                if let Some(b) = &bar {
+                    b.set_length(all as u64);
+                    b.set_position(done as u64);
+                }
+            };
+            let ropts = mxjit::render::RenderOptions {
+                threads,
+                samples,
+                seed,
+                progress: Some(&progress),
+            };
+            let (out, summary) = match bind::render_file(&scene, &mut materials, &ropts) {
+                Ok(x) => x,
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    return Ok(ExitCode::FAILURE);
+                }
+            };
+            if let Some(b) = &bar {
+                b.finish_and_clear();
+            }
+            let written = match output.extension().and_then(|e| e.to_str()) {
+                Some("exr") => out.write_exr(&output),
+                _ => out.write_png(&output),
+            };
+            if let Err(e) = written {
+                eprintln!("error: {e}");
+                return Ok(ExitCode::FAILURE);
+            }
+            println!(
+                "rendered {} at {} x {}, {} spp, {} threads, in {:.2} s to {}",
+                scene.display(),
+                out.width,
+                out.height,
+                out.stats.samples_per_pixel,
+                out.stats.threads,
+                out.stats.wall_time.as_secs_f64(),
+                output.display()
+            );
+            println!("{}", bind::summary_line(&summary, &out.stats));
+            Ok(ExitCode::SUCCESS)
+        }
         Cmd::Stability {
             cases,
             json,
