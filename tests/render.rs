@@ -142,6 +142,45 @@ fn a_scene_binding_2_of_20_materials_compiles_2_and_decodes_only_their_textures(
     // colorcorrect samples marbled_paper.png; hextiled's three pebble textures are not read.
     assert_eq!(s.textures_referenced, 4);
     assert_eq!(s.textures_decoded, 1);
-    assert!(s.nodes_compiled < s.nodes_in_documents);
+    assert!(s.nodes_reached > 0 && s.nodes_reached < s.nodes_in_documents / 4);
     assert!(out.stats.shade_calls > 0);
+}
+
+#[test]
+fn a_surface_unlit_material_renders_its_color_exactly() {
+    let dir = std::env::temp_dir().join(format!("mxjit_render_unlit_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("unlit.mtlx"),
+        r#"<?xml version="1.0"?>
+<materialx version="1.39">
+  <surface_unlit name="SR_flat" type="surfaceshader">
+    <input name="emission" type="float" value="0.5" />
+    <input name="emission_color" type="color3" value="0.25, 0.5, 0.75" />
+  </surface_unlit>
+  <surfacematerial name="M_flat" type="material">
+    <input name="surfaceshader" type="surfaceshader" nodename="SR_flat" />
+  </surfacematerial>
+</materialx>
+"#,
+    )
+    .unwrap();
+    let text = "camera position 0 0 3 look_at 0 0 0 fov 30 width 8 height 8\n\
+                samples 3\nseed 1\nenvironment color 1 1 1\n\
+                light quad size 1 1 radiance 9 9 9 translate 0 0 5\n\
+                material flat unlit.mtlx M_flat\n\
+                quad material flat size 10 10\n";
+    for engine in [Engine::Jit, Engine::Interp] {
+        let mut mats = Materials::new(Library::stdlib(), engine, vec![]);
+        let scene = load_scene_str(text, &dir.join("t.scene"), &mut |d: &Path, n: &str| {
+            mats.load(d, n)
+        })
+        .unwrap();
+        let out = render(&scene, &RenderOptions::default());
+        // emission * emission_color, unaffected by the light and the sky.
+        for p in &out.pixels {
+            assert_eq!(*p, [0.125, 0.25, 0.375], "{engine:?}");
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
 }

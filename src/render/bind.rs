@@ -59,7 +59,12 @@ pub struct Summary {
     pub materials_compiled: usize,
     /// Node instances in those documents (top level and in nodegraphs).
     pub nodes_in_documents: usize,
-    /// IR nodes of the compiled materials.
+    /// Document node instances the compiled materials compute (an IR node named by the
+    /// instance or by a node of its nodegraph implementation; folded constants and
+    /// unreached nodes are not counted).
+    pub nodes_reached: usize,
+    /// IR nodes of the compiled materials (stdlib nodegraphs flattened, derivative
+    /// subgraphs of bump and texture nodes included).
     pub nodes_compiled: usize,
     /// Distinct texture file names the documents' `filename` inputs give.
     pub textures_referenced: usize,
@@ -78,6 +83,8 @@ pub struct Materials {
     /// Each document with its library and its texture store (searching the document's
     /// folder, the folders of the files it includes, then the search paths).
     docs: HashMap<PathBuf, (Arc<Document>, Library, Arc<TextureStore>)>,
+    /// Per document, the node instance paths and whether a compiled material reached each.
+    reached: HashMap<PathBuf, HashMap<String, bool>>,
     compiled: HashMap<(PathBuf, String), Arc<dyn Shade>>,
     summary: Summary,
 }
@@ -96,6 +103,7 @@ impl Materials {
             search_paths,
             engine,
             docs: HashMap::new(),
+            reached: HashMap::new(),
             compiled: HashMap::new(),
             summary: Summary::default(),
         }
@@ -120,7 +128,12 @@ impl Materials {
                     e.attr("type") == Some("material") && e.category != "output"
                 })
                 .count();
-            self.summary.nodes_in_documents += crate::resolve::node_instances(&doc).len();
+            let instances = crate::resolve::node_instances(&doc);
+            self.summary.nodes_in_documents += instances.len();
+            self.reached.insert(
+                path.to_path_buf(),
+                instances.iter().map(|id| (doc.path(*id), false)).collect(),
+            );
             self.summary.textures_referenced += texture_names(&doc);
             // An included document's texture names are relative to its own folder.
             let mut search = include_dirs(path, 8);
@@ -159,6 +172,25 @@ impl Materials {
         };
         self.summary.materials_compiled += 1;
         self.summary.nodes_compiled += g.nodes.len();
+        if let Some(r) = self.reached.get_mut(path) {
+            for n in &g.nodes {
+                // `instance/inner...` names a node of an implementation: its instance.
+                let mut name: &str = &n.name;
+                loop {
+                    if let Some(seen) = r.get_mut(name) {
+                        if !*seen {
+                            *seen = true;
+                            self.summary.nodes_reached += 1;
+                        }
+                        break;
+                    }
+                    match name.rfind('/') {
+                        Some(k) => name = &name[..k],
+                        None => break,
+                    }
+                }
+            }
+        }
         self.summary.compile_ms += start.elapsed().as_secs_f64() * 1e3;
         let s: Arc<dyn Shade> = Arc::new(MxShade { kind, eval, layout });
         self.compiled.insert(key, s.clone());
@@ -486,11 +518,12 @@ pub fn summary_line(m: &Summary, stats: &super::RenderStats) -> String {
         0.0
     };
     format!(
-        "documents {}; materials {} in documents, {} compiled; nodes {} in documents, {} compiled; textures {} referenced, {} decoded; compile {:.1} ms; material closures {:.1}% of render time ({} calls, {:.2} M calls/s)",
+        "documents {}; materials {} in documents, {} compiled; nodes {} in documents, {} of them compiled ({} IR nodes); textures {} referenced, {} decoded; compile {:.1} ms; material closures {:.1}% of render time ({} calls, {:.2} M calls/s)",
         m.documents,
         m.materials_in_documents,
         m.materials_compiled,
         m.nodes_in_documents,
+        m.nodes_reached,
         m.nodes_compiled,
         m.textures_referenced,
         m.textures_decoded,
