@@ -415,17 +415,7 @@ impl MxShade {
 
     fn inputs(&self, ctx: &ShadingContext, w: &[f32]) -> SurfaceInputs {
         let l = &self.layout;
-        let mut s = SurfaceInputs {
-            base_color: [0.8; 3],
-            metalness: 0.0,
-            roughness: 0.5,
-            specular: 1.0,
-            ior: 1.5,
-            normal: None,
-            emission: [0.0; 3],
-            opacity: 1.0,
-            unlit: false,
-        };
+        let mut s = SurfaceInputs::default();
         let normal = |name: &str| {
             let n = l.input(w, name);
             (n.len() >= 3).then(|| [n[0], n[1], n[2]])
