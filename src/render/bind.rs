@@ -290,45 +290,62 @@ fn shader_kind(g: &Graph, name: &str) -> Result<Kind, String> {
     })
 }
 
-/// Where each output's words start in the result buffer, by output name.
+/// Where each output's words are in the result buffer: the material's own, and each
+/// shader input's by input name (looked up without allocating, at every hit).
 struct Layout {
-    name: String,
-    offsets: HashMap<String, (usize, usize)>,
+    own: Option<(usize, usize)>,
+    inputs: HashMap<String, (usize, usize)>,
     lanes: usize,
 }
 
 impl Layout {
     /// The compiled material's own layout.
     fn of_slots(slots: &[crate::codegen::OutputSlot], name: &str) -> Layout {
-        Layout {
-            name: name.to_string(),
-            offsets: slots
-                .iter()
-                .map(|s| (s.name.clone(), (s.offset, s.lanes)))
-                .collect(),
-            lanes: slots.iter().map(|s| s.offset + s.lanes).max().unwrap_or(0),
+        Layout::from_words(
+            name,
+            slots.iter().map(|s| (s.name.as_str(), s.offset, s.lanes)),
+        )
+    }
+
+    fn from_words<'a>(
+        name: &str,
+        outputs: impl Iterator<Item = (&'a str, usize, usize)>,
+    ) -> Layout {
+        let prefix = format!("{name}/");
+        let mut l = Layout {
+            own: None,
+            inputs: HashMap::new(),
+            lanes: 0,
+        };
+        for (n, offset, lanes) in outputs {
+            if n == name {
+                l.own = Some((offset, lanes));
+            } else if let Some(input) = n.strip_prefix(&prefix) {
+                l.inputs.insert(input.to_string(), (offset, lanes));
+            }
+            l.lanes = l.lanes.max(offset + lanes);
         }
+        l
     }
 
     /// The same layout computed from the graph (for the interpreter).
     fn of(g: &Graph, name: &str) -> Layout {
-        let mut offsets = HashMap::new();
         let mut at = 0;
-        for o in &g.outputs {
-            let n = words(&o.ty);
-            offsets.insert(o.name.clone(), (at, n));
-            at += n;
-        }
-        Layout {
-            name: name.to_string(),
-            offsets,
-            lanes: at,
-        }
+        let words: Vec<(&str, usize, usize)> = g
+            .outputs
+            .iter()
+            .map(|o| {
+                let n = words(&o.ty);
+                at += n;
+                (o.name.as_str(), at - n, n)
+            })
+            .collect();
+        Layout::from_words(name, words.into_iter())
     }
 
     /// Lanes of the shader input `input` (empty when the graph has no such output).
     fn input<'a>(&self, w: &'a [f32], input: &str) -> &'a [f32] {
-        match self.offsets.get(&format!("{}/{input}", self.name)) {
+        match self.inputs.get(input) {
             Some(&(o, n)) => &w[o..o + n],
             None => &[],
         }
@@ -354,8 +371,8 @@ impl Layout {
 
     /// The material's own words (a computed shader: color then transparency).
     fn own<'a>(&self, w: &'a [f32]) -> &'a [f32] {
-        match self.offsets.get(&self.name) {
-            Some(&(o, n)) => &w[o..o + n],
+        match self.own {
+            Some((o, n)) => &w[o..o + n],
             None => &[],
         }
     }
@@ -386,7 +403,8 @@ fn scale(c: [f32; 3], k: f32) -> [f32; 3] {
 }
 
 impl MxShade {
-    fn words(&self, ctx: &ShadingContext) -> Vec<f32> {
+    /// The interpreter's result words (the JIT's go to a buffer on the stack in `shade`).
+    fn interp_words(&self, ctx: &ShadingContext) -> Vec<f32> {
         match &self.eval {
             Eval::Jit(cm) => {
                 let mut buf = vec![0f32; cm.lanes()];
@@ -493,8 +511,18 @@ impl MxShade {
 
 impl Shade for MxShade {
     fn shade(&self, ctx: &ShadingContext) -> SurfaceInputs {
-        let w = self.words(ctx);
-        self.inputs(ctx, &w)
+        match &self.eval {
+            // No allocation per hit for the usual result sizes.
+            Eval::Jit(cm) if cm.lanes() <= 256 => {
+                let mut buf = [0f32; 256];
+                cm.eval_into(ctx, &mut buf);
+                self.inputs(ctx, &buf[..cm.lanes()])
+            }
+            _ => {
+                let w = self.interp_words(ctx);
+                self.inputs(ctx, &w)
+            }
+        }
     }
 }
 
