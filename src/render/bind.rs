@@ -167,8 +167,8 @@ impl Materials {
             }
         };
         let layout = match &eval {
-            Eval::Jit(cm) => Layout::of_slots(cm.outputs(), name),
-            Eval::Interp(..) => Layout::of(&g, name),
+            Eval::Jit(cm) => Layout::of_slots(cm.outputs(), name, kind),
+            Eval::Interp(..) => Layout::of(&g, name, kind),
         };
         self.summary.materials_compiled += 1;
         self.summary.nodes_compiled += g.nodes.len();
@@ -290,38 +290,126 @@ fn shader_kind(g: &Graph, name: &str) -> Result<Kind, String> {
     })
 }
 
-/// Where each output's words are in the result buffer: the material's own, and each
-/// shader input's by input name (looked up without allocating, at every hit).
+/// Where an output's words are in the result buffer: (offset, lanes).
+type Slot = Option<(usize, usize)>;
+
+// The roles of a shader's inputs in `SurfaceInputs`, indices into `Layout::roles`.
+const BASE_COLOR: usize = 0;
+const BASE_WEIGHT: usize = 1;
+const METALNESS: usize = 2;
+const ROUGHNESS: usize = 3;
+const SPECULAR: usize = 4;
+const IOR: usize = 5;
+const NORMAL: usize = 6;
+const EMISSION_COLOR: usize = 7;
+const EMISSION_WEIGHT: usize = 8;
+const OPACITY: usize = 9;
+const ALPHA_MODE: usize = 10;
+const THRESHOLD: usize = 11;
+const ROLES: usize = 12;
+
+/// The input of each role, per shader ("" where it has none): the table of the module docs.
+fn role_inputs(kind: Kind) -> [&'static str; ROLES] {
+    match kind {
+        Kind::StandardSurface => [
+            "base_color",
+            "base",
+            "metalness",
+            "specular_roughness",
+            "specular",
+            "specular_IOR",
+            "normal",
+            "emission_color",
+            "emission",
+            "opacity",
+            "",
+            "",
+        ],
+        Kind::OpenPbr => [
+            "base_color",
+            "base_weight",
+            "base_metalness",
+            "specular_roughness",
+            "specular_weight",
+            "specular_ior",
+            "geometry_normal",
+            "emission_color",
+            "emission_luminance",
+            "geometry_opacity",
+            "",
+            "",
+        ],
+        Kind::Gltf => [
+            "base_color",
+            "",
+            "metallic",
+            "roughness",
+            "specular",
+            "ior",
+            "normal",
+            "emissive",
+            "emissive_strength",
+            "alpha",
+            "alpha_mode",
+            "alpha_cutoff",
+        ],
+        Kind::UsdPreview => [
+            "diffuseColor",
+            "",
+            "metallic",
+            "roughness",
+            "",
+            "ior",
+            "normal",
+            "emissiveColor",
+            "",
+            "opacity",
+            "",
+            "opacityThreshold",
+        ],
+        Kind::Computed => [""; ROLES],
+    }
+}
+
+/// Where the material's own words and each role's shader input are in the result buffer,
+/// resolved once when the material is compiled (nothing is looked up by name at a hit).
 struct Layout {
-    own: Option<(usize, usize)>,
-    inputs: HashMap<String, (usize, usize)>,
+    own: Slot,
+    roles: [Slot; ROLES],
     lanes: usize,
 }
 
 impl Layout {
     /// The compiled material's own layout.
-    fn of_slots(slots: &[crate::codegen::OutputSlot], name: &str) -> Layout {
+    fn of_slots(slots: &[crate::codegen::OutputSlot], name: &str, kind: Kind) -> Layout {
         Layout::from_words(
             name,
+            kind,
             slots.iter().map(|s| (s.name.as_str(), s.offset, s.lanes)),
         )
     }
 
     fn from_words<'a>(
         name: &str,
+        kind: Kind,
         outputs: impl Iterator<Item = (&'a str, usize, usize)>,
     ) -> Layout {
         let prefix = format!("{name}/");
+        let inputs = role_inputs(kind);
         let mut l = Layout {
             own: None,
-            inputs: HashMap::new(),
+            roles: [None; ROLES],
             lanes: 0,
         };
         for (n, offset, lanes) in outputs {
             if n == name {
                 l.own = Some((offset, lanes));
             } else if let Some(input) = n.strip_prefix(&prefix) {
-                l.inputs.insert(input.to_string(), (offset, lanes));
+                for (role, want) in inputs.iter().enumerate() {
+                    if !want.is_empty() && *want == input {
+                        l.roles[role] = Some((offset, lanes));
+                    }
+                }
             }
             l.lanes = l.lanes.max(offset + lanes);
         }
@@ -329,7 +417,7 @@ impl Layout {
     }
 
     /// The same layout computed from the graph (for the interpreter).
-    fn of(g: &Graph, name: &str) -> Layout {
+    fn of(g: &Graph, name: &str, kind: Kind) -> Layout {
         let mut at = 0;
         let words: Vec<(&str, usize, usize)> = g
             .outputs
@@ -340,30 +428,30 @@ impl Layout {
                 (o.name.as_str(), at - n, n)
             })
             .collect();
-        Layout::from_words(name, words.into_iter())
+        Layout::from_words(name, kind, words.into_iter())
     }
 
-    /// Lanes of the shader input `input` (empty when the graph has no such output).
-    fn input<'a>(&self, w: &'a [f32], input: &str) -> &'a [f32] {
-        match self.inputs.get(input) {
-            Some(&(o, n)) => &w[o..o + n],
+    /// Lanes of the input in `role` (empty when the shader has none).
+    fn input<'a>(&self, w: &'a [f32], role: usize) -> &'a [f32] {
+        match self.roles[role] {
+            Some((o, n)) => &w[o..o + n],
             None => &[],
         }
     }
 
-    fn f(&self, w: &[f32], input: &str, default: f32) -> f32 {
-        self.input(w, input).first().copied().unwrap_or(default)
+    fn f(&self, w: &[f32], role: usize, default: f32) -> f32 {
+        self.input(w, role).first().copied().unwrap_or(default)
     }
 
-    fn int(&self, w: &[f32], input: &str, default: i32) -> i32 {
-        self.input(w, input)
+    fn int(&self, w: &[f32], role: usize, default: i32) -> i32 {
+        self.input(w, role)
             .first()
             .map(|x| x.to_bits() as i32)
             .unwrap_or(default)
     }
 
-    fn v3(&self, w: &[f32], input: &str, default: [f32; 3]) -> [f32; 3] {
-        match self.input(w, input) {
+    fn v3(&self, w: &[f32], role: usize, default: [f32; 3]) -> [f32; 3] {
+        match self.input(w, role) {
             [a, b, c, ..] => [*a, *b, *c],
             _ => default,
         }
@@ -434,66 +522,69 @@ impl MxShade {
     fn inputs(&self, ctx: &ShadingContext, w: &[f32]) -> SurfaceInputs {
         let l = &self.layout;
         let mut s = SurfaceInputs::default();
-        let normal = |name: &str| {
-            let n = l.input(w, name);
+        let normal = || {
+            let n = l.input(w, NORMAL);
             (n.len() >= 3).then(|| [n[0], n[1], n[2]])
         };
         match self.kind {
             Kind::StandardSurface => {
-                s.base_color = scale(l.v3(w, "base_color", [0.8; 3]), l.f(w, "base", 1.0));
-                s.metalness = l.f(w, "metalness", 0.0);
-                s.roughness = l.f(w, "specular_roughness", 0.2);
-                s.specular = l.f(w, "specular", 1.0);
-                s.ior = l.f(w, "specular_IOR", 1.5);
-                s.normal = normal("normal");
-                s.emission = scale(l.v3(w, "emission_color", [1.0; 3]), l.f(w, "emission", 0.0));
-                let o = l.v3(w, "opacity", [1.0; 3]);
+                s.base_color = scale(l.v3(w, BASE_COLOR, [0.8; 3]), l.f(w, BASE_WEIGHT, 1.0));
+                s.metalness = l.f(w, METALNESS, 0.0);
+                s.roughness = l.f(w, ROUGHNESS, 0.2);
+                s.specular = l.f(w, SPECULAR, 1.0);
+                s.ior = l.f(w, IOR, 1.5);
+                s.normal = normal();
+                s.emission = scale(
+                    l.v3(w, EMISSION_COLOR, [1.0; 3]),
+                    l.f(w, EMISSION_WEIGHT, 0.0),
+                );
+                let o = l.v3(w, OPACITY, [1.0; 3]);
                 s.opacity = (o[0] + o[1] + o[2]) / 3.0;
             }
             Kind::OpenPbr => {
-                s.base_color = scale(l.v3(w, "base_color", [0.8; 3]), l.f(w, "base_weight", 1.0));
-                s.metalness = l.f(w, "base_metalness", 0.0);
-                s.roughness = l.f(w, "specular_roughness", 0.3);
-                s.specular = l.f(w, "specular_weight", 1.0);
-                s.ior = l.f(w, "specular_ior", 1.5);
-                s.normal = normal("geometry_normal");
+                s.base_color = scale(l.v3(w, BASE_COLOR, [0.8; 3]), l.f(w, BASE_WEIGHT, 1.0));
+                s.metalness = l.f(w, METALNESS, 0.0);
+                s.roughness = l.f(w, ROUGHNESS, 0.3);
+                s.specular = l.f(w, SPECULAR, 1.0);
+                s.ior = l.f(w, IOR, 1.5);
+                s.normal = normal();
                 s.emission = scale(
-                    l.v3(w, "emission_color", [1.0; 3]),
-                    l.f(w, "emission_luminance", 0.0) / 1000.0,
+                    l.v3(w, EMISSION_COLOR, [1.0; 3]),
+                    l.f(w, EMISSION_WEIGHT, 0.0) / 1000.0,
                 );
-                s.opacity = l.f(w, "geometry_opacity", 1.0);
+                s.opacity = l.f(w, OPACITY, 1.0);
             }
             Kind::Gltf => {
-                s.base_color = l.v3(w, "base_color", [1.0; 3]);
-                s.metalness = l.f(w, "metallic", 1.0);
-                s.roughness = l.f(w, "roughness", 1.0);
-                s.specular = l.f(w, "specular", 1.0);
-                s.ior = l.f(w, "ior", 1.5);
-                s.normal = normal("normal");
+                s.base_color = l.v3(w, BASE_COLOR, [1.0; 3]);
+                s.metalness = l.f(w, METALNESS, 1.0);
+                s.roughness = l.f(w, ROUGHNESS, 1.0);
+                s.specular = l.f(w, SPECULAR, 1.0);
+                s.ior = l.f(w, IOR, 1.5);
+                s.normal = normal();
                 s.emission = scale(
-                    l.v3(w, "emissive", [0.0; 3]),
-                    l.f(w, "emissive_strength", 1.0),
+                    l.v3(w, EMISSION_COLOR, [0.0; 3]),
+                    l.f(w, EMISSION_WEIGHT, 1.0),
                 );
-                let alpha = l.f(w, "alpha", 1.0);
-                s.opacity = match l.int(w, "alpha_mode", 0) {
-                    1 => (alpha >= l.f(w, "alpha_cutoff", 0.5)) as u8 as f32,
+                let alpha = l.f(w, OPACITY, 1.0);
+                s.opacity = match l.int(w, ALPHA_MODE, 0) {
+                    1 => (alpha >= l.f(w, THRESHOLD, 0.5)) as u8 as f32,
                     2 => alpha,
                     _ => 1.0,
                 };
             }
             Kind::UsdPreview => {
-                s.base_color = l.v3(w, "diffuseColor", [0.18; 3]);
-                s.metalness = l.f(w, "metallic", 0.0);
-                s.roughness = l.f(w, "roughness", 0.5);
+                s.base_color = l.v3(w, BASE_COLOR, [0.18; 3]);
+                s.metalness = l.f(w, METALNESS, 0.0);
+                s.roughness = l.f(w, ROUGHNESS, 0.5);
                 s.specular = 1.0;
-                s.ior = l.f(w, "ior", 1.5);
+                s.ior = l.f(w, IOR, 1.5);
                 // A tangent-space normal: (T, B, N) of the hit.
-                let t = l.v3(w, "normal", [0.0, 0.0, 1.0]);
+                let t = l.v3(w, NORMAL, [0.0, 0.0, 1.0]);
                 let (tw, bw, nw) = (ctx.tangent_world, ctx.bitangent_world, ctx.normal_world);
                 s.normal = Some([0, 1, 2].map(|k| tw[k] * t[0] + bw[k] * t[1] + nw[k] * t[2]));
-                s.emission = l.v3(w, "emissiveColor", [0.0; 3]);
-                let o = l.f(w, "opacity", 1.0);
-                let th = l.f(w, "opacityThreshold", 0.0);
+                s.emission = l.v3(w, EMISSION_COLOR, [0.0; 3]);
+                let o = l.f(w, OPACITY, 1.0);
+                let th = l.f(w, THRESHOLD, 0.0);
                 s.opacity = if th > 0.0 && o < th { 0.0 } else { o };
             }
             Kind::Computed => {
