@@ -88,6 +88,9 @@ pub struct BakeOptions {
     pub quad: bool,
     /// IR build options.
     pub build: BuildOptions,
+    /// The instruction set the JIT compiles for ([`crate::codegen::Isa`]; the results are
+    /// the same bits with either).
+    pub isa: crate::codegen::Isa,
 }
 
 impl Default for BakeOptions {
@@ -99,6 +102,7 @@ impl Default for BakeOptions {
             threads: 0,
             quad: true,
             build: BuildOptions::default(),
+            isa: crate::codegen::Isa::Host,
         }
     }
 }
@@ -277,7 +281,10 @@ fn bake_one(
             let cm = match crate::texture::bind(&g, store)
                 .map_err(|e| e.to_string())
                 .and_then(|b| {
-                    CompiledMaterial::compile_bound(&g, opt, &b).map_err(|e| e.to_string())
+                    crate::codegen::with_isa(opts.isa, || {
+                        CompiledMaterial::compile_bound(&g, opt, &b)
+                    })
+                    .map_err(|e| e.to_string())
                 }) {
                 Ok(c) => c,
                 Err(e) => return failed(path, ty, format!("error: {e}")),

@@ -70,6 +70,8 @@ pub mod diag;
 pub mod diff;
 pub mod document;
 pub mod front;
+#[cfg(feature = "fuzzing")]
+pub mod fuzzing;
 pub mod interp;
 pub mod ir;
 pub mod json;

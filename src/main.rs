@@ -81,6 +81,10 @@ enum Cmd {
         /// Threads (default: one per core).
         #[arg(long)]
         threads: Option<usize>,
+        /// The instruction set the JIT compiles for: host (every feature of this CPU) or
+        /// baseline (x86-64: SSE2 only). The images are the same bits.
+        #[arg(long, default_value = "host")]
+        isa: String,
         /// Screen derivatives: quad (differences across 2 x 2 pixel quads, as a GPU and the
         /// reference's bakes have them) or forward (to the next pixel right and down).
         #[arg(long, default_value = "quad")]
@@ -449,10 +453,19 @@ fn run(cli: Cli) -> Result<ExitCode, mxjit::diag::Error> {
             format,
             engine,
             threads,
+            isa,
             derivatives,
             no_color_management,
             lib,
         } => {
+            let isa = match isa.as_str() {
+                "host" => mxjit::codegen::Isa::Host,
+                "baseline" => mxjit::codegen::Isa::Baseline,
+                other => {
+                    eprintln!("error: --isa {other}: expected host or baseline");
+                    return Ok(ExitCode::FAILURE);
+                }
+            };
             let Some((width, height)) = parse_size(&size) else {
                 eprintln!("error: --size {size}: expected N or WxH (1 to 65536)");
                 return Ok(ExitCode::FAILURE);
@@ -489,6 +502,7 @@ fn run(cli: Cli) -> Result<ExitCode, mxjit::diag::Error> {
                     color_management: !no_color_management,
                     ..Default::default()
                 },
+                isa,
             };
             let bar = if std::io::stdout().is_terminal() && width * height >= 1 << 16 {
                 let bar = ProgressBar::new((paths.len() * height) as u64);

@@ -8,7 +8,9 @@
 
 use std::sync::Arc;
 
-pub use mxjit_runtime::texture::{Binding, Frames, Sampler, Stats, StoreOptions, TextureStore};
+pub use mxjit_runtime::texture::{
+    Binding, Frames, Limits, Sampler, Stats, StoreOptions, TextureStore,
+};
 
 use mxjit_runtime::texture::{Address, Filter};
 

@@ -17,7 +17,8 @@ pub struct LoadOptions {
     pub search_paths: Vec<PathBuf>,
     /// Also search the folders in `MATERIALX_SEARCH_PATH` (after `search_paths`).
     pub use_env_search_path: bool,
-    /// Largest accepted file, in bytes.
+    /// Largest accepted document, in bytes: each file read (the document and each of its
+    /// includes), and the text given to [`load_str`].
     pub max_file_bytes: u64,
     /// Deepest include chain.
     pub max_include_depth: usize,
@@ -65,6 +66,23 @@ pub fn load_file(path: &Path, opts: &LoadOptions) -> Result<Document> {
 
 /// Loads a document from text; includes resolve against the current folder and the search paths.
 pub fn load_str(text: &str, name: &str, opts: &LoadOptions) -> Result<Document> {
+    if text.len() as u64 > opts.max_file_bytes {
+        let span = Span {
+            file: Arc::from(name),
+            line: 1,
+            col: 1,
+        };
+        return Err(Diagnostic::new(
+            span,
+            "",
+            format!(
+                "the document is {} bytes, more than the limit of {} bytes (LoadOptions::max_file_bytes)",
+                text.len(),
+                opts.max_file_bytes
+            ),
+        )
+        .into());
+    }
     let mut chain = vec![];
     load_text(text, Arc::from(name), None, opts, &mut chain)
 }
@@ -92,7 +110,7 @@ fn read_text(
             span,
             "",
             format!(
-                "{} is {} bytes, more than the limit of {} bytes",
+                "{} is {} bytes, more than the limit of {} bytes (LoadOptions::max_file_bytes)",
                 path.display(),
                 meta.len(),
                 opts.max_file_bytes
@@ -282,7 +300,7 @@ fn merge_includes(
                 e.attr_span("href").clone(),
                 "xi:include",
                 format!(
-                    "include depth exceeds the limit of {}",
+                    "include depth exceeds the limit of {} (LoadOptions::max_include_depth)",
                     opts.max_include_depth
                 ),
             )

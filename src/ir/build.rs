@@ -393,7 +393,7 @@ impl<'a> Builder<'a> {
                 crate::diag::Span::builtin(),
                 name,
                 format!(
-                    "the graph has more than {} nodes (the limit)",
+                    "the graph has more than {} nodes (the limit, BuildOptions::max_nodes)",
                     self.opts.max_nodes
                 ),
             ));
@@ -427,7 +427,11 @@ impl<'a> Builder<'a> {
                 stack.pop();
                 continue;
             }
-            match self.step(&w)? {
+            let stepped = match self.step(&w) {
+                Ok(r) => r,
+                Err(d) => return Err(self.place(d, &w)),
+            };
+            match stepped {
                 Ok(h) => {
                     self.done.insert(w.clone(), h);
                     self.visiting.remove(&w);
@@ -458,6 +462,20 @@ impl<'a> Builder<'a> {
         self.done.get(&root).copied().ok_or_else(|| {
             Diagnostic::new(crate::diag::Span::builtin(), "", "internal: unbuilt output")
         })
+    }
+
+    /// An error raised where no element was at hand (a limit of [`BuildOptions`]) placed at
+    /// the element `w` builds.
+    fn place(&self, d: Diagnostic, w: &Want) -> Diagnostic {
+        if &*d.span.file != "<builtin>" {
+            return d;
+        }
+        let (s, e) = match w {
+            Want::Node(s, e, _) | Want::Port(s, e) => (*s, *e),
+        };
+        let mut placed = self.diag(s, e, d.message);
+        placed.notes.extend(d.notes);
+        placed
     }
 
     fn want_label(&self, w: &Want) -> String {
@@ -973,7 +991,7 @@ impl<'a> Builder<'a> {
                 scope,
                 elem,
                 format!(
-                    "nodegraph instances nest deeper than {} (the limit)",
+                    "nodegraph instances nest deeper than {} (the limit, BuildOptions::max_nesting)",
                     self.opts.max_nesting
                 ),
             ));

@@ -6,6 +6,7 @@ pub mod hextile;
 pub mod sample;
 pub mod store;
 
+pub use decode::Limits;
 pub use sample::{Address, Filter, Sampler, Texels, Texture};
 pub use store::{
     image_frame, Binding, EndAction, Frames, PathError, Stats, StoreOptions, TextureStore,

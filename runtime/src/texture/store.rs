@@ -22,7 +22,7 @@ use super::decode::{self, Limits};
 use super::sample::Texture;
 
 /// How the store finds and reads files.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 pub struct StoreOptions {
     /// Folders searched after the document's folder; they are also allowed roots.
     pub search_paths: Vec<PathBuf>,
@@ -30,6 +30,25 @@ pub struct StoreOptions {
     pub allow_any_path: bool,
     /// Size limits checked before a file's pixels are allocated.
     pub limits: Limits,
+    /// Most bytes of texel data the store holds, all files together, counting each file's
+    /// full mip chain (4/3 of its level 0) from the moment it decodes. A file that would go
+    /// beyond it is not kept: its lookups give the node's default and the store records a
+    /// warning that names the file and the limit. Before decoding, a file with more texels
+    /// than could fit (at one byte per texel) is refused without allocating its pixels.
+    pub max_total_bytes: u64,
+}
+
+impl Default for StoreOptions {
+    /// No search paths, paths confined to the roots, [`Limits::default`], and 8 GiB of
+    /// texel data at most.
+    fn default() -> Self {
+        StoreOptions {
+            search_paths: vec![],
+            allow_any_path: false,
+            limits: Limits::default(),
+            max_total_bytes: 8 << 30,
+        }
+    }
 }
 
 /// Counters of what the store has done (see [`TextureStore::stats`]).
@@ -108,6 +127,8 @@ pub struct TextureStore {
     opened: AtomicU64,
     decoded: AtomicU64,
     failed: AtomicU64,
+    /// Bytes reserved against [`StoreOptions::max_total_bytes`] by the files decoded so far.
+    reserved: AtomicU64,
     warnings: Mutex<Vec<String>>,
 }
 
@@ -248,6 +269,7 @@ impl TextureStore {
             opened: AtomicU64::new(0),
             decoded: AtomicU64::new(0),
             failed: AtomicU64::new(0),
+            reserved: AtomicU64::new(0),
             warnings: Mutex::new(vec![]),
         })
     }
@@ -307,8 +329,25 @@ impl TextureStore {
         slot.tex
             .get_or_init(|| {
                 self.opened.fetch_add(1, Ordering::Relaxed);
-                let r = decode::decode_file(&slot.path, &slot.layer, &self.opts.limits)
-                    .map_err(|e| e.to_string())
+                // What is left of the memory budget bounds the texels of this file (at the
+                // least one byte each, with 4/3 of that for the mip chain).
+                let left = self
+                    .opts
+                    .max_total_bytes
+                    .saturating_sub(self.reserved.load(Ordering::Relaxed));
+                let limits = Limits {
+                    max_texels: self.opts.limits.max_texels.min(left / 4 * 3),
+                    ..self.opts.limits
+                };
+                let r = decode::decode_file(&slot.path, &slot.layer, &limits)
+                    .map_err(|e| match e {
+                        decode::DecodeError::TooLarge { width, height }
+                            if self.opts.limits.check(width, height).is_ok() =>
+                        {
+                            self.over_budget(width * height, left)
+                        }
+                        e => e.to_string(),
+                    })
                     .and_then(|img| {
                         // 8- and 16-bit files keep their integers (v / 255 and v / 65535
                         // round back exactly).
@@ -334,7 +373,8 @@ impl TextureStore {
                             texels,
                         )
                         .ok_or_else(|| "the decoded image is empty".to_string())
-                    });
+                    })
+                    .and_then(|t| self.reserve(&t).map(|()| t));
                 match r {
                     Ok(t) => {
                         self.decoded.fetch_add(1, Ordering::Relaxed);
@@ -356,6 +396,32 @@ impl TextureStore {
                 }
             })
             .as_ref()
+    }
+
+    /// Reserves a decoded texture's bytes (level 0 and a full mip chain) against
+    /// [`StoreOptions::max_total_bytes`], or says why it does not fit.
+    fn reserve(&self, t: &Texture) -> Result<(), String> {
+        let need = (t.bytes() as u64).saturating_mul(4).div_ceil(3);
+        let limit = self.opts.max_total_bytes;
+        self.reserved
+            .fetch_update(Ordering::AcqRel, Ordering::Acquire, |held| {
+                held.checked_add(need).filter(|&n| n <= limit)
+            })
+            .map(|_| ())
+            .map_err(|held| {
+                format!(
+                    "the texture memory limit is reached: this file needs {need} bytes with its \
+                     mip levels and the store holds {held} of its {limit} (StoreOptions::max_total_bytes)"
+                )
+            })
+    }
+
+    fn over_budget(&self, texels: u64, left: u64) -> String {
+        format!(
+            "the texture memory limit is reached: this file's {texels} texels do not fit in the \
+             {left} bytes left of {} (StoreOptions::max_total_bytes)",
+            self.opts.max_total_bytes
+        )
     }
 
     /// Binds a texture node's `file` (and `layer`) for a document in `base_dir`. Opens
