@@ -34,6 +34,7 @@ use crate::ir::{self, BuildOptions, Request};
 use crate::library::nodedef::{NodeDef, PortDef};
 use crate::library::{Impl, Library};
 use crate::ops::Op;
+use crate::synth::{output_tag, port, split_menu};
 use crate::texture::{self, TextureStore};
 use crate::types::{Type, Value};
 use mxjit_runtime::ShadingContext;
@@ -211,18 +212,6 @@ fn one_node_doc(nd: &NodeDef) -> String {
     t
 }
 
-fn port<'a>(nd: &NodeDef, out: &'a str) -> Option<&'a str> {
-    (nd.outputs.len() > 1).then_some(out)
-}
-
-fn output_tag(k: usize, ty: &Type, node: &str, port: Option<&str>) -> String {
-    let port = port.map(|p| format!(" output=\"{p}\"")).unwrap_or_default();
-    format!(
-        "<output name=\"o{k}\" type=\"{}\" nodename=\"{node}\"{port} />",
-        ty.name()
-    )
-}
-
 /// Geometry the random nodes can read: name, element text, type.
 const GEOMETRY: &[(&str, &str, &str)] = &[
     ("g_uv", "<texcoord name=\"g_uv\" type=\"vector2\" />", "vector2"),
@@ -304,13 +293,6 @@ fn i32_value(u: &mut Unstructured) -> ArbResult<i32> {
         0 => *u.choose(&[0, 1, -1, 2, 3, i32::MIN, i32::MAX])?,
         _ => u.int_in_range(-4..=12)?,
     })
-}
-
-fn split_menu(s: &str) -> Vec<&str> {
-    s.split(',')
-        .map(str::trim)
-        .filter(|s| !s.is_empty())
-        .collect()
 }
 
 const SPACES: &[&str] = &["model", "object", "world"];

@@ -1,4 +1,31 @@
-//! Synthetic documents of any size, for benchmarks and scale tests.
+//! Synthetic documents of any size, for benchmarks and scale tests, and the pieces that
+//! random-document generators (tests/jit_random.rs, `mxjit::fuzzing`) write with.
+
+use crate::library::nodedef::NodeDef;
+use crate::types::Type;
+
+/// The `output` attribute a connection to output `out` of `nd` needs: `None` when `nd` has
+/// one output.
+pub fn port<'a>(nd: &NodeDef, out: &'a str) -> Option<&'a str> {
+    (nd.outputs.len() > 1).then_some(out)
+}
+
+/// `<output name="o<k>" type=".." nodename="<node>" [output="<port>"] />`.
+pub fn output_tag(k: usize, ty: &Type, node: &str, port: Option<&str>) -> String {
+    let port = port.map(|p| format!(" output=\"{p}\"")).unwrap_or_default();
+    format!(
+        "<output name=\"o{k}\" type=\"{}\" nodename=\"{node}\"{port} />",
+        ty.name()
+    )
+}
+
+/// The entries of an `enum` or `enumvalues` list, trimmed, empty ones dropped.
+pub fn split_menu(s: &str) -> Vec<&str> {
+    s.split(',')
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .collect()
+}
 
 /// A chain of `n` add nodes: add_i = add_{i-1} + texcoord.x, so nothing folds.
 pub fn chain_doc(n: usize) -> String {

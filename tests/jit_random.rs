@@ -32,6 +32,7 @@ use mxjit::ir::{self, Request};
 use mxjit::library::nodedef::NodeDef;
 use mxjit::library::{is_closure, Impl, Library};
 use mxjit::ops::Op;
+use mxjit::synth::{output_tag, port, split_menu};
 use mxjit::types::{Type, Value};
 use mxjit_runtime::context::{GeomProp, GeomPropValue};
 use mxjit_runtime::ShadingContext;
@@ -124,19 +125,6 @@ fn open_tag(nd: &NodeDef, name: &str) -> String {
         nd.node,
         ty.name(),
         nd.name
-    )
-}
-
-/// The `output` attribute a connection to output `out` of `nd` needs.
-fn port<'a>(nd: &NodeDef, out: &'a str) -> Option<&'a str> {
-    (nd.outputs.len() > 1).then_some(out)
-}
-
-fn output_tag(k: usize, ty: &Type, node: &str, port: Option<&str>) -> String {
-    let port = port.map(|p| format!(" output=\"{p}\"")).unwrap_or_default();
-    format!(
-        "<output name=\"o{k}\" type=\"{}\" nodename=\"{node}\"{port} />",
-        ty.name()
     )
 }
 
@@ -475,13 +463,6 @@ fn fmt_f32(x: f32) -> String {
     // Debug is the shortest text that parses back to the same bits ("-0.0", "1e-45", "inf",
     // "NaN").
     format!("{x:?}")
-}
-
-fn split_menu(s: &str) -> Vec<&str> {
-    s.split(',')
-        .map(str::trim)
-        .filter(|s| !s.is_empty())
-        .collect()
 }
 
 /// The value text of a constant for an input, or `None` to leave the input to its default.
