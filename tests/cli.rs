@@ -266,6 +266,25 @@ fn bake_writes_the_oracle_layout_with_the_bake_convention() {
     let uv = image::open(out.join("ng__uv.png")).unwrap().to_rgba8();
     // Texel (0, 0) has uv (0.125, 0.875): linear, 32 and 223 of 255.
     assert_eq!(uv.get_pixel(0, 0).0, [32, 223, 0, 255]);
+    // The baseline ISA gives the host ISA's bits; an unknown ISA is an error.
+    let out = dir.join("baseline");
+    let (ok, _, stderr) = mxjit(&[
+        "bake",
+        doc.to_str().unwrap(),
+        "--size",
+        "8x4",
+        "--isa",
+        "baseline",
+        "--outdir",
+        out.to_str().unwrap(),
+    ]);
+    assert!(ok, "{stderr}");
+    assert_eq!(read_rgba(&out.join("ng__noise.exr")).2, bakes[0]);
+    let (ok, _, stderr) = mxjit(&["bake", doc.to_str().unwrap(), "--isa", "avx512"]);
+    assert!(
+        !ok && stderr.contains("--isa avx512: expected host or baseline"),
+        "{stderr}"
+    );
     // The JIT and the f32 interpreter agree bit for bit; f64 is close.
     assert_eq!(bakes[0], bakes[1]);
     for (a, b) in bakes[1].iter().zip(&bakes[2]) {
