@@ -14,19 +14,20 @@
 //!   to their defaults, set to valid or malformed values, connected to earlier nodes of any
 //!   type, kept as run-time parameters, bound to interface names that may not exist; inside
 //!   a nodegraph or at the top level, sometimes behind a functional nodegraph. What builds is
-//!   compiled (both optimisation levels) and evaluated at a random shading point; errors
-//!   must carry a position as in [`loader`].
+//!   compiled (`OptLevel` none, speed or fast; the host or the baseline ISA) and evaluated at
+//!   a random shading point by the JIT and the interpreter; errors must carry a position as
+//!   in [`loader`].
 //! - [`differential`]: a well-typed random graph of native ops (no texture or convolution
-//!   nodes) fed from the geometry, and random shading points: the JIT must give the f32
-//!   interpreter's bits (NaN equals NaN) for every output, before and after its run-time
-//!   parameters change.
+//!   nodes) fed from the geometry, and random shading points: the JIT (none or speed, host or
+//!   baseline ISA) must give the f32 interpreter's bits (NaN equals NaN) for every output,
+//!   before and after its run-time parameters change.
 
 use std::fmt::Write as _;
 use std::sync::{Arc, OnceLock};
 
 use arbitrary::{Result as ArbResult, Unstructured};
 
-use crate::codegen::{CompiledMaterial, OptLevel};
+use crate::codegen::{with_isa, CompiledMaterial, Isa, OptLevel};
 use crate::diag;
 use crate::front::{self, LoadOptions};
 use crate::interp::Interp;
@@ -62,18 +63,14 @@ fn build_options(params: Vec<String>, fold: bool) -> BuildOptions {
     }
 }
 
-/// A texture store that may open nothing outside the working folder's `fuzz-textures`
-/// (which does not exist): texture nodes bind, fail to decode and give their defaults.
+/// A fresh texture store (one per input, so nothing carries over between inputs) that may
+/// open nothing outside the working folder's `fuzz-textures` (which does not exist): texture
+/// nodes bind, fail to decode and give their defaults.
 fn store() -> Arc<TextureStore> {
-    static STORE: OnceLock<Arc<TextureStore>> = OnceLock::new();
-    STORE
-        .get_or_init(|| {
-            TextureStore::new(texture::StoreOptions {
-                search_paths: vec!["fuzz-textures".into()],
-                ..Default::default()
-            })
-        })
-        .clone()
+    TextureStore::new(texture::StoreOptions {
+        search_paths: vec!["fuzz-textures".into()],
+        ..Default::default()
+    })
 }
 
 /// The library, built once per process.
@@ -87,9 +84,10 @@ fn stdlib() -> &'static Library {
 fn check_error(e: &diag::Error, text: &str) {
     for d in &e.diagnostics {
         let file = &*d.span.file;
-        let placed = (file == FILE && d.span.line >= 1) || file == "<builtin>";
+        // The built-in library and its texture graphs have spans of their own.
+        let placed = (file == FILE && d.span.line >= 1) || file.starts_with("<builtin");
         assert!(
-            placed && !d.message.is_empty(),
+            placed && !d.message.is_empty() && !d.message.starts_with("internal"),
             "a diagnostic without a position: {d}\n--- document ---\n{text}"
         );
     }
@@ -667,10 +665,13 @@ pub fn compile(data: &[u8]) -> Reached {
         return Reached::Nothing;
     };
     let fold = u.arbitrary().unwrap_or(true);
-    let opt = if u.arbitrary().unwrap_or(false) {
-        OptLevel::Speed
+    let opt = *u
+        .choose(&[OptLevel::None, OptLevel::Speed, OptLevel::Fast])
+        .unwrap_or(&OptLevel::Speed);
+    let isa = if u.ratio(1, 4).unwrap_or(false) {
+        Isa::Baseline
     } else {
-        OptLevel::None
+        Isa::Host
     };
     let req = if u.arbitrary().unwrap_or(false) {
         Request::All
@@ -688,7 +689,7 @@ pub fn compile(data: &[u8]) -> Reached {
         }
     };
     let ctx = random_context(&mut u).unwrap_or_default();
-    match CompiledMaterial::compile_bound(&g, opt, &bound) {
+    match with_isa(isa, || CompiledMaterial::compile_bound(&g, opt, &bound)) {
         Ok(cm) => {
             let mut buf = vec![0f32; cm.lanes()];
             cm.eval_into(&ctx, &mut buf);
@@ -742,6 +743,11 @@ pub fn differential(data: &[u8]) -> usize {
     } else {
         OptLevel::None
     };
+    let isa = if u.ratio(1, 4).unwrap_or(false) {
+        Isa::Baseline
+    } else {
+        Isa::Host
+    };
     let req = Request::Paths(doc.outputs.clone());
     let g = front_to_ir(&doc.text, &req, &build_options(doc.params.clone(), fold))
         .unwrap_or_else(|| panic!("a typed random document does not build:\n{}", doc.text));
@@ -749,7 +755,7 @@ pub fn differential(data: &[u8]) -> usize {
         return 0;
     };
     let mut compared = 0;
-    let mut cm = CompiledMaterial::compile(&g, opt)
+    let mut cm = with_isa(isa, || CompiledMaterial::compile(&g, opt))
         .unwrap_or_else(|e| panic!("JIT compile error {e}\n--- document ---\n{}", doc.text));
     let mut buf = vec![0f32; cm.lanes()];
     let points = u.int_in_range(1..=4).unwrap_or(1);
@@ -770,8 +776,26 @@ pub fn differential(data: &[u8]) -> usize {
             let ctx = random_context(&mut u).unwrap_or_default();
             cm.eval_into(&ctx, &mut buf);
             let want = it.eval(&ctx);
+            assert_eq!(
+                cm.outputs().len(),
+                want.len(),
+                "output counts\n{}",
+                doc.text
+            );
             for (slot, w) in cm.outputs().iter().zip(&want) {
-                let Some(w) = w.output_words() else { continue };
+                // A value-less shader (Null) is six zero words in the JIT's layout.
+                let words = w.output_words().or_else(|| {
+                    w.lanes_f64(&slot.ty)
+                        .map(|l| l.into_iter().map(|x| x as f32).collect())
+                });
+                let Some(w) = words else {
+                    assert_eq!(
+                        slot.lanes, 0,
+                        "{} ({}) has no words in the interpreter: {w:?}",
+                        slot.name, slot.ty
+                    );
+                    continue;
+                };
                 let got = &buf[slot.offset..slot.offset + slot.lanes];
                 assert!(
                     got.len() == w.len() && got.iter().zip(&w).all(|(a, b)| same(*a, *b)),

@@ -69,6 +69,9 @@ fn document_size() {
     let e = load_file(&dir.join("big.mtlx"), &opts).unwrap_err();
     let msg = placed(&e, "big.mtlx");
     assert!(msg.contains("more than the limit of 100 bytes"), "{msg}");
+    // Not a regular file: refused before reading (a device would never end).
+    let e = load_file(Path::new("/dev/zero"), &LoadOptions::default()).unwrap_err();
+    assert!(e.to_string().contains("not a regular file"), "{e}");
     std::fs::write(
         dir.join("top.mtlx"),
         "<?xml version=\"1.0\"?>\n<materialx version=\"1.39\">\n  <xi:include href=\"big.mtlx\" />\n</materialx>\n",
@@ -119,6 +122,38 @@ fn include_depth() {
         "{msg}"
     );
     assert!(msg.contains("(at xi:include)"), "{msg}");
+}
+
+#[test]
+fn include_count() {
+    // Each file includes the next one twice: 2 + 4 + ... + 2^13 = 16382 reads without a
+    // limit on the total.
+    let dir = tmp("bomb");
+    let depth = 13;
+    for i in 0..=depth {
+        let body = if i < depth {
+            format!(
+                "  <xi:include href=\"b{0}.mtlx\" />\n  <xi:include href=\"b{0}.mtlx\" />\n",
+                i + 1
+            )
+        } else {
+            "  <constant name=\"c\" type=\"float\" />\n".to_string()
+        };
+        std::fs::write(
+            dir.join(format!("b{i}.mtlx")),
+            format!("<?xml version=\"1.0\"?>\n<materialx version=\"1.39\">\n{body}</materialx>\n"),
+        )
+        .unwrap();
+    }
+    let e = load_file(&dir.join("b0.mtlx"), &LoadOptions::default()).unwrap_err();
+    let msg = placed(&e, ".mtlx");
+    assert!(msg.contains("more than 4096 includes in one load"), "{msg}");
+    assert!(msg.contains("max_includes"), "{msg}");
+    let opts = LoadOptions {
+        max_includes: 1 << 15,
+        ..Default::default()
+    };
+    assert!(load_file(&dir.join("b0.mtlx"), &opts).is_ok());
 }
 
 #[test]
@@ -178,6 +213,15 @@ fn write_png(path: &Path, w: u32, h: u32) {
 
 /// Each output of `doc` evaluated once through `store`.
 fn eval_images(doc: &str, n: usize, store: &Arc<TextureStore>) -> Vec<Vec<f32>> {
+    eval_images_at(doc, n, store, &ShadingContext::bake(0.5, 0.5))
+}
+
+fn eval_images_at(
+    doc: &str,
+    n: usize,
+    store: &Arc<TextureStore>,
+    ctx: &ShadingContext,
+) -> Vec<Vec<f32>> {
     let doc = Arc::new(load_str(doc, "tex.mtlx", &LoadOptions::default()).unwrap());
     let lib = Library::stdlib().for_document(&doc).unwrap();
     let paths: Vec<String> = (0..n).map(|i| format!("o{i}")).collect();
@@ -191,7 +235,7 @@ fn eval_images(doc: &str, n: usize, store: &Arc<TextureStore>) -> Vec<Vec<f32>> 
         .iter()
         .map(|cm| {
             let mut out = vec![0f32; cm.lanes()];
-            cm.eval_into(&ShadingContext::bake(0.5, 0.5), &mut out);
+            cm.eval_into(ctx, &mut out);
             out
         })
         .collect()
@@ -254,7 +298,9 @@ fn total_texture_memory() {
         write_png(&dir.join(f), 32, 32);
     }
     let doc = image_doc(&["a.png", "b.png", "c.png"]);
-    // Each file holds 32 x 32 x 4 bytes = 4096, reserved with its mip chain as 5462.
+    // Each file holds 32 x 32 x 4 bytes = 4096 at level 0, and its f32 mip levels 16^2 + 8^2
+    // + 4^2 + 2^2 + 1^2 = 341 texels of 16 bytes: 9552 bytes reserved.
+    let full = 4096 + 341 * 16;
     let store = |max_total_bytes| {
         TextureStore::new(StoreOptions {
             search_paths: vec![dir.clone()],
@@ -266,9 +312,14 @@ fn total_texture_memory() {
     assert_eq!(eval_images(&doc, 3, &all), vec![RED.to_vec(); 3]);
     assert!(all.warnings().is_empty());
 
-    let two = store(2 * 5462);
+    // Room for two and 5000 bytes more: the third passes the check before decoding (its
+    // 1024 texels could fit at one byte each) and is refused once its size is known.
+    let two = store(2 * full as u64 + 5000);
+    // A footprint of half the texture: the lookups build the mip levels.
+    let mut wide = ShadingContext::bake(0.5, 0.5);
+    wide.footprint = [0.5, 0.0, 0.0, 0.5];
     assert_eq!(
-        eval_images(&doc, 3, &two),
+        eval_images_at(&doc, 3, &two, &wide),
         vec![RED.to_vec(), RED.to_vec(), DEFAULT.to_vec()]
     );
     let w = two.warnings();
@@ -276,8 +327,10 @@ fn total_texture_memory() {
     assert!(w[0].contains("c.png"), "{w:?}");
     assert!(w[0].contains("texture memory limit"), "{w:?}");
     assert!(w[0].contains("max_total_bytes"), "{w:?}");
+    assert!(w[0].contains(&format!("needs {full} bytes")), "{w:?}");
     assert_eq!(two.stats().decoded, 2);
-    assert!(two.stats().bytes <= 2 * 5462);
+    // The mip chains were built, and the store holds exactly what it reserved.
+    assert_eq!(two.stats().bytes, 2 * full as u64);
 
     // Refused before decoding when the texels cannot fit at all.
     let tiny = store(1000);

@@ -22,6 +22,9 @@ pub struct LoadOptions {
     pub max_file_bytes: u64,
     /// Deepest include chain.
     pub max_include_depth: usize,
+    /// Most includes read in one load, all files together (a file included twice counts
+    /// twice): bounds a document whose files each include the next one several times.
+    pub max_includes: usize,
 }
 
 impl Default for LoadOptions {
@@ -31,6 +34,7 @@ impl Default for LoadOptions {
             use_env_search_path: true,
             max_file_bytes: 256 << 20,
             max_include_depth: 64,
+            max_includes: 4096,
         }
     }
 }
@@ -61,7 +65,7 @@ pub fn load_file(path: &Path, opts: &LoadOptions) -> Result<Document> {
     let mut chain = vec![];
     let file: Arc<str> = Arc::from(path.display().to_string());
     let text = read_text(path, &file, None, opts)?;
-    load_text(&text, file, Some(path), opts, &mut chain)
+    load_text(&text, file, Some(path), opts, &mut chain, &mut 0)
 }
 
 /// Loads a document from text; includes resolve against the current folder and the search paths.
@@ -84,7 +88,7 @@ pub fn load_str(text: &str, name: &str, opts: &LoadOptions) -> Result<Document> 
         .into());
     }
     let mut chain = vec![];
-    load_text(text, Arc::from(name), None, opts, &mut chain)
+    load_text(text, Arc::from(name), None, opts, &mut chain, &mut 0)
 }
 
 fn read_text(
@@ -105,26 +109,49 @@ fn read_text(
             format!("cannot read {}: {e}", path.display()),
         )
     })?;
-    if meta.len() > opts.max_file_bytes {
+    if !meta.is_file() {
         return Err(Diagnostic::new(
             span,
             "",
             format!(
-                "{} is {} bytes, more than the limit of {} bytes (LoadOptions::max_file_bytes)",
-                path.display(),
-                meta.len(),
-                opts.max_file_bytes
+                "cannot read {}: not a regular file (a folder, device, pipe or socket)",
+                path.display()
             ),
         )
         .into());
     }
-    let bytes = std::fs::read(path).map_err(|e| {
+    let too_big = |len: u64| {
         Diagnostic::new(
             span.clone(),
             "",
-            format!("cannot read {}: {e}", path.display()),
+            format!(
+                "{} is {len} bytes, more than the limit of {} bytes (LoadOptions::max_file_bytes)",
+                path.display(),
+                opts.max_file_bytes
+            ),
         )
-    })?;
+    };
+    if meta.len() > opts.max_file_bytes {
+        return Err(too_big(meta.len()).into());
+    }
+    // Read at most one byte past the limit: a file that grows after the check is caught too.
+    let mut bytes = vec![];
+    std::fs::File::open(path)
+        .and_then(|f| {
+            use std::io::Read;
+            f.take(opts.max_file_bytes.saturating_add(1))
+                .read_to_end(&mut bytes)
+        })
+        .map_err(|e| {
+            Diagnostic::new(
+                span.clone(),
+                "",
+                format!("cannot read {}: {e}", path.display()),
+            )
+        })?;
+    if bytes.len() as u64 > opts.max_file_bytes {
+        return Err(too_big(bytes.len() as u64).into());
+    }
     String::from_utf8(bytes).map_err(|e| {
         let good = &e.as_bytes()[..e.utf8_error().valid_up_to()];
         let line = good.iter().filter(|b| **b == b'\n').count() as u32 + 1;
@@ -156,6 +183,7 @@ fn load_text(
     path: Option<&Path>,
     opts: &LoadOptions,
     chain: &mut Vec<PathBuf>,
+    includes: &mut usize,
 ) -> Result<Document> {
     let elements = xml::parse(text, file.clone())?;
     let mut doc = Document {
@@ -178,7 +206,7 @@ fn load_text(
     if let Some(p) = path {
         chain.push(std::fs::canonicalize(p).unwrap_or_else(|_| p.to_path_buf()));
     }
-    merge_includes(&mut doc, path, opts, chain)?;
+    merge_includes(&mut doc, path, opts, chain, includes)?;
     if path.is_some() {
         chain.pop();
     }
@@ -225,7 +253,7 @@ fn check_names(doc: &Document) -> Result<()> {
 fn search_include(href: &str, base: Option<&Path>, opts: &LoadOptions) -> Option<PathBuf> {
     let h = Path::new(href);
     if h.is_absolute() {
-        return h.exists().then(|| h.to_path_buf());
+        return h.is_file().then(|| h.to_path_buf());
     }
     let mut dirs: Vec<PathBuf> = vec![];
     match base.and_then(|b| b.parent()) {
@@ -250,6 +278,7 @@ fn merge_includes(
     path: Option<&Path>,
     opts: &LoadOptions,
     chain: &mut Vec<PathBuf>,
+    read: &mut usize,
 ) -> Result<()> {
     let includes: Vec<ElemId> = doc.children_of(Document::ROOT, "xi:include").collect();
     if includes.is_empty() {
@@ -295,6 +324,18 @@ fn merge_includes(
             }
             return Err(d.into());
         }
+        *read += 1;
+        if *read > opts.max_includes {
+            return Err(Diagnostic::new(
+                e.attr_span("href").clone(),
+                "xi:include",
+                format!(
+                    "more than {} includes in one load (LoadOptions::max_includes)",
+                    opts.max_includes
+                ),
+            )
+            .into());
+        }
         if chain.len() >= opts.max_include_depth {
             return Err(Diagnostic::new(
                 e.attr_span("href").clone(),
@@ -309,7 +350,7 @@ fn merge_includes(
         let file: Arc<str> = Arc::from(found.display().to_string());
         let text = read_text(&found, &file, Some(e.attr_span("href")), opts)?;
         let including = e.attr_span("href").clone();
-        let sub = load_text(&text, file, Some(&found), opts, chain).map_err(|mut err| {
+        let sub = load_text(&text, file, Some(&found), opts, chain, read).map_err(|mut err| {
             for d in &mut err.diagnostics {
                 d.notes.push(format!("in the file included at {including}"));
             }

@@ -421,6 +421,9 @@ impl<'a> Builder<'a> {
         // `visiting` holds the wants that have asked for their sources and wait for them:
         // the current path. A want that is only pushed may be pushed again (a diamond);
         // meeting a want of the current path again is a cycle.
+        // A run that failed leaves its path behind: start clean, or a later output reading a
+        // node of that path would see a cycle.
+        self.visiting.clear();
         let mut stack = vec![root.clone()];
         while let Some(w) = stack.last().cloned() {
             if self.done.contains_key(&w) {

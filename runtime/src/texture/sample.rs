@@ -313,6 +313,18 @@ impl Texture {
         &self.base
     }
 
+    /// Bytes held once the mip chain is built: level 0 in its storage plus every mip level
+    /// (f32 texels, each level half the size of the one before, at least 1 x 1).
+    pub fn full_bytes(&self) -> usize {
+        let (mut w, mut h) = (self.base.width, self.base.height);
+        let mut bytes = self.base.texels.bytes();
+        while w > 1 || h > 1 {
+            (w, h) = ((w / 2).max(1), (h / 2).max(1));
+            bytes = bytes.saturating_add(w * h * self.channels * 4);
+        }
+        bytes
+    }
+
     /// Bytes held: level 0 plus the mip levels built so far.
     pub fn bytes(&self) -> usize {
         let mips: usize = self

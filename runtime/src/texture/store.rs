@@ -31,10 +31,14 @@ pub struct StoreOptions {
     /// Size limits checked before a file's pixels are allocated.
     pub limits: Limits,
     /// Most bytes of texel data the store holds, all files together, counting each file's
-    /// full mip chain (4/3 of its level 0) from the moment it decodes. A file that would go
-    /// beyond it is not kept: its lookups give the node's default and the store records a
-    /// warning that names the file and the limit. Before decoding, a file with more texels
-    /// than could fit (at one byte per texel) is refused without allocating its pixels.
+    /// full mip chain (level 0 in its storage, the mip levels in f32) from the moment it
+    /// decodes, whether or not its mip levels are ever built. A file that would go beyond it
+    /// is not kept: its lookups give the node's default and the store records a warning that
+    /// names the file and the limit. Before decoding, a file with more texels than could fit
+    /// (at one byte per texel) is refused without allocating its pixels. The decoders'
+    /// transient buffers (up to about 24 bytes per texel while a file decodes) are not
+    /// counted. Which files fit, once the budget runs out, depends on the order of first
+    /// lookups.
     pub max_total_bytes: u64,
 }
 
@@ -342,7 +346,8 @@ impl TextureStore {
                 let r = decode::decode_file(&slot.path, &slot.layer, &limits)
                     .map_err(|e| match e {
                         decode::DecodeError::TooLarge { width, height }
-                            if self.opts.limits.check(width, height).is_ok() =>
+                            if self.opts.limits.check(width, height).is_ok()
+                                && limits.check(width, height).is_err() =>
                         {
                             self.over_budget(width * height, left)
                         }
@@ -401,7 +406,7 @@ impl TextureStore {
     /// Reserves a decoded texture's bytes (level 0 and a full mip chain) against
     /// [`StoreOptions::max_total_bytes`], or says why it does not fit.
     fn reserve(&self, t: &Texture) -> Result<(), String> {
-        let need = (t.bytes() as u64).saturating_mul(4).div_ceil(3);
+        let need = t.full_bytes() as u64;
         let limit = self.opts.max_total_bytes;
         self.reserved
             .fetch_update(Ordering::AcqRel, Ordering::Acquire, |held| {
