@@ -156,21 +156,19 @@ pub fn loader(data: &[u8]) -> Reached {
 // Random documents
 // ------------------------------------------------------------------------------------------
 
-/// The nodedefs random documents instantiate.
-struct Pool {
-    /// Every nodedef of the library (for [`compile`]).
-    all: Vec<Arc<NodeDef>>,
-    /// Native ops other than textures and convolutions whose one-node documents the
-    /// interpreter accepts (for [`differential`]).
-    native: Vec<Arc<NodeDef>>,
+/// Every nodedef of the library (what [`compile`] instantiates).
+fn all_defs() -> &'static [Arc<NodeDef>] {
+    static ALL: OnceLock<Vec<Arc<NodeDef>>> = OnceLock::new();
+    ALL.get_or_init(|| stdlib().nodedefs().to_vec())
 }
 
-fn pool() -> &'static Pool {
-    static POOL: OnceLock<Pool> = OnceLock::new();
-    POOL.get_or_init(|| {
+/// Native ops other than textures and convolutions whose one-node documents the
+/// interpreter accepts (what [`differential`] instantiates); found once per process.
+fn native_defs() -> &'static [Arc<NodeDef>] {
+    static NATIVE: OnceLock<Vec<Arc<NodeDef>>> = OnceLock::new();
+    NATIVE.get_or_init(|| {
         let lib = stdlib();
-        let all: Vec<Arc<NodeDef>> = lib.nodedefs().to_vec();
-        let native = all
+        all_defs()
             .iter()
             .filter(|nd| {
                 let Some(Impl::Native(op)) =
@@ -188,8 +186,7 @@ fn pool() -> &'static Pool {
                     .is_some_and(|g| Interp::<f32>::new(&g).is_ok())
             })
             .cloned()
-            .collect();
-        Pool { all, native }
+            .collect()
     })
 }
 
@@ -406,10 +403,9 @@ struct RandomDoc {
 }
 
 /// Generates a document. `typed`: every connection has the right type, every value is
-/// valid and nodes come from [`Pool::native`]; otherwise anything goes.
+/// valid and nodes come from [`native_defs`]; otherwise anything goes.
 fn random_doc(u: &mut Unstructured, typed: bool) -> ArbResult<RandomDoc> {
-    let pool = pool();
-    let defs = if typed { &pool.native } else { &pool.all };
+    let defs = if typed { native_defs() } else { all_defs() };
     let mut text = String::from("<?xml version=\"1.0\"?>\n<materialx version=\"1.39\">\n");
     // Where the nodes go: a nodegraph (`ng/...`), or the top level; in `compile`, sometimes
     // the body of a functional nodegraph instantiated once at the top level.
