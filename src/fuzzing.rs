@@ -617,39 +617,8 @@ fn random_context(u: &mut Unstructured) -> ArbResult<ShadingContext> {
     }
     let mut c = ShadingContext::default();
     let identity = u.ratio(1, 2)?;
-    for v in [
-        &mut c.position_object,
-        &mut c.position_world,
-        &mut c.normal_object,
-        &mut c.normal_world,
-        &mut c.tangent_object,
-        &mut c.tangent_world,
-        &mut c.bitangent_object,
-        &mut c.bitangent_world,
-    ] {
-        for x in v.iter_mut() {
-            *x = f32_value(u)?;
-        }
-    }
-    for x in c.texcoord.iter_mut().flatten() {
+    for x in c.floats_mut(!identity) {
         *x = f32_value(u)?;
-    }
-    for x in c.geomcolor.iter_mut().flatten() {
-        *x = f32_value(u)?;
-    }
-    c.frame = f32_value(u)?;
-    c.time = f32_value(u)?;
-    for x in c.footprint.iter_mut() {
-        *x = f32_value(u)?;
-    }
-    if !identity {
-        for x in c
-            .object_to_world
-            .iter_mut()
-            .chain(c.world_to_object.iter_mut())
-        {
-            *x = f32_value(u)?;
-        }
     }
     Ok(c)
 }

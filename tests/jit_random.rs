@@ -669,28 +669,7 @@ fn render(case: &Case) -> Rendered {
 /// unless `identity`.
 fn filled_ctx(mut next: impl FnMut() -> f32, identity: bool) -> ShadingContext {
     let mut c = ShadingContext::default();
-    let v3s = [
-        &mut c.position_object,
-        &mut c.position_world,
-        &mut c.normal_object,
-        &mut c.normal_world,
-        &mut c.tangent_object,
-        &mut c.tangent_world,
-        &mut c.bitangent_object,
-        &mut c.bitangent_world,
-    ];
-    for v in v3s {
-        v.iter_mut().for_each(|x| *x = next());
-    }
-    c.texcoord.iter_mut().flatten().for_each(|x| *x = next());
-    c.geomcolor.iter_mut().flatten().for_each(|x| *x = next());
-    c.frame = next();
-    c.time = next();
-    c.footprint.iter_mut().for_each(|x| *x = next());
-    if !identity {
-        c.object_to_world.iter_mut().for_each(|x| *x = next());
-        c.world_to_object.iter_mut().for_each(|x| *x = next());
-    }
+    c.floats_mut(!identity).for_each(|x| *x = next());
     c
 }
 

@@ -109,6 +109,55 @@ impl Default for ShadingContext {
 }
 
 impl ShadingContext {
+    /// Every float field, in declaration order (positions, normals, tangents, bitangents,
+    /// texture coordinates, geometric colors, frame, time, footprint), then the two
+    /// transforms when `transforms`; not `position_derivs`. For filling a context with test
+    /// or fuzz values.
+    pub fn floats_mut(&mut self, transforms: bool) -> impl Iterator<Item = &mut f32> {
+        let ShadingContext {
+            position_object,
+            position_world,
+            normal_object,
+            normal_world,
+            tangent_object,
+            tangent_world,
+            bitangent_object,
+            bitangent_world,
+            texcoord,
+            geomcolor,
+            frame,
+            time,
+            object_to_world,
+            world_to_object,
+            footprint,
+            ..
+        } = self;
+        let vectors = [
+            position_object,
+            position_world,
+            normal_object,
+            normal_world,
+            tangent_object,
+            tangent_world,
+            bitangent_object,
+            bitangent_world,
+        ];
+        let (o2w, w2o): (&mut [f32], &mut [f32]) = if transforms {
+            (object_to_world, world_to_object)
+        } else {
+            (&mut [], &mut [])
+        };
+        vectors
+            .into_iter()
+            .flatten()
+            .chain(texcoord.iter_mut().flatten())
+            .chain(geomcolor.iter_mut().flatten())
+            .chain([frame, time])
+            .chain(footprint.iter_mut())
+            .chain(o2w.iter_mut())
+            .chain(w2o.iter_mut())
+    }
+
     /// The context whose every numeric field (positions, frames, texture coordinates,
     /// colors, frame, time, transforms, derivatives) is `x`, with no named properties: the
     /// extreme shading points of differential and stability tests.
