@@ -45,9 +45,11 @@
 //!   that cancel) the blend weights are `0/0 = NaN` and so is the colour, as in GLSL. Only
 //!   `normalize` of the zero vector follows the project's rule (zero, where GLSL gives NaN).
 //! * **Precision.** The tile hash is defined by its f32 rounding: its last products reach
-//!   ~1e3 for small tile ids and much more for large ones, so the f64 instantiation hashes
-//!   to other values (off by ~1e-3 near the origin, unrelated far from it). f64 is a
-//!   yardstick for everything but the randomization.
+//!   ~1e3 for small tile ids and much more for large ones, so an f64 hash gives other values
+//!   (off by ~1e-3 near the origin, unrelated far from it), and which tile a point near a
+//!   tile edge falls in depends on f32 rounding too. So the tile choice, the barycentric
+//!   weights and the hashes are computed in f32 in every instantiation (`Tiles`); the f64
+//!   instantiation computes the rest (rotations, scales, offsets, coordinates) in f64.
 //!
 //! Checked against the reference oracle (MaterialX 1.39.5 on llvmpipe, 256 x 256 bakes of a
 //! smooth 64 x 64 texture, every input of both nodes varied, color3 and color4): away from
@@ -199,34 +201,13 @@ pub fn hextile_coord<T: Real>(
 ) -> HextileData<T> {
     let sqrt3_2 = T::lit(3.0).sqrt() * T::TWO;
 
-    // scale coord to maintain the original fit
-    let st = coord.map(|x| x * sqrt3_2);
-
-    // skew into the simplex triangle grid: mat2(1, 0, -tan(30), 2*tan(30)) * st
-    let st_skewed = [
-        st[0] + T::lit(-0.57735027) * st[1],
-        T::lit(1.15470054) * st[1],
-    ];
-
-    // barycentric weights
-    let fx = fract(st_skewed[0]);
-    let fy = fract(st_skewed[1]);
-    let fz = T::ONE - fx - fy;
-    let s = if -fz < T::ZERO { T::ZERO } else { T::ONE };
-    let s2 = T::TWO * s - T::ONE;
-    let w1 = -fz * s2;
-    let w2 = s - fy * s2;
-    let w3 = s - fx * s2;
-
-    // vertex ids (GLSL int arithmetic wraps)
-    let base = st_skewed.map(|x| x.floor().to_i32_sat());
-    let si = s.to_i32_sat();
-    let ti = 1i32.wrapping_sub(si);
-    let ids = [
-        [base[0].wrapping_add(si), base[1].wrapping_add(si)],
-        [base[0].wrapping_add(si), base[1].wrapping_add(ti)],
-        [base[0].wrapping_add(ti), base[1].wrapping_add(si)],
-    ];
+    // The tile choice, the barycentric weights and the tile hashes are defined by their f32
+    // rounding (the reference's): in f64 the choice flips near tile edges and the hash,
+    // whose last products reach ~1e3, gives other values. They are computed in f32
+    // whatever T is (for T = f32 this is the same arithmetic).
+    let tiles = Tiles::of(coord.map(|x| x.to_f64() as f32));
+    let [w1, w2, w3] = tiles.weights.map(|w| T::lit(w as f64));
+    let ids = tiles.ids;
     let fids = ids.map(|id| id.map(T::from_i32));
 
     // tile centres: mat2(1, 0, 0.5, 1/1.15470054) * (vec2(id) / sqrt3_2)
@@ -237,8 +218,7 @@ pub fn hextile_coord<T: Real>(
     });
 
     // one hash per tile, reused for rotation, scale and offset
-    let seed = T::lit(0.12345);
-    let rands = fids.map(|id| hextile_hash(id.map(|x| x + seed)));
+    let rands = tiles.rands.map(|r| r.map(|x| T::lit(x as f64)));
 
     // randomized rotation
     let deg = T::lit(core::f64::consts::PI / 180.0);
@@ -273,6 +253,56 @@ pub fn hextile_coord<T: Real>(
         rotations,
         ddx: tddx,
         ddy: tddy,
+    }
+}
+
+/// The f32-defined part of `mx_hextile_coord`: the three tiles' ids, barycentric weights
+/// and hashes.
+struct Tiles {
+    ids: [[i32; 2]; 3],
+    weights: [f32; 3],
+    rands: [[f32; 2]; 3],
+}
+
+impl Tiles {
+    fn of(coord: [f32; 2]) -> Tiles {
+        let sqrt3_2 = 3.0f32.sqrt() * 2.0;
+
+        // scale coord to maintain the original fit
+        let st = coord.map(|x| x * sqrt3_2);
+
+        // skew into the simplex triangle grid: mat2(1, 0, -tan(30), 2*tan(30)) * st
+        // (the constants as `Real::lit` rounds them: from f64, as the generic code did)
+        let st_skewed = [
+            st[0] + (-0.57735027f64 as f32) * st[1],
+            (1.15470054f64 as f32) * st[1],
+        ];
+
+        // barycentric weights
+        let fx = fract(st_skewed[0]);
+        let fy = fract(st_skewed[1]);
+        let fz = 1.0 - fx - fy;
+        let s = if -fz < 0.0 { 0.0f32 } else { 1.0 };
+        let s2 = 2.0 * s - 1.0;
+        let weights = [-fz * s2, s - fy * s2, s - fx * s2];
+
+        // vertex ids (GLSL int arithmetic wraps)
+        let base = st_skewed.map(|x| x.floor().to_i32_sat());
+        let si = s.to_i32_sat();
+        let ti = 1i32.wrapping_sub(si);
+        let ids = [
+            [base[0].wrapping_add(si), base[1].wrapping_add(si)],
+            [base[0].wrapping_add(si), base[1].wrapping_add(ti)],
+            [base[0].wrapping_add(ti), base[1].wrapping_add(si)],
+        ];
+
+        // one hash per tile, reused for rotation, scale and offset
+        let rands = ids.map(|id| hextile_hash(id.map(|i| i as f32 + 0.12345f64 as f32)));
+        Tiles {
+            ids,
+            weights,
+            rands,
+        }
     }
 }
 
@@ -611,15 +641,10 @@ mod tests {
             let d32 = coord_of(c.map(|x| x as f32), &defaults::<f32>());
             let s64: f64 = d64.weights.iter().sum();
             let s32: f32 = d32.weights.iter().sum();
-            assert!((s64 - 1.0).abs() < 1e-12, "{c:?}: {:?}", d64.weights);
+            // Both are the f32 weights (`Tiles`), the f64 ones converted exactly.
+            assert_eq!(d64.weights, d32.weights.map(|w| w as f64), "{c:?}");
+            assert!((s64 - 1.0).abs() < 1e-5, "{c:?}: {:?}", d64.weights);
             assert!((s32 - 1.0).abs() < 1e-5, "{c:?}: {:?}", d32.weights);
-            for w in d64.weights {
-                assert!(
-                    (-1e-12..=1.0 + 1e-12).contains(&w),
-                    "{c:?}: {:?}",
-                    d64.weights
-                );
-            }
             for w in d32.weights {
                 assert!(
                     (-1e-6..=1.0 + 1e-6).contains(&w),
@@ -1041,10 +1066,8 @@ mod tests {
             for k in 0..4 {
                 worst[0] = worst[0].max((a[k] - b[k] as f64).abs());
             }
-            // with the default randomization the hash amplifies f32 rounding (its last
-            // products reach ~1e3 for these tile ids, so its f32 value is off by ~1e-3
-            // from the f64 one, and a rotation of up to 360 degrees turns that into ~1e-2
-            // in the coordinates); the barycentric weights do not go through the hash
+            // with the default randomization: the tile choice, weights and hashes are the
+            // f32 ones in both (`Tiles`), so the coordinates differ by rounding only
             let c64 = coord_of([uv[0] * tiling[0], 1.0 - uv[1] * tiling[1]], &defaults());
             let c32 = coord_of([uv32[0] * t32[0], 1.0 - uv32[1] * t32[1]], &defaults());
             for i in 0..3 {
@@ -1060,6 +1083,6 @@ mod tests {
         );
         assert!(worst[0] < 2e-5, "{worst:?}");
         assert!(worst[1] < 1e-5, "{worst:?}");
-        assert!(worst[2] < 2e-2, "{worst:?}");
+        assert!(worst[2] < 1e-5, "{worst:?}");
     }
 }
