@@ -31,9 +31,35 @@ impl fmt::Display for Span {
     }
 }
 
-/// An error with its place: `file:line:col: error: message (at element path)`.
+/// How serious a [`Diagnostic`] is.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Severity {
+    /// The element cannot be used (the default).
+    #[default]
+    Error,
+    /// The element is used, but not as written (a value whose trailing characters are
+    /// ignored).
+    Warning,
+    /// The element is used as MaterialX uses it, which may surprise its author (a literal
+    /// on an input that takes its geometric default).
+    Note,
+}
+
+impl fmt::Display for Severity {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Severity::Error => "error",
+            Severity::Warning => "warning",
+            Severity::Note => "note",
+        })
+    }
+}
+
+/// A message with its place: `file:line:col: error: message (at element path)`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Diagnostic {
+    /// Error, warning or note.
+    pub severity: Severity,
     /// Where.
     pub span: Span,
     /// The element path (`nodegraph1/add1/in2`), empty for document-level errors.
@@ -48,11 +74,18 @@ impl Diagnostic {
     /// A diagnostic at `span` for the element at `path`.
     pub fn new(span: Span, path: impl Into<String>, message: impl Into<String>) -> Diagnostic {
         Diagnostic {
+            severity: Severity::Error,
             span,
             path: path.into(),
             message: message.into(),
             notes: Vec::new(),
         }
+    }
+
+    /// The same message as a warning or a note.
+    pub fn with_severity(mut self, severity: Severity) -> Diagnostic {
+        self.severity = severity;
+        self
     }
 
     /// Adds a note line.
@@ -64,7 +97,7 @@ impl Diagnostic {
 
 impl fmt::Display for Diagnostic {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}: error: {}", self.span, self.message)?;
+        write!(f, "{}: {}: {}", self.span, self.severity, self.message)?;
         if !self.path.is_empty() {
             write!(f, " (at {})", self.path)?;
         }

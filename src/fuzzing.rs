@@ -59,6 +59,8 @@ fn build_options(params: Vec<String>, fold: bool) -> BuildOptions {
         fold,
         max_nodes: 20_000,
         max_nesting: 64,
+        // The generators write non-finite values too.
+        nonfinite_literals: true,
         ..Default::default()
     }
 }

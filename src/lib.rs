@@ -117,22 +117,25 @@ pub struct CompileOptions {
 
 /// Compiles one native closure per element path of `doc` (a material, a top-level output, a
 /// nodegraph output or a node; see [`resolve::renderables`] for a document's list). Each
-/// closure holds only the nodes its path reaches.
+/// closure holds only the nodes its path reaches; the paths are built together
+/// ([`ir::build_each`]), so what they share is built once.
 pub fn compile(
     doc: &Arc<document::Document>,
     lib: &library::Library,
     paths: &[&str],
     opts: &CompileOptions,
 ) -> Result<Vec<CompiledMaterial>, Error> {
-    paths
-        .iter()
-        .map(|p| {
-            let req = ir::Request::Paths(vec![p.to_string()]);
-            let g = ir::build(lib, doc, &req, &opts.build)?;
-            let store = opts
-                .textures
-                .clone()
-                .unwrap_or_else(|| texture::TextureStore::new(Default::default()));
+    let paths: Vec<String> = paths.iter().map(|p| p.to_string()).collect();
+    let built = ir::build_each(lib, doc, &paths, &opts.build);
+    let store = opts
+        .textures
+        .clone()
+        .unwrap_or_else(|| texture::TextureStore::new(Default::default()));
+    built
+        .graphs
+        .into_iter()
+        .map(|g| {
+            let g = g?;
             let bound = texture::bind(&g, &store)?;
             Ok(CompiledMaterial::compile_bound(&g, opts.opt, &bound)?)
         })
@@ -148,6 +151,8 @@ pub struct CheckSummary {
     pub document_nodes: usize,
     /// IR nodes after folding and dead-node elimination.
     pub ir_nodes: usize,
+    /// Warnings and notes about the document (each place once).
+    pub warnings: Vec<diag::Diagnostic>,
 }
 
 /// Loads a document, resolves it against `base` plus its own definitions, builds the IR of
@@ -169,10 +174,13 @@ pub fn check(
         ..Default::default()
     });
     texture::bind(&g, &store)?;
+    let mut warnings = lib.warnings.clone();
+    warnings.extend(g.warnings.iter().cloned());
     Ok(CheckSummary {
         outputs: g.outputs.len(),
         document_nodes: resolve::node_instances(&doc).len(),
         ir_nodes: g.nodes.len(),
+        warnings,
     })
 }
 

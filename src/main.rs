@@ -731,13 +731,18 @@ fn run(cli: Cli) -> Result<ExitCode, mxjit::diag::Error> {
             let mut failed = false;
             for d in docs {
                 match mxjit::check(&d, &base, &opts) {
-                    Ok(s) => println!(
-                        "{}: {} outputs, {} nodes in the document, {} nodes in the IR",
-                        d.display(),
-                        s.outputs,
-                        s.document_nodes,
-                        s.ir_nodes
-                    ),
+                    Ok(s) => {
+                        for w in &s.warnings {
+                            eprintln!("{w}");
+                        }
+                        println!(
+                            "{}: {} outputs, {} nodes in the document, {} nodes in the IR",
+                            d.display(),
+                            s.outputs,
+                            s.document_nodes,
+                            s.ir_nodes
+                        )
+                    }
                     Err(e) => {
                         failed = true;
                         eprintln!("{e}");

@@ -287,6 +287,7 @@ pub fn run_case(case: &Case, lib: &Library) -> Outcome {
         return fail(format!("no nodedef {}", case.nodedef));
     };
     let mut ins = String::new();
+    let mut consts = String::new();
     let mut params = vec![];
     let mut values = vec![];
     for (name, text) in &case.inputs {
@@ -297,20 +298,32 @@ pub fn run_case(case: &Case, lib: &Library) -> Outcome {
             Ok(v) => values.push(v),
             Err(e) => return fail(format!("input {name}: {e}")),
         }
-        ins.push_str(&format!(
-            "<input name=\"{name}\" type=\"{}\" value=\"{}\" />",
-            port.ty,
-            match &port.ty {
-                Type::Integer => "0".to_string(),
-                Type::Boolean => "false".to_string(),
-                t => vec!["0"; t.lanes().unwrap_or(1)].join(", "),
-            }
-        ));
-        params.push(format!("n/{name}"));
+        let zero = match &port.ty {
+            Type::Integer => "0".to_string(),
+            Type::Boolean => "false".to_string(),
+            t => vec!["0"; t.lanes().unwrap_or(1)].join(", "),
+        };
+        let ty = &port.ty;
+        if port.defaultgeomprop.is_some() {
+            // An unconnected input with a geometric default reads the shading context
+            // whatever value it holds: its value comes through a constant node.
+            consts.push_str(&format!(
+                "  <constant name=\"c_{name}\" type=\"{ty}\"><input name=\"value\" type=\"{ty}\" value=\"{zero}\" /></constant>\n"
+            ));
+            ins.push_str(&format!(
+                "<input name=\"{name}\" type=\"{ty}\" nodename=\"c_{name}\" />"
+            ));
+            params.push(format!("c_{name}/value"));
+        } else {
+            ins.push_str(&format!(
+                "<input name=\"{name}\" type=\"{ty}\" value=\"{zero}\" />"
+            ));
+            params.push(format!("n/{name}"));
+        }
     }
     let ty = nd.ty();
     let text = format!(
-        "<?xml version=\"1.0\"?>\n<materialx version=\"1.39\">\n  <{node} name=\"n\" type=\"{ty}\" nodedef=\"{nd}\">{ins}</{node}>\n  <output name=\"out\" type=\"{ty}\" nodename=\"n\" />\n</materialx>\n",
+        "<?xml version=\"1.0\"?>\n<materialx version=\"1.39\">\n{consts}  <{node} name=\"n\" type=\"{ty}\" nodedef=\"{nd}\">{ins}</{node}>\n  <output name=\"out\" type=\"{ty}\" nodename=\"n\" />\n</materialx>\n",
         node = nd.node,
         nd = nd.name
     );
@@ -321,7 +334,7 @@ pub fn run_case(case: &Case, lib: &Library) -> Outcome {
         );
         let lib = lib.for_document(&doc).map_err(|e| e.to_string())?;
         let opts = BuildOptions {
-            params,
+            params: params.clone(),
             ..Default::default()
         };
         crate::ir::build(&lib, &doc, &Request::All, &opts).map_err(|e| e.to_string())
@@ -332,8 +345,8 @@ pub fn run_case(case: &Case, lib: &Library) -> Outcome {
     };
     // The graph's parameters are in its own order: set each by its element path.
     let mut indexed = vec![];
-    for ((name, _), v) in case.inputs.iter().zip(values) {
-        match g.params.iter().position(|p| p.name == format!("n/{name}")) {
+    for (((name, _), v), path) in case.inputs.iter().zip(values).zip(&params) {
+        match g.params.iter().position(|p| &p.name == path) {
             Some(k) => indexed.push((k, v)),
             None => return fail(format!("input {name} is not a parameter of the graph")),
         }

@@ -224,97 +224,277 @@ pub enum ValueError {
     NoSyntax(Type),
 }
 
-/// MaterialX splits value strings on any of ", " (`ARRAY_VALID_SEPARATORS`) and drops empty
-/// pieces, so "1,2", "1, 2" and "1 2" are the same vector2.
+/// Where a component of a value string had characters after its number, which MaterialX
+/// ignores (its `std::istringstream >> T` stops at the first character that does not fit):
+/// `0.5.0` is read as 0.5, the integer `1.5` as 1. The value is accepted; the IR builder
+/// reports each such value once as a warning at its element.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Ignored {
+    /// The component as written (`0.5.0`).
+    pub component: String,
+    /// The characters ignored after the number (`.0`).
+    pub rest: String,
+}
+
+impl fmt::Display for Ignored {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "component '{}' is read as {} (MaterialX ignores the trailing '{}')",
+            self.component,
+            &self.component[..self.component.len() - self.rest.len()].trim_start(),
+            self.rest
+        )
+    }
+}
+
+/// The separators of vector, color and matrix values (`ARRAY_VALID_SEPARATORS`): a comma
+/// or a space, runs of them collapsing (empty pieces are dropped). A tab is not one (the
+/// XML loader turns raw tabs and line breaks in attributes into spaces, as XML says).
 fn split_components(text: &str) -> Vec<&str> {
-    text.split(|c: char| c == ',' || c.is_whitespace())
+    text.split([',', ' ']).filter(|s| !s.is_empty()).collect()
+}
+
+/// The elements of an array value: the pieces between commas, empty pieces dropped, each
+/// trimmed of spaces (MaterialX's array reading).
+fn split_array(text: &str) -> Vec<&str> {
+    text.split(',')
         .filter(|s| !s.is_empty())
+        .map(|s| s.trim_matches(' '))
         .collect()
 }
 
-/// Parse one float as MaterialX does (C++ stream extraction: leading number, `inf`/`nan` too).
-fn parse_f32(s: &str) -> Option<f32> {
-    let t = s.trim();
-    if t.is_empty() {
-        return None;
-    }
-    if let Ok(v) = t.parse::<f32>() {
-        return Some(v);
-    }
-    // Rust rejects a leading '+' followed by '.', and forms like "1." are accepted; handle "+.5".
-    if let Some(rest) = t.strip_prefix('+') {
-        return rest.parse::<f32>().ok();
-    }
-    None
+/// `isspace` in the C locale: what `>>` skips before a number.
+fn skip_c_space(s: &str) -> &str {
+    s.trim_start_matches([' ', '\t', '\n', '\u{b}', '\u{c}', '\r'])
 }
 
-fn parse_i32(s: &str) -> Option<i32> {
-    let t = s.trim();
-    t.parse::<i32>()
-        .ok()
-        .or_else(|| t.strip_prefix('+').and_then(|r| r.parse().ok()))
+/// The longest prefix of `s` that libstdc++'s `num_get` collects for a float (after the
+/// leading white space): a sign, digits, a point, digits, and an exponent (`e`, a sign,
+/// digits) once a mantissa digit has been seen. Whether it is a number is for the caller.
+fn float_prefix(s: &str) -> &str {
+    let b = s.as_bytes();
+    let mut i = 0;
+    if matches!(b.first(), Some(b'+' | b'-')) {
+        i += 1;
+    }
+    let mut digits = 0;
+    while i < b.len() && b[i].is_ascii_digit() {
+        i += 1;
+        digits += 1;
+    }
+    if b.get(i) == Some(&b'.') {
+        i += 1;
+        while i < b.len() && b[i].is_ascii_digit() {
+            i += 1;
+            digits += 1;
+        }
+    }
+    if digits > 0 && matches!(b.get(i), Some(b'e' | b'E')) {
+        i += 1;
+        if matches!(b.get(i), Some(b'+' | b'-')) {
+            i += 1;
+        }
+        while i < b.len() && b[i].is_ascii_digit() {
+            i += 1;
+        }
+    }
+    &s[..i]
 }
 
-fn parse_bool(s: &str) -> Option<bool> {
-    match s.trim() {
-        "true" => Some(true),
-        "false" => Some(false),
-        _ => None,
+/// Why one component did not read.
+enum Bad {
+    /// Not a number (nothing, or an incomplete number, before the first character that
+    /// does not fit).
+    NotNumber,
+    /// A number outside the type's range.
+    Range,
+}
+
+/// One component read as MaterialX reads it: the number and the ignored rest.
+type Read<'a, T> = std::result::Result<(T, &'a str), Bad>;
+
+/// A float as `std::istringstream >> float` (libstdc++) reads it: leading white space is
+/// skipped, the longest number-shaped prefix is read (correctly rounded) and the rest is
+/// ignored; no digits, an exponent without digits, `inf`/`nan` text and overflow fail;
+/// underflow gives a subnormal or a signed zero. With `nonfinite`, `inf`, `infinity` and
+/// `nan` (any case, signed) read as themselves (see [`Syntax::nonfinite`]).
+fn read_f32(s: &str, nonfinite: bool) -> Read<'_, f32> {
+    let t = skip_c_space(s);
+    if nonfinite {
+        let (neg, word) = match t.strip_prefix('-') {
+            Some(r) => (true, r),
+            None => (false, t.strip_prefix('+').unwrap_or(t)),
+        };
+        for (w, v) in [
+            ("infinity", f32::INFINITY),
+            ("inf", f32::INFINITY),
+            ("nan", f32::NAN),
+        ] {
+            if word.get(..w.len()).is_some_and(|p| p.eq_ignore_ascii_case(w)) {
+                return Ok((if neg { -v } else { v }, &word[w.len()..]));
+            }
+        }
     }
+    let num = float_prefix(t);
+    let rest = &t[num.len()..];
+    let unsigned = num.strip_prefix(['+', '-']).unwrap_or(num);
+    let exponent_ok = match unsigned.find(['e', 'E']) {
+        Some(k) => unsigned[k + 1..]
+            .trim_start_matches(['+', '-'])
+            .starts_with(|c: char| c.is_ascii_digit()),
+        None => true,
+    };
+    let mantissa = unsigned.split(['e', 'E']).next().unwrap_or("");
+    if !mantissa.bytes().any(|c| c.is_ascii_digit()) || !exponent_ok {
+        return Err(Bad::NotNumber);
+    }
+    // Rust reads exactly this grammar but for a leading '+' before a point.
+    let v: f32 = num
+        .strip_prefix('+')
+        .unwrap_or(num)
+        .parse()
+        .map_err(|_| Bad::NotNumber)?;
+    if v.is_infinite() {
+        return Err(Bad::Range);
+    }
+    Ok((v, rest))
+}
+
+/// An integer as `std::istringstream >> int` reads it: leading white space, a sign and
+/// decimal digits; it stops at the first other character; outside i32 it fails.
+fn read_i32(s: &str) -> Read<'_, i32> {
+    let t = skip_c_space(s);
+    let b = t.as_bytes();
+    let sign = usize::from(matches!(b.first(), Some(b'+' | b'-')));
+    let digits = b[sign..].iter().take_while(|c| c.is_ascii_digit()).count();
+    if digits == 0 {
+        return Err(Bad::NotNumber);
+    }
+    let num = &t[..sign + digits];
+    let v = num
+        .strip_prefix('+')
+        .unwrap_or(num)
+        .parse::<i32>()
+        .map_err(|_| Bad::Range)?;
+    Ok((v, &t[sign + digits..]))
+}
+
+/// What value strings may hold beyond MaterialX's syntax.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Syntax {
+    /// Float components may be `inf`, `-inf` or `nan` (any case; `infinity` too). An mxjit
+    /// extension for tests and tools that write non-finite values into documents:
+    /// MaterialX rejects such values, and so does mxjit by default.
+    pub nonfinite: bool,
 }
 
 impl Value {
-    /// Parse a value string of type `ty` (components separated by commas, spaces around them
-    /// allowed). An empty string parses as an empty array for array types and as an empty
-    /// string for string types; for the other types the caller treats it as "no value".
+    /// Parses a value string of type `ty` as MaterialX 1.39 reads it (`Value::
+    /// createValueFromStrings`), dropping what [`Value::parse_noting`] reports.
     pub fn parse(ty: &Type, text: &str) -> Result<Value, ValueError> {
-        let bad = |component: &str, what: &'static str| ValueError::BadComponent {
+        Value::parse_noting(ty, text, Syntax::default()).map(|(v, _)| v)
+    }
+
+    /// Parses a value string of type `ty` as MaterialX 1.39 reads it, and returns the
+    /// components whose trailing characters were ignored.
+    ///
+    /// - Vectors, colors and matrices split on commas and spaces (empty pieces dropped)
+    ///   and need exactly their number of components; arrays split on commas only, each
+    ///   piece trimmed of spaces; a scalar is not split (a float `1, 2` reads as 1).
+    /// - Each number is read as C++ stream extraction reads it: white space before it is
+    ///   skipped, the leading number is taken and anything after it is ignored (reported in
+    ///   [`Ignored`] unless it is white space): `0.5.0` is 0.5, the integer `1.5` is 1,
+    ///   `0x10` is 0.
+    /// - Rejected, as MaterialX rejects them: no number (`abc`, `.`, `1e`, the empty
+    ///   string for scalars and vectors), `inf` and `nan` in any spelling, floats that
+    ///   overflow (`1e39`), integers outside i32, booleans other than exactly `true` and
+    ///   `false`, and a wrong number of components. Tiny floats become subnormals or
+    ///   signed zeros.
+    /// - Strings are taken verbatim; the empty string is an empty array for array types.
+    ///
+    /// `color3array`, `vector2array` and the other vector arrays, which MaterialX 1.39 keeps
+    /// as plain strings, are read as their lanes split like a vector's. `syntax` admits the
+    /// extensions of [`Syntax`].
+    pub fn parse_noting(
+        ty: &Type,
+        text: &str,
+        syntax: Syntax,
+    ) -> Result<(Value, Vec<Ignored>), ValueError> {
+        let read_f32 = |c| read_f32(c, syntax.nonfinite);
+        let bad = |component: &str, why: Bad, what: &'static str| ValueError::BadComponent {
             text: text.to_string(),
             ty: ty.clone(),
             component: component.to_string(),
-            what,
+            what: match why {
+                Bad::NotNumber => what,
+                Bad::Range => match what {
+                    "an integer" => "an integer in the 32-bit range",
+                    _ => "a number in the float range",
+                },
+            },
         };
-        match ty {
-            Type::Boolean => parse_bool(text)
-                .map(Value::Boolean)
-                .ok_or_else(|| bad(text.trim(), "a boolean")),
-            Type::Integer => parse_i32(text)
-                .map(Value::Integer)
-                .ok_or_else(|| bad(text.trim(), "an integer")),
-            Type::String | Type::Filename | Type::Geomname => {
-                Ok(Value::Str(ty.clone(), text.to_string()))
+        let mut ignored = vec![];
+        // White space after a number changes nothing and is not reported.
+        let mut note = |component: &str, rest: &str| {
+            if !rest.trim().is_empty() {
+                ignored.push(Ignored {
+                    component: component.to_string(),
+                    rest: rest.to_string(),
+                });
             }
+        };
+        let value = match ty {
+            Type::Boolean => match text {
+                "true" => Value::Boolean(true),
+                "false" => Value::Boolean(false),
+                _ => return Err(bad(text, Bad::NotNumber, "true or false")),
+            },
+            Type::Integer => {
+                let (v, rest) = read_i32(text).map_err(|b| bad(text, b, "an integer"))?;
+                note(text, rest);
+                Value::Integer(v)
+            }
+            Type::Float => {
+                let (v, rest) = read_f32(text).map_err(|b| bad(text, b, "a number"))?;
+                note(text, rest);
+                Value::Floats(Type::Float, vec![v])
+            }
+            Type::String | Type::Filename | Type::Geomname => Value::Str(ty.clone(), text.into()),
             Type::IntegerArray => {
-                if text.trim().is_empty() {
-                    return Ok(Value::IntegerArray(vec![]));
-                }
                 let mut out = vec![];
-                for c in split_components(text) {
-                    out.push(parse_i32(c).ok_or_else(|| bad(c, "an integer"))?);
+                for c in split_array(text) {
+                    let (v, rest) = read_i32(c).map_err(|b| bad(c, b, "an integer"))?;
+                    note(c, rest);
+                    out.push(v);
                 }
-                Ok(Value::IntegerArray(out))
+                Value::IntegerArray(out)
             }
-            Type::StringArray | Type::GeomnameArray => Ok(Value::StringArray(
+            Type::FloatArray => {
+                let mut out = vec![];
+                for c in split_array(text) {
+                    let (v, rest) = read_f32(c).map_err(|b| bad(c, b, "a number"))?;
+                    note(c, rest);
+                    out.push(v);
+                }
+                Value::FloatArray(Type::Float, out)
+            }
+            Type::StringArray | Type::GeomnameArray => Value::StringArray(
                 ty.clone(),
-                text.split(',')
-                    .map(|s| s.trim())
-                    .filter(|s| !s.is_empty())
-                    .map(String::from)
-                    .collect(),
-            )),
-            Type::FloatArray
-            | Type::Color3Array
+                split_array(text).into_iter().map(String::from).collect(),
+            ),
+            Type::Color3Array
             | Type::Color4Array
             | Type::Vector2Array
             | Type::Vector3Array
             | Type::Vector4Array => {
-                let elem = array_element(ty).unwrap();
-                let n = elem.lanes().unwrap();
+                let elem = array_element(ty).unwrap_or(Type::Float);
+                let n = elem.lanes().unwrap_or(1);
                 let mut out = vec![];
-                if !text.trim().is_empty() {
-                    for c in split_components(text) {
-                        out.push(parse_f32(c).ok_or_else(|| bad(c, "a number"))?);
-                    }
+                for c in split_components(text) {
+                    let (v, rest) = read_f32(c).map_err(|b| bad(c, b, "a number"))?;
+                    note(c, rest);
+                    out.push(v);
                 }
                 if out.len() % n != 0 {
                     return Err(ValueError::Count {
@@ -324,7 +504,7 @@ impl Value {
                         found: out.len(),
                     });
                 }
-                Ok(Value::FloatArray(elem, out))
+                Value::FloatArray(elem, out)
             }
             _ => {
                 let Some(n) = ty.lanes() else {
@@ -341,11 +521,14 @@ impl Value {
                 }
                 let mut out = Vec::with_capacity(n);
                 for c in comps {
-                    out.push(parse_f32(c).ok_or_else(|| bad(c, "a number"))?);
+                    let (v, rest) = read_f32(c).map_err(|b| bad(c, b, "a number"))?;
+                    note(c, rest);
+                    out.push(v);
                 }
-                Ok(Value::Floats(ty.clone(), out))
+                Value::Floats(ty.clone(), out)
             }
-        }
+        };
+        Ok((value, ignored))
     }
 
     /// The type of the value.
@@ -485,7 +668,8 @@ mod tests {
         ));
         assert!(Value::parse(&Type::Float, "abc").is_err());
         assert!(Value::parse(&Type::Boolean, "yes").is_err());
-        assert!(Value::parse(&Type::Integer, "1.5").is_err());
+        // MaterialX reads the leading number; parse_noting reports the rest.
+        assert_eq!(Value::parse(&Type::Integer, "1.5").unwrap(), Value::Integer(1));
         assert_eq!(
             Value::parse(&Type::Vector2, "0.5 0.5").unwrap(),
             Value::Floats(Type::Vector2, vec![0.5, 0.5])

@@ -18,10 +18,12 @@ fn mxjit(args: &[&str]) -> (bool, String, String) {
 }
 
 #[test]
-fn library_lists_the_703_stdlib_nodedefs_and_the_5_pbr_shader_interfaces() {
+fn library_lists_the_703_stdlib_nodedefs_the_20_cmlib_and_the_5_pbr_shader_interfaces() {
     let (ok, out, _) = mxjit(&["library"]);
     assert!(ok);
-    assert_eq!(out.lines().count(), 703 + 5);
+    assert_eq!(out.lines().count(), 703 + 20 + 5);
+    assert!(out.lines().any(|l| l
+        == "ND_srgb_texture_to_lin_rec709_color4\tsrgb_texture_to_lin_rec709\tcolor4\tin:color4=0,0,0,1"));
     assert!(out.lines().any(
         |l| l.starts_with("ND_standard_surface_surfaceshader	standard_surface	surfaceshader	")
     ));

@@ -15,12 +15,21 @@ fn doc(nodes: &str, ty: &str) -> String {
 }
 
 /// One node `n` of category `cat` and type `ty` with value inputs `(name, type, value)`.
+/// A node `n` with the given input values. Inputs with a geometric default (normal,
+/// tangent, bitangent) take a literal only through a connection (MaterialX ignores literals
+/// on them), so their values come from `constant` nodes.
 fn node(cat: &str, ty: &str, inputs: &[(&str, &str, &str)]) -> String {
+    let mut consts = String::new();
     let mut s = format!("<{cat} name=\"n\" type=\"{ty}\">");
     for (n, t, v) in inputs {
-        s += &format!("<input name=\"{n}\" type=\"{t}\" value=\"{v}\"/>");
+        if matches!(*n, "normal" | "tangent" | "bitangent") {
+            consts += &format!("<constant name=\"c_{n}\" type=\"{t}\"><input name=\"value\" type=\"{t}\" value=\"{v}\"/></constant>");
+            s += &format!("<input name=\"{n}\" type=\"{t}\" nodename=\"c_{n}\"/>");
+        } else {
+            s += &format!("<input name=\"{n}\" type=\"{t}\" value=\"{v}\"/>");
+        }
     }
-    s + &format!("</{cat}>")
+    consts + &s + &format!("</{cat}>")
 }
 
 fn ctx() -> ShadingContext {
@@ -1461,6 +1470,7 @@ fn special_inputs_never_panic() {
         for fold in [false, true] {
             let opts = mxjit::ir::BuildOptions {
                 fold,
+                nonfinite_literals: true,
                 ..Default::default()
             };
             let g = mxjit::ir::build(&l, &d, &mxjit::ir::Request::All, &opts)

@@ -1365,7 +1365,7 @@ fn flake_coverage_is_clamped() {
 #[test]
 fn flake_xi1_one_gives_nan_normal_in_f32() {
     let d = ng(
-        r#"<flake3d name="n_f" type="multioutput"><input name="size" type="float" value="1" /><input name="coverage" type="float" value="1" /><input name="position" type="vector3" value="13010.5, 3335.5, 0.5" /></flake3d>
+        r#"<constant name="p" type="vector3"><input name="value" type="vector3" value="13010.5, 3335.5, 0.5" /></constant><flake3d name="n_f" type="multioutput"><input name="size" type="float" value="1" /><input name="coverage" type="float" value="1" /><input name="position" type="vector3" nodename="p" /></flake3d>
 <output name="id" type="integer" nodename="n_f" output="id" /><output name="presence" type="float" nodename="n_f" output="presence" /><output name="n" type="vector3" nodename="n_f" output="flakenormal" />"#,
     );
     let ctx = at(0.5, 0.5);

@@ -4,8 +4,9 @@
 //! For each probe document a variant is made in memory: every float-based, integer or
 //! boolean input of the node under test (`probe/node`) gets a `value` (connections from the
 //! texcoord-driven `p_*` nodes are replaced; string and filename inputs stay as they are;
-//! inputs the probe leaves out get their nodedef default, except those with a
-//! `defaultgeomprop`, which stay shading-context reads). Those inputs are run-time
+//! inputs the probe leaves out get their nodedef default; inputs with a `defaultgeomprop`
+//! stay as the probe has them, since an unconnected one reads the shading context whatever
+//! value it holds). Those inputs are run-time
 //! parameters (`BuildOptions::params`), the graph is built unfolded and compiled once, and
 //! then JIT and `Interp::<f32>` are evaluated under many parameter settings:
 //!
@@ -232,6 +233,12 @@ fn prepare(stdlib: &Library, doc: &Document) -> Result<Prepared, String> {
     let nd = stdlib.get(stdlib.by_name(nd_name).ok_or("unknown nodedef")?);
     let mut specs = vec![];
     for port in &nd.inputs {
+        // An input with a geometric default takes no literal (MaterialX gives it the
+        // property whatever value it holds): it stays as the probe has it, and the context
+        // sweep gives it extreme values.
+        if port.defaultgeomprop.is_some() {
+            continue;
+        }
         let existing = doc.child(node, &port.name);
         let ty = existing
             .and_then(|e| doc.get(e).attr("type"))
@@ -270,7 +277,6 @@ fn prepare(stdlib: &Library, doc: &Document) -> Result<Prepared, String> {
                 el.set_attr("value", &v.to_string());
                 v
             }
-            None if port.defaultgeomprop.is_some() => continue, // a context read
             None => {
                 let v = default();
                 let span = doc.get(node).span.clone();

@@ -853,6 +853,7 @@ fn run_case(case: &Case, stats: &RefCell<Stats>) -> Result<(), TestCaseError> {
         let opts = ir::BuildOptions {
             fold,
             params: r.params.clone(),
+            nonfinite_literals: true,
             ..Default::default()
         };
         // Every output by path: `Request::All` skips nodegraph outputs of material nodes, as

@@ -43,6 +43,29 @@ impl<'a> LineIndex<'a> {
     }
 }
 
+/// XML's attribute-value normalization (XML 1.0, 3.3.3, after end-of-line handling): a raw
+/// tab, line feed, carriage return or CR LF pair becomes one space. Character references
+/// (`&#9;`) are expanded afterwards and keep their character, as in MaterialX's parser
+/// (pugixml), so `value="1<TAB>2<TAB>3"` is three components and `value="1&#9;2&#9;3"` one.
+fn normalize_attribute_whitespace(raw: &[u8]) -> Vec<u8> {
+    let mut out = Vec::with_capacity(raw.len());
+    let mut i = 0;
+    while i < raw.len() {
+        match raw[i] {
+            b'\r' => {
+                out.push(b' ');
+                if raw.get(i + 1) == Some(&b'\n') {
+                    i += 1;
+                }
+            }
+            b'\t' | b'\n' => out.push(b' '),
+            b => out.push(b),
+        }
+        i += 1;
+    }
+    out
+}
+
 /// Finds the byte offset of each attribute name inside a start tag's raw text.
 fn attr_offsets(raw: &[u8], keys: &[Vec<u8>]) -> Vec<usize> {
     let mut out = Vec::with_capacity(keys.len());
@@ -208,6 +231,10 @@ fn element(
                 format!("malformed XML: bad attribute in <{tag}>: {what}"),
             )
         })?;
+        let mut a = a;
+        if a.value.iter().any(|b| matches!(b, b'\t' | b'\n' | b'\r')) {
+            a.value = std::borrow::Cow::Owned(normalize_attribute_whitespace(&a.value));
+        }
         let value = a
             .decode_and_unescape_value(reader.decoder())
             .map_err(|x| {

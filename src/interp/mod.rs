@@ -198,6 +198,7 @@ fn read_geom<'g, R: Real>(geom: &Geom, ty: &Type, ctx: &ShadingContext) -> V<'g,
 
 /// Builds one output of a document given as text and evaluates it at `ctx` in precision `R`
 /// (a convenience for tests and tools). `fold` chooses whether the IR is constant-folded.
+/// Float values may be written `inf` and `nan` ([`crate::ir::BuildOptions::nonfinite_literals`]).
 pub fn eval_str<R: Real>(
     text: &str,
     output: &str,
@@ -212,6 +213,7 @@ pub fn eval_str<R: Real>(
         .map_err(|e| e.to_string())?;
     let opts = crate::ir::BuildOptions {
         fold,
+        nonfinite_literals: true,
         ..Default::default()
     };
     let req = crate::ir::Request::Paths(vec![output.to_string()]);

@@ -14,7 +14,7 @@ pub(crate) use derive::file_args as texture_file_args;
 
 use super::fold::{self, Folded};
 use super::{Expr, Geom, Graph, Handle, Node, Output, Param, Space};
-use crate::diag::{Diagnostic, Error, Result};
+use crate::diag::{Diagnostic, Error, Result, Severity, Span};
 use crate::document::{Document, ElemId};
 use crate::library::{DefId, Impl, Library};
 use crate::ops::Op;
@@ -38,7 +38,8 @@ pub struct BuildOptions {
     pub params: Vec<String>,
     /// Fold constant subgraphs (default true).
     pub fold: bool,
-    /// Deepest nesting of nodegraph instances.
+    /// Deepest nesting of nodegraph instances (default 100,000). A definition cannot
+    /// instantiate itself, so nesting is at most as deep as the document has definitions.
     pub max_nesting: usize,
     /// Most IR nodes created.
     pub max_nodes: usize,
@@ -53,6 +54,10 @@ pub struct BuildOptions {
     /// or strings) becomes one more output, named `<output>/<input>` (`M_marble/base_color`),
     /// after the requested outputs. Those are what a renderer's own BSDF reads.
     pub shader_inputs: bool,
+    /// Read `inf`, `-inf` and `nan` in the document's float values (default false: an error,
+    /// as in MaterialX). For tests and tools that write non-finite values into documents
+    /// ([`crate::types::Syntax::nonfinite`]).
+    pub nonfinite_literals: bool,
 }
 
 impl Default for BuildOptions {
@@ -60,10 +65,11 @@ impl Default for BuildOptions {
         BuildOptions {
             params: vec![],
             fold: true,
-            max_nesting: 10_000,
+            max_nesting: 100_000,
             max_nodes: 10_000_000,
             color_management: true,
             shader_inputs: false,
+            nonfinite_literals: false,
         }
     }
 }
@@ -91,7 +97,23 @@ struct Scope {
     kind: ScopeKind,
     prefix: String,
     depth: usize,
+    /// The color-space environment the scope's texture nodes read (see
+    /// [`Builder::colorspace_env`]).
+    colorspaces: u32,
 }
+
+/// What an instance of a nodegraph definition computes depends on: the definition, the
+/// handles bound to its inputs, and the color-space environment of the instance.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+struct InstanceKey {
+    def: DefId,
+    args: Vec<Handle>,
+    colorspaces: u32,
+}
+
+/// A color-space environment: the `colorspace` an instance element inherits, the
+/// `colorspace` of each of its inputs, and the environment of the instance it is in.
+type ColorspaceEnv = (Option<String>, Vec<(String, String)>, u32);
 
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 enum Want {
@@ -116,7 +138,10 @@ struct Builder<'a> {
     cse: HashMap<(Expr, Type), Handle>,
     scopes: Vec<Scope>,
     compound: HashMap<ElemId, ScopeId>,
-    instances: HashMap<(ScopeId, ElemId), ScopeId>,
+    /// Every instance scope, shared by all instances with the same key.
+    instances: HashMap<InstanceKey, ScopeId>,
+    /// Interned color-space environments (0: none).
+    colorspace_envs: HashMap<ColorspaceEnv, u32>,
     done: HashMap<Want, Handle>,
     visiting: HashSet<Want>,
     defs: HashMap<(usize, ElemId), DefId>,
@@ -124,38 +149,18 @@ struct Builder<'a> {
     opaque_data: HashMap<Handle, Diagnostic>,
     /// Index in `graph.textures` of each texture node's site.
     texture_sites: HashMap<Handle, usize>,
+    /// Where a warning or note was given already (each place is reported once).
+    warned: HashSet<(Span, String)>,
 }
 
-/// Builds the IR of the requested outputs of `doc`.
+/// Builds the IR of the requested outputs of `doc`: one graph with every output, or the
+/// errors of the outputs that failed.
 pub fn build(
     lib: &Library,
     doc: &Arc<Document>,
     req: &Request,
     opts: &BuildOptions,
 ) -> Result<Graph> {
-    let mut b = Builder {
-        lib,
-        opts,
-        params: opts.params.iter().map(|s| s.as_str()).collect(),
-        graph: Graph::default(),
-        cse: HashMap::new(),
-        scopes: vec![Scope {
-            doc: doc.clone(),
-            graph: Document::ROOT,
-            parent: None,
-            instance: None,
-            kind: ScopeKind::Document,
-            prefix: String::new(),
-            depth: 0,
-        }],
-        compound: HashMap::new(),
-        instances: HashMap::new(),
-        done: HashMap::new(),
-        visiting: HashSet::new(),
-        defs: HashMap::new(),
-        opaque_data: HashMap::new(),
-        texture_sites: HashMap::new(),
-    };
     let targets: Vec<(String, ElemId)> = match req {
         Request::All => resolve::outputs(doc)
             .into_iter()
@@ -164,48 +169,16 @@ pub fn build(
         Request::Paths(paths) => {
             let mut out = vec![];
             for p in paths {
-                let id = find_path(doc, p).ok_or_else(|| {
-                    Error::from(Diagnostic::new(
-                        doc.root().span.clone(),
-                        p.clone(),
-                        format!("no element '{p}' in the document"),
-                    ))
-                })?;
-                out.push((p.clone(), id));
+                out.push((p.clone(), target(doc, p)?));
             }
             out
         }
     };
+    let mut b = Builder::new(lib, doc, opts);
     let mut errors = vec![];
     for (name, elem) in targets {
-        let e = doc.get(elem);
-        let want = if e.category == "output" {
-            let scope = if e.parent == Some(Document::ROOT) {
-                0
-            } else {
-                b.compound_scope(e.parent.unwrap())
-            };
-            Want::Port(scope, elem)
-        } else if resolve::is_node_category(&e.category) {
-            let scope = match e.parent {
-                Some(p) if p != Document::ROOT => b.compound_scope(p),
-                _ => 0,
-            };
-            Want::Node(scope, elem, String::new())
-        } else {
-            errors.push(Diagnostic::new(
-                e.span.clone(),
-                name.clone(),
-                format!("<{}> is not an output or a node", e.category),
-            ));
-            continue;
-        };
-        match b.run(want) {
-            Ok(h) => {
-                let ty = b.graph.node(h).ty.clone();
-                b.graph.outputs.push(Output { name, ty, value: h })
-            }
-            Err(d) => errors.push(d),
+        if let Err(d) = b.output(name, elem) {
+            errors.push(d);
         }
     }
     if !errors.is_empty() {
@@ -213,14 +186,125 @@ pub fn build(
             diagnostics: errors,
         });
     }
-    b.check_opaque_data()?;
-    if opts.shader_inputs {
-        b.add_shader_inputs();
-    }
+    let all: Vec<usize> = (0..b.graph.outputs.len()).collect();
+    b.check_opaque_data(&all)?;
     let mut g = b.graph;
+    if opts.shader_inputs {
+        add_shader_inputs(&mut g);
+    }
     g.eliminate_dead();
     debug_assert_eq!(g.validate(), Ok(()));
     Ok(g)
+}
+
+/// What [`build_each`] gives.
+#[derive(Debug)]
+pub struct Built {
+    /// One graph per requested path, holding only what that path reaches, or the errors
+    /// of building it.
+    pub graphs: Vec<Result<Graph>>,
+    /// The warnings and notes of the whole build, each place once (the graphs carry none).
+    pub warnings: Vec<Diagnostic>,
+}
+
+/// Builds one graph per path of `doc` in one build: what the paths share (nodes,
+/// nodegraph instances with the same definition and bound inputs) is built once, so the
+/// work is that of one graph with every output; each graph then holds only what its path
+/// reaches. A path that fails to build leaves the others unaffected.
+pub fn build_each(lib: &Library, doc: &Arc<Document>, paths: &[String], opts: &BuildOptions) -> Built {
+    let mut b = Builder::new(lib, doc, opts);
+    let slots: Vec<Result<usize>> = paths
+        .iter()
+        .map(|p| {
+            let elem = target(doc, p)?;
+            b.output(p.clone(), elem)?;
+            let i = b.graph.outputs.len() - 1;
+            b.check_opaque_data(&[i])?;
+            Ok(i)
+        })
+        .collect();
+    let warnings = std::mem::take(&mut b.graph.warnings);
+    let whole = b.graph;
+    let graphs = slots
+        .into_iter()
+        .map(|slot| {
+            let mut g = whole.extract(&[slot?]);
+            if opts.shader_inputs {
+                add_shader_inputs(&mut g);
+            }
+            debug_assert_eq!(g.validate(), Ok(()));
+            Ok(g)
+        })
+        .collect();
+    Built { graphs, warnings }
+}
+
+/// The element a requested path names.
+fn target(doc: &Document, p: &str) -> Result<ElemId> {
+    find_path(doc, p).ok_or_else(|| {
+        Error::from(Diagnostic::new(
+            doc.root().span.clone(),
+            p,
+            format!("no element '{p}' in the document"),
+        ))
+    })
+}
+
+/// The outputs of [`BuildOptions::shader_inputs`].
+fn add_shader_inputs(g: &mut Graph) {
+    let mut extra = vec![];
+    for o in &g.outputs {
+        let mut h = o.value;
+        if let Expr::Op {
+            op: Op::SurfaceMaterial,
+            args,
+            ..
+        } = &g.node(h).expr
+        {
+            match args.first() {
+                Some(a) => h = *a,
+                None => continue,
+            }
+        }
+        let n = g.node(h);
+        let Expr::Opaque { names, args, .. } = &n.expr else {
+            continue;
+        };
+        if !crate::library::is_closure(&n.ty) {
+            continue;
+        }
+        for (input, a) in names.iter().zip(args.iter()) {
+            let ty = g.node(*a).ty.clone();
+            if ty.lanes().is_some() || matches!(ty, Type::Integer | Type::Boolean) {
+                extra.push(Output {
+                    name: format!("{}/{input}", o.name),
+                    ty,
+                    value: *a,
+                });
+            }
+        }
+    }
+    g.outputs.extend(extra);
+}
+
+/// The most `/`-separated segments a scope prefix (and so an IR node name) keeps: deeper
+/// instances keep the outermost and innermost halves around a `…`, so that names stay
+/// short and a chain of N nested instances costs O(N), not O(N²).
+const NAME_SEGMENTS: usize = 16;
+
+/// `prefix` (ending in `/`) with at most [`NAME_SEGMENTS`] segments besides `…`.
+fn elide(prefix: String) -> String {
+    let segs: Vec<&str> = prefix.trim_end_matches('/').split('/').collect();
+    let kept: Vec<&str> = segs.iter().copied().filter(|s| *s != "…").collect();
+    if kept.len() <= NAME_SEGMENTS {
+        return prefix;
+    }
+    let half = NAME_SEGMENTS / 2;
+    let mut out = kept[..half].join("/");
+    out.push_str("/…/");
+    out.push_str(&kept[kept.len() - half..].join("/"));
+    out.push('/');
+    out
 }
 
 /// Finds an element by its name path.
@@ -233,73 +317,97 @@ pub(crate) fn find_path(doc: &Document, path: &str) -> Option<ElemId> {
 }
 
 impl<'a> Builder<'a> {
-    /// The outputs of [`BuildOptions::shader_inputs`].
-    fn add_shader_inputs(&mut self) {
-        let mut extra = vec![];
-        for o in &self.graph.outputs {
-            let mut h = o.value;
-            if let Expr::Op {
-                op: Op::SurfaceMaterial,
-                args,
-                ..
-            } = &self.graph.node(h).expr
-            {
-                match args.first() {
-                    Some(a) => h = *a,
-                    None => continue,
-                }
-            }
-            let n = self.graph.node(h);
-            let Expr::Opaque { names, args, .. } = &n.expr else {
-                continue;
-            };
-            if !crate::library::is_closure(&n.ty) {
-                continue;
-            }
-            for (input, a) in names.iter().zip(args.iter()) {
-                let ty = self.graph.node(*a).ty.clone();
-                if ty.lanes().is_some() || matches!(ty, Type::Integer | Type::Boolean) {
-                    extra.push(Output {
-                        name: format!("{}/{input}", o.name),
-                        ty,
-                        value: *a,
-                    });
-                }
-            }
+    fn new(lib: &'a Library, doc: &Arc<Document>, opts: &'a BuildOptions) -> Builder<'a> {
+        Builder {
+            lib,
+            opts,
+            params: opts.params.iter().map(|s| s.as_str()).collect(),
+            graph: Graph::default(),
+            cse: HashMap::new(),
+            scopes: vec![Scope {
+                doc: doc.clone(),
+                graph: Document::ROOT,
+                parent: None,
+                instance: None,
+                kind: ScopeKind::Document,
+                prefix: String::new(),
+                depth: 0,
+                colorspaces: 0,
+            }],
+            compound: HashMap::new(),
+            instances: HashMap::new(),
+            colorspace_envs: HashMap::new(),
+            done: HashMap::new(),
+            visiting: HashSet::new(),
+            defs: HashMap::new(),
+            opaque_data: HashMap::new(),
+            texture_sites: HashMap::new(),
+            warned: HashSet::new(),
         }
-        self.graph.outputs.extend(extra);
+    }
+
+    /// Builds output `name`, the element `elem` (an `<output>` or a node), and appends it
+    /// to the graph's outputs.
+    fn output(&mut self, name: String, elem: ElemId) -> std::result::Result<(), Diagnostic> {
+        let doc = self.scopes[0].doc.clone();
+        let e = doc.get(elem);
+        let want = if e.category == "output" {
+            let scope = match e.parent {
+                Some(p) if p != Document::ROOT => self.compound_scope(p),
+                _ => 0,
+            };
+            Want::Port(scope, elem)
+        } else if resolve::is_node_category(&e.category) {
+            let scope = match e.parent {
+                Some(p) if p != Document::ROOT => self.compound_scope(p),
+                _ => 0,
+            };
+            Want::Node(scope, elem, String::new())
+        } else {
+            return Err(Diagnostic::new(
+                e.span.clone(),
+                name,
+                format!("<{}> is not an output or a node", e.category),
+            ));
+        };
+        let h = self.run(want)?;
+        let ty = self.graph.node(h).ty.clone();
+        self.graph.outputs.push(Output { name, ty, value: h });
+        Ok(())
+    }
+
+    /// Records a warning or note about the document, once per place and message (a
+    /// nodegraph definition instantiated many times is reported once).
+    fn warn(&mut self, d: Diagnostic) {
+        if self.warned.insert((d.span.clone(), d.message.clone())) {
+            self.graph.warnings.push(d);
+        }
     }
 
     /// A data-typed opaque node may only feed closure-typed opaque nodes (never an output
-    /// or an evaluated node).
-    fn check_opaque_data(&self) -> Result<()> {
+    /// or an evaluated node): checked over what `outputs` (indices of `graph.outputs`) reach.
+    fn check_opaque_data(&self, outputs: &[usize]) -> Result<()> {
         if self.opaque_data.is_empty() {
             return Ok(());
         }
         let g = &self.graph;
-        let mut bad: Vec<Handle> = vec![];
-        for o in &g.outputs {
-            if self.opaque_data.contains_key(&o.value) {
-                bad.push(o.value);
-            }
-        }
-        // Only live users count: walk from the outputs.
-        let mut live = vec![false; g.nodes.len()];
-        for o in &g.outputs {
-            live[o.value.0 as usize] = true;
-        }
-        for i in (0..g.nodes.len()).rev() {
-            if !live[i] {
-                continue;
-            }
-            let n = &g.nodes[i];
+        let roots: Vec<Handle> = outputs.iter().map(|&i| g.outputs[i].value).collect();
+        let mut bad: Vec<Handle> = roots
+            .iter()
+            .copied()
+            .filter(|h| self.opaque_data.contains_key(h))
+            .collect();
+        for h in g.reached(&roots) {
+            let n = g.node(h);
             let closure_user =
                 matches!(n.expr, Expr::Opaque { .. }) && crate::library::is_closure(&n.ty);
-            for a in n.expr.args() {
-                live[a.0 as usize] = true;
-                if !closure_user && self.opaque_data.contains_key(a) {
-                    bad.push(*a);
-                }
+            if !closure_user {
+                bad.extend(
+                    n.expr
+                        .args()
+                        .iter()
+                        .filter(|a| self.opaque_data.contains_key(a)),
+                );
             }
         }
         match bad.first() {
@@ -322,6 +430,7 @@ impl<'a> Builder<'a> {
             instance: None,
             kind: ScopeKind::Compound,
             depth: 1,
+            colorspaces: 0,
         });
         self.compound.insert(graph, id);
         id
@@ -344,17 +453,27 @@ impl<'a> Builder<'a> {
         let s = &self.scopes[scope as usize];
         let e = s.doc.get(elem);
         let mut d = Diagnostic::new(e.span.clone(), s.doc.path(elem), msg);
-        // Name the instance chain for errors inside nodegraph implementations.
+        // Name the instance chain for errors inside nodegraph implementations (the
+        // innermost ones, then how many more).
+        const SHOWN: usize = 8;
         let mut cur = Some(scope);
+        let mut more = 0;
         while let Some(c) = cur {
             let sc = &self.scopes[c as usize];
             if let ScopeKind::Instance { .. } = sc.kind {
-                d = d.note(format!(
-                    "inside the nodegraph instance {}",
-                    sc.prefix.trim_end_matches('/')
-                ));
+                if d.notes.len() < SHOWN {
+                    d = d.note(format!(
+                        "inside the nodegraph instance {}",
+                        sc.prefix.trim_end_matches('/')
+                    ));
+                } else {
+                    more += 1;
+                }
             }
             cur = sc.parent;
+        }
+        if more > 0 {
+            d = d.note(format!("inside {more} more enclosing nodegraph instances"));
         }
         d
     }
@@ -753,6 +872,28 @@ impl<'a> Builder<'a> {
         if e.category == "output" {
             return Ok(Src::None);
         }
+        // A nodegraph input that declares a geometric default gives that property when it
+        // is unconnected, whatever value it writes (as MaterialX's shader generation).
+        if let Some(gp) = e
+            .attr_nonempty("defaultgeomprop")
+            .filter(|_| is_interface_input)
+        {
+            if let Some(text) = e.attr_nonempty("value") {
+                let mut d = self.diag(
+                    scope,
+                    elem,
+                    format!(
+                        "the value '{text}' of input '{}' is ignored: it declares the geometric default {gp}, which MaterialX gives it when it is unconnected",
+                        e.name
+                    ),
+                );
+                d.span = e.attr_span("value").clone();
+                self.warn(d.with_severity(Severity::Note));
+            }
+            let name = self.name_of(scope, elem);
+            let gp = gp.to_string();
+            return Ok(Src::Ready(self.geomprop(scope, elem, &gp, &ty, &name)?));
+        }
         if let Some(text) = e.attr("value") {
             if text.is_empty() && !ty.is_string() && !ty.is_array() {
                 return Ok(Src::None);
@@ -764,11 +905,24 @@ impl<'a> Builder<'a> {
                     format!("input '{}' of type {ty} cannot have a value", e.name),
                 ));
             }
-            let mut v = Value::parse(&ty, text).map_err(|err| {
+            let syntax = crate::types::Syntax {
+                nonfinite: self.opts.nonfinite_literals,
+            };
+            let (mut v, ignored) = Value::parse_noting(&ty, text, syntax).map_err(|err| {
                 let mut d = self.diag(scope, elem, err.to_string());
                 d.span = e.attr_span("value").clone();
                 d
             })?;
+            if !ignored.is_empty() {
+                let parts: Vec<String> = ignored.iter().map(|i| i.to_string()).collect();
+                let mut d = self.diag(
+                    scope,
+                    elem,
+                    format!("{ty} value '{text}': {}", parts.join("; ")),
+                );
+                d.span = e.attr_span("value").clone();
+                self.warn(d.with_severity(Severity::Warning));
+            }
             // fileprefix / geomprefix, inherited from the element or its ancestors, prefix
             // filename and geomname values (MaterialX's resolved value string).
             let prefix_attr = match ty {
@@ -907,7 +1061,30 @@ impl<'a> Builder<'a> {
                             ));
                         }
                     }
-                    self.source(scope, c)?
+                    let connected = ["nodename", "nodegraph", "interfacename"]
+                        .iter()
+                        .any(|a| ce.attr_nonempty(a).is_some());
+                    match &p.defaultgeomprop {
+                        // MaterialX's shader generation gives an unconnected input with a
+                        // geometric default that property, whatever value the instance writes
+                        // (ShaderGraph::createNode); say so where a value is ignored.
+                        Some(g) if !connected => {
+                            if let Some(text) = ce.attr_nonempty("value") {
+                                let mut d = self.diag(
+                                    scope,
+                                    c,
+                                    format!(
+                                        "the value '{text}' of input '{}' is ignored: {} gives an unconnected '{}' the geometric property {g}, as MaterialX does",
+                                        p.name, nd.name, p.name
+                                    ),
+                                );
+                                d.span = ce.attr_span("value").clone();
+                                self.warn(d.with_severity(Severity::Note));
+                            }
+                            Src::None
+                        }
+                        _ => self.source(scope, c)?,
+                    }
                 }
                 None => Src::None,
             };
@@ -942,6 +1119,13 @@ impl<'a> Builder<'a> {
                 }
                 Ok(Ok(self.native(scope, elem, op, &nd, args, out_index as u32, &out_ty, &name)?))
             }
+            Some(Impl::ColorTransform(from)) => Ok(Ok(self.transform(
+                from,
+                crate::library::cmlib::TARGET,
+                args[0],
+                &out_ty,
+                &name,
+            )?)),
             Some(Impl::Opaque) => {
                 let names: Arc<[String]> = nd.inputs.iter().map(|p| p.name.clone()).collect();
                 let expr = Expr::Opaque { nodedef: Arc::from(nd.name.as_str()), names, args };
@@ -956,6 +1140,11 @@ impl<'a> Builder<'a> {
                 let w = Want::Port(child, o);
                 match self.done.get(&w) {
                     Some(h) => Ok(Ok(*h)),
+                    // The shared instance is the one being built: the definition
+                    // instantiates itself with the same arguments.
+                    None if self.visiting.contains(&w) => {
+                        Err(self.self_instantiation(scope, elem, &gdoc, gelem))
+                    }
                     None => Ok(Err(vec![w])),
                 }
             }
@@ -974,6 +1163,41 @@ impl<'a> Builder<'a> {
         }
     }
 
+    /// The color-space environment of an instance of a definition at `elem` in `scope`:
+    /// what the texture nodes inside may read through `file_colorspace` (the instance's
+    /// inherited `colorspace`, its inputs' `colorspace`, and the enclosing instance's
+    /// environment). Interned: instances in equal environments share one id.
+    fn colorspace_env(&mut self, scope: ScopeId, elem: ElemId) -> u32 {
+        let sc = &self.scopes[scope as usize];
+        let doc = &sc.doc;
+        let inherited = doc.inherited(elem, "colorspace").map(str::to_string);
+        let inputs: Vec<(String, String)> = doc
+            .children_of(elem, "input")
+            .filter_map(|c| {
+                let ce = doc.get(c);
+                ce.attr_nonempty("colorspace")
+                    .map(|cs| (ce.name.clone(), cs.to_string()))
+            })
+            .collect();
+        let outer = match sc.kind {
+            ScopeKind::Instance { .. } => sc.colorspaces,
+            _ => 0,
+        };
+        if inherited.is_none() && inputs.is_empty() && outer == 0 {
+            return 0;
+        }
+        let next = self.colorspace_envs.len() as u32 + 1;
+        *self
+            .colorspace_envs
+            .entry((inherited, inputs, outer))
+            .or_insert(next)
+    }
+
+    /// The scope of an instance of definition `def_id` at `elem` in `scope`, bound to
+    /// `args`: an existing one when an instance with the same definition, arguments and
+    /// color-space environment was built before (anywhere in this build), so a definition
+    /// used many times, or a chain of definitions each using the previous one, is built
+    /// once per distinct binding.
     #[allow(clippy::too_many_arguments)]
     fn instance_scope(
         &mut self,
@@ -985,11 +1209,29 @@ impl<'a> Builder<'a> {
         gdoc: Arc<Document>,
         gelem: ElemId,
     ) -> std::result::Result<ScopeId, Diagnostic> {
-        if let Some(s) = self.instances.get(&(scope, elem)) {
+        let key = InstanceKey {
+            def: def_id,
+            args: args.to_vec(),
+            colorspaces: self.colorspace_env(scope, elem),
+        };
+        if let Some(s) = self.instances.get(&key) {
             return Ok(*s);
         }
         let depth = self.scopes[scope as usize].depth + 1;
         if depth > self.opts.max_nesting {
+            // A definition that instantiates itself with other arguments at each level
+            // nests without end (with the same arguments it meets its own instance, which
+            // `node` reports); say so rather than only naming the limit. The walk is on
+            // this error path only, so building stays linear in the nesting depth.
+            let mut cur = Some(scope);
+            while let Some(c) = cur {
+                if let ScopeKind::Instance { def, .. } = self.scopes[c as usize].kind {
+                    if def == def_id {
+                        return Err(self.self_instantiation(scope, elem, &gdoc, gelem));
+                    }
+                }
+                cur = self.scopes[c as usize].parent;
+            }
             return Err(self.diag(
                 scope,
                 elem,
@@ -999,23 +1241,6 @@ impl<'a> Builder<'a> {
                 ),
             ));
         }
-        // A definition that instantiates itself (directly or through others) never ends.
-        let mut cur = Some(scope);
-        while let Some(c) = cur {
-            if let ScopeKind::Instance { def, .. } = self.scopes[c as usize].kind {
-                if def == def_id {
-                    return Err(self.diag(
-                        scope,
-                        elem,
-                        format!(
-                            "nodegraph definition {} instantiates itself",
-                            gdoc.get(gelem).name
-                        ),
-                    ));
-                }
-            }
-            cur = self.scopes[c as usize].parent;
-        }
         let bindings = nd
             .inputs
             .iter()
@@ -1023,7 +1248,8 @@ impl<'a> Builder<'a> {
             .zip(args.iter().copied())
             .collect();
         let id = self.scopes.len() as ScopeId;
-        let prefix = format!("{}/", self.name_of(scope, elem));
+        let prefix = elide(format!("{}/", self.name_of(scope, elem)));
+        let colorspaces = key.colorspaces;
         self.scopes.push(Scope {
             doc: gdoc,
             graph: gelem,
@@ -1035,9 +1261,27 @@ impl<'a> Builder<'a> {
             },
             prefix,
             depth,
+            colorspaces,
         });
-        self.instances.insert((scope, elem), id);
+        self.instances.insert(key, id);
         Ok(id)
+    }
+
+    fn self_instantiation(
+        &self,
+        scope: ScopeId,
+        elem: ElemId,
+        gdoc: &Document,
+        gelem: ElemId,
+    ) -> Diagnostic {
+        self.diag(
+            scope,
+            elem,
+            format!(
+                "nodegraph definition {} instantiates itself",
+                gdoc.get(gelem).name
+            ),
+        )
     }
 
     fn geomprop(

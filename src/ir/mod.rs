@@ -9,7 +9,7 @@ mod fold;
 mod print;
 
 pub(crate) use build::texture_file_args;
-pub use build::{build, BuildOptions, Request};
+pub use build::{build, build_each, BuildOptions, Built, Request};
 pub use print::print;
 
 use std::hash::{Hash, Hasher};
@@ -287,12 +287,89 @@ pub struct Graph {
     pub params: Vec<Param>,
     /// The nodes that read texture files, in node order.
     pub textures: Vec<TextureSite>,
+    /// Warnings and notes about the document that the build met, each place once (values
+    /// whose trailing characters are ignored, literals on inputs that take their geometric
+    /// default).
+    pub warnings: Vec<crate::diag::Diagnostic>,
 }
 
 impl Graph {
     /// The node behind a handle.
     pub fn node(&self, h: Handle) -> &Node {
         &self.nodes[h.0 as usize]
+    }
+
+    /// The nodes that `roots` reach (themselves included), in node order. The cost is that
+    /// of what is reached, not of the whole graph.
+    pub fn reached(&self, roots: &[Handle]) -> Vec<Handle> {
+        let mut seen = std::collections::HashSet::new();
+        let mut stack: Vec<Handle> = roots.to_vec();
+        let mut out = vec![];
+        while let Some(h) = stack.pop() {
+            if seen.insert(h) {
+                out.push(h);
+                stack.extend_from_slice(self.node(h).expr.args());
+            }
+        }
+        out.sort_unstable();
+        out
+    }
+
+    /// The graph of some of this graph's outputs (indices of [`Graph::outputs`]): only the
+    /// nodes, parameters and texture sites they reach, in the same order; no warnings. The
+    /// cost is that of the extracted graph (plus one pass over the parameters and texture
+    /// sites).
+    pub fn extract(&self, outputs: &[usize]) -> Graph {
+        let roots: Vec<Handle> = outputs.iter().map(|&i| self.outputs[i].value).collect();
+        let live = self.reached(&roots);
+        let remap: std::collections::HashMap<Handle, Handle> = live
+            .iter()
+            .enumerate()
+            .map(|(i, h)| (*h, Handle(i as u32)))
+            .collect();
+        let mut params = vec![];
+        let mut param_map = std::collections::HashMap::new();
+        let mut nodes = Vec::with_capacity(live.len());
+        for h in &live {
+            let mut node = self.node(*h).clone();
+            for a in node.expr.args_mut() {
+                *a = remap[a];
+            }
+            if let Expr::Param(p) = &mut node.expr {
+                let next = param_map.len() as u32;
+                let k = *param_map.entry(*p).or_insert(next);
+                if k == next {
+                    params.push(self.params[*p as usize].clone());
+                }
+                *p = k;
+            }
+            nodes.push(node);
+        }
+        Graph {
+            nodes,
+            outputs: outputs
+                .iter()
+                .map(|&i| {
+                    let o = &self.outputs[i];
+                    Output {
+                        value: remap[&o.value],
+                        ..o.clone()
+                    }
+                })
+                .collect(),
+            params,
+            textures: self
+                .textures
+                .iter()
+                .filter_map(|t| {
+                    remap.get(&t.node).map(|n| TextureSite {
+                        node: *n,
+                        ..t.clone()
+                    })
+                })
+                .collect(),
+            warnings: vec![],
+        }
     }
 
     /// Removes every node that no output reaches, keeping order (dead-node elimination).

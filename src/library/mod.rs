@@ -3,6 +3,7 @@
 //! A [`Library`] is an ordered list of nodedefs (resolution takes the first match in this
 //! order) with one [`Impl`] each, chosen in one place ([`Library::implementation`]).
 
+pub mod cmlib;
 pub mod nodedef;
 pub mod pbr;
 pub mod stdlib;
@@ -30,6 +31,9 @@ pub enum Impl {
         /// The nodegraph element.
         elem: ElemId,
     },
+    /// A cmlib color-space node: the runtime's transform from this space to the node's
+    /// target ([`cmlib::TARGET`]).
+    ColorTransform(mxjit_runtime::cm::ColorSpace),
     /// A shader or material node with no implementation here (for example `standard_surface`
     /// from a pbr library): its inputs are evaluated and handed to the host.
     Opaque,
@@ -52,14 +56,22 @@ pub struct Library {
     pub custom_types: HashMap<String, crate::diag::Span>,
     /// Nodedefs defined by the document itself (see [`Library::for_document`]).
     document_defs: std::collections::HashSet<String>,
+    /// Warnings about the definitions read from documents (default values whose trailing
+    /// characters are ignored).
+    pub warnings: Vec<Diagnostic>,
 }
 
 impl Library {
-    /// The embedded stdlib, followed by the embedded interfaces of the pbr surface shaders
+    /// The embedded stdlib, the color-management nodes ([`cmlib`], which MaterialX loads
+    /// with its standard libraries), then the embedded interfaces of the pbr surface shaders
     /// ([`pbr`]: opaque, the host receives their inputs).
     pub fn stdlib() -> Library {
         let mut lib = Library::default();
-        for nd in stdlib::nodedefs().into_iter().chain(pbr::nodedefs()) {
+        for nd in stdlib::nodedefs()
+            .into_iter()
+            .chain(cmlib::nodedefs())
+            .chain(pbr::nodedefs())
+        {
             lib.push(nd);
         }
         for g in stdlib::geompropdefs() {
@@ -140,6 +152,9 @@ impl Library {
                 elem: *elem,
             });
         }
+        if nd.origin == DefOrigin::Cmlib {
+            return cmlib::source_space(&nd.node).map(Impl::ColorTransform);
+        }
         if nd.origin == DefOrigin::Builtin {
             if let Some(op) = Op::from_category(&nd.node) {
                 return Some(Impl::Native(op));
@@ -156,7 +171,7 @@ impl Library {
         for id in doc.children(Document::ROOT) {
             let e = doc.get(id);
             match e.category.as_str() {
-                "nodedef" => match nodedef_from_element(doc, id) {
+                "nodedef" => match nodedef_from_element(doc, id, &mut self.warnings) {
                     Ok(nd) => {
                         self.push(nd);
                     }
@@ -316,6 +331,7 @@ fn port_from_element(
     doc: &Document,
     id: ElemId,
     is_output: bool,
+    warnings: &mut Vec<Diagnostic>,
 ) -> std::result::Result<PortDef, Diagnostic> {
     let e = doc.get(id);
     let ty = Type::from_name(e.attr("type").unwrap_or(""));
@@ -326,8 +342,21 @@ fn port_from_element(
         let has_syntax = !matches!(ty, Type::Custom(_)) && !ty.is_shader();
         let empty_means_none = text.is_empty() && !ty.is_string() && !ty.is_array();
         if has_syntax && !empty_means_none {
-            match Value::parse(&ty, text) {
-                Ok(v) => p.value = Some(v),
+            match Value::parse_noting(&ty, text, Default::default()) {
+                Ok((v, ignored)) => {
+                    if !ignored.is_empty() {
+                        let parts: Vec<String> = ignored.iter().map(|i| i.to_string()).collect();
+                        warnings.push(
+                            Diagnostic::new(
+                                e.attr_span(value_attr).clone(),
+                                doc.path(id),
+                                format!("{ty} value '{text}': {}", parts.join("; ")),
+                            )
+                            .with_severity(crate::diag::Severity::Warning),
+                        );
+                    }
+                    p.value = Some(v)
+                }
                 // An output default may name a geomprop (flake's `default="Nworld"`).
                 Err(_) if is_output && !text.contains(',') => value_in_meta = true,
                 Err(err) => {
@@ -359,9 +388,12 @@ fn port_from_element(
 }
 
 /// Reads a `<nodedef>` element.
+/// Reads a `<nodedef>` element; default values whose trailing characters MaterialX ignores
+/// add a warning to `warnings`.
 pub fn nodedef_from_element(
     doc: &Document,
     id: ElemId,
+    warnings: &mut Vec<Diagnostic>,
 ) -> std::result::Result<NodeDef, Diagnostic> {
     let e = doc.get(id);
     // A nodedef without `node` matches no instance (MaterialX accepts it the same way).
@@ -388,8 +420,8 @@ pub fn nodedef_from_element(
     }
     for c in doc.children(id) {
         match doc.get(c).category.as_str() {
-            "input" | "token" => nd.inputs.push(port_from_element(doc, c, false)?),
-            "output" => nd.outputs.push(port_from_element(doc, c, true)?),
+            "input" | "token" => nd.inputs.push(port_from_element(doc, c, false, warnings)?),
+            "output" => nd.outputs.push(port_from_element(doc, c, true, warnings)?),
             _ => {}
         }
     }
@@ -431,8 +463,8 @@ mod tests {
 
     /// The implementation coverage list: every embedded nodedef has exactly one
     /// implementation kind, chosen by `Library::implementation`: a native op, or one of the
-    /// built-in nodegraphs (tiledimage, triplanarprojection, latlongimage); the embedded pbr
-    /// shader interfaces are opaque.
+    /// built-in nodegraphs (tiledimage, triplanarprojection, latlongimage); the cmlib nodes
+    /// are the runtime's color transforms; the embedded pbr shader interfaces are opaque.
     #[test]
     fn every_stdlib_nodedef_has_an_implementation() {
         let lib = Library::stdlib();
@@ -443,6 +475,8 @@ mod tests {
                 match lib.implementation(DefId(*i)) {
                     Some(Impl::Opaque) => nd.origin != DefOrigin::Pbr,
                     _ if nd.origin == DefOrigin::Pbr => true,
+                    Some(Impl::ColorTransform(_)) => nd.origin != DefOrigin::Cmlib,
+                    _ if nd.origin == DefOrigin::Cmlib => true,
                     Some(Impl::Native(_)) => graphs.contains(&nd.node.as_str()),
                     Some(Impl::Graph { .. }) => !graphs.contains(&nd.node.as_str()),
                     _ => true,
@@ -459,6 +493,10 @@ mod tests {
             .iter()
             .filter(|d| d.origin == DefOrigin::Builtin);
         assert_eq!(builtin.count(), 703);
-        assert_eq!(lib.nodedefs().len(), 703 + pbr::nodedefs().len());
+        assert_eq!(cmlib::nodedefs().len(), 20);
+        assert_eq!(
+            lib.nodedefs().len(),
+            703 + cmlib::nodedefs().len() + pbr::nodedefs().len()
+        );
     }
 }

@@ -62,6 +62,8 @@ pub enum DefOrigin {
     /// The project's embedded interfaces of pbr surface shaders (`standard_surface`, ...,
     /// see `library::pbr`): no implementation, so they stay opaque.
     Pbr,
+    /// The project's embedded color-management nodes (`library::cmlib`).
+    Cmlib,
     /// A document or library file, at this element.
     Source(Span),
 }

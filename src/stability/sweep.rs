@@ -272,6 +272,7 @@ fn placeholder(ty: &Type) -> String {
 /// decides its kernel).
 fn document(nd: &NodeDef, fixed: &[(String, Value)]) -> (String, Vec<ParamSpec>) {
     let mut ins = String::new();
+    let mut consts = String::new();
     let mut specs = vec![];
     for p in &nd.inputs {
         let Some(kind) = param_kind(&p.ty) else {
@@ -284,12 +285,27 @@ fn document(nd: &NodeDef, fixed: &[(String, Value)]) -> (String, Vec<ParamSpec>)
             ));
             continue;
         }
-        ins.push_str(&format!(
-            "<input name=\"{}\" type=\"{}\" value=\"{}\" />",
-            p.name,
-            p.ty,
-            placeholder(&p.ty)
-        ));
+        if p.defaultgeomprop.is_some() {
+            // An unconnected input with a geometric default reads the shading context
+            // whatever value it holds: its parameter is the value of a constant node.
+            consts.push_str(&format!(
+                "  <constant name=\"c_{0}\" type=\"{1}\"><input name=\"value\" type=\"{1}\" value=\"{2}\" /></constant>\n",
+                p.name,
+                p.ty,
+                placeholder(&p.ty)
+            ));
+            ins.push_str(&format!(
+                "<input name=\"{0}\" type=\"{1}\" nodename=\"c_{0}\" />",
+                p.name, p.ty
+            ));
+        } else {
+            ins.push_str(&format!(
+                "<input name=\"{}\" type=\"{}\" value=\"{}\" />",
+                p.name,
+                p.ty,
+                placeholder(&p.ty)
+            ));
+        }
         let ordinary = ordinary(p, &kind);
         specs.push(ParamSpec {
             input: p.name.clone(),
@@ -312,7 +328,7 @@ fn document(nd: &NodeDef, fixed: &[(String, Value)]) -> (String, Vec<ParamSpec>)
         }
     }
     let text = format!(
-        "<?xml version=\"1.0\"?>\n<materialx version=\"1.39\">\n  <{node} name=\"n\" type=\"{ty}\" nodedef=\"{nd}\">{ins}</{node}>\n{outs}</materialx>\n",
+        "<?xml version=\"1.0\"?>\n<materialx version=\"1.39\">\n{consts}  <{node} name=\"n\" type=\"{ty}\" nodedef=\"{nd}\">{ins}</{node}>\n{outs}</materialx>\n",
         node = nd.node,
         nd = nd.name
     );
@@ -461,6 +477,14 @@ pub fn run_only(lib: &Library, table: &[Absorbing], keep: impl Fn(&NodeDef) -> b
     sw
 }
 
+/// The element path of the parameter that sets `input` of node `n` in [`document`].
+fn param_path(nd: &NodeDef, input: &str) -> String {
+    match nd.input(input) {
+        Some(p) if p.defaultgeomprop.is_some() => format!("c_{input}/value"),
+        _ => format!("n/{input}"),
+    }
+}
+
 /// Builds `nd`'s document with the inputs of `fixed` constant and every other numeric input
 /// a parameter.
 fn build(
@@ -474,7 +498,9 @@ fn build(
     );
     let lib = lib.for_document(&doc).map_err(|e| e.to_string())?;
     let opts = BuildOptions {
-        params: specs.iter().map(|s| format!("n/{}", s.input)).collect(),
+        params: specs.iter().map(|s| param_path(nd, &s.input)).collect(),
+        // `fixed` values may be non-finite.
+        nonfinite_literals: true,
         ..Default::default()
     };
     let g = crate::ir::build(&lib, &doc, &Request::All, &opts).map_err(|e| e.to_string())?;
@@ -553,7 +579,7 @@ fn sweep_graph(
         match g
             .params
             .iter()
-            .position(|p| p.name == format!("n/{}", s.input))
+            .position(|p| p.name == param_path(nd, &s.input))
         {
             Some(k) => index.push(k),
             None => return unbuilt(sw, format!("input {} is not a parameter", s.input)),

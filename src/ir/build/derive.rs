@@ -17,6 +17,8 @@
 use std::collections::{HashMap, HashSet};
 use std::sync::Arc;
 
+use mxjit_runtime::cm::ColorSpace;
+
 use super::Builder;
 use crate::diag::Diagnostic;
 use crate::document::ElemId;
@@ -381,7 +383,6 @@ impl Builder<'_> {
     }
 
     fn transform_to_working(&mut self, src: &str, h: Handle, ty: &Type, name: &str) -> R<Handle> {
-        use mxjit_runtime::cm::ColorSpace;
         let working = self.scopes[0]
             .doc
             .root()
@@ -391,6 +392,19 @@ impl Builder<'_> {
         let (Some(from), Some(to)) = (ColorSpace::parse(src), ColorSpace::parse(&working)) else {
             return Ok(h);
         };
+        self.transform(from, to, h, ty, name)
+    }
+
+    /// `h` (color3 or color4) converted from color space `from` to `to` (the alpha of
+    /// color4 passes through): a cmlib node, or what a `colorspace` attribute inserts.
+    pub(super) fn transform(
+        &mut self,
+        from: ColorSpace,
+        to: ColorSpace,
+        h: Handle,
+        ty: &Type,
+        name: &str,
+    ) -> R<Handle> {
         if from == to {
             return Ok(h);
         }

@@ -1,0 +1,135 @@
+//! Value strings read as MaterialX 1.39.5 reads them: every row of tests/data/values.tsv
+//! (measured with MaterialX's own reader by scripts/make_value_table.py) through
+//! `Value::parse_noting`, and the XML layer's white-space normalization.
+
+use mxjit::types::{Type, Value};
+
+/// Undoes the table's escapes (`\\`, `\t`, `\n`, `\r`, `\v`, `\f`).
+fn unescape(s: &str) -> String {
+    let mut out = String::new();
+    let mut it = s.chars();
+    while let Some(c) = it.next() {
+        if c != '\\' {
+            out.push(c);
+            continue;
+        }
+        out.push(match it.next() {
+            Some('t') => '\t',
+            Some('n') => '\n',
+            Some('r') => '\r',
+            Some('v') => '\u{b}',
+            Some('f') => '\u{c}',
+            Some('\\') => '\\',
+            other => panic!("bad escape \\{other:?} in {s:?}"),
+        });
+    }
+    out
+}
+
+/// The value's components as the table writes them (floats compared by bits).
+fn components(v: &Value) -> Vec<String> {
+    let float = |x: &f32| format!("{:#010x}", x.to_bits());
+    match v {
+        Value::Boolean(b) => vec![b.to_string()],
+        Value::Integer(i) => vec![i.to_string()],
+        Value::Floats(_, l) | Value::FloatArray(_, l) => l.iter().map(float).collect(),
+        Value::IntegerArray(l) => l.iter().map(|i| i.to_string()).collect(),
+        Value::Str(_, s) => vec![s.clone()],
+        Value::StringArray(_, l) => vec![l.join(",")],
+    }
+}
+
+fn expected(ty: &Type, result: &str) -> Vec<String> {
+    if ty.is_string() || matches!(ty, Type::StringArray) {
+        return vec![unescape(result)];
+    }
+    if result.is_empty() {
+        return vec![];
+    }
+    result
+        .split(',')
+        .map(|c| match ty {
+            Type::Boolean | Type::Integer | Type::IntegerArray => c.to_string(),
+            _ => {
+                let x: f32 = c.parse().unwrap_or_else(|_| panic!("bad float {c:?}"));
+                format!("{:#010x}", x.to_bits())
+            }
+        })
+        .collect()
+}
+
+#[test]
+fn every_table_row_reads_as_materialx_reads_it() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/values.tsv");
+    let table = std::fs::read_to_string(path).expect("tests/data/values.tsv");
+    let mut rows = 0;
+    let mut failures = vec![];
+    let mut warned = 0;
+    for line in table.lines().skip(1) {
+        let f: Vec<&str> = line.split('\t').collect();
+        assert_eq!(f.len(), 4, "bad row {line:?}");
+        let ty = Type::from_name(f[0]);
+        let text = unescape(f[1]);
+        let got = Value::parse_noting(&ty, &text, Default::default());
+        rows += 1;
+        let ok = match (f[2], &got) {
+            ("reject", Err(_)) => true,
+            ("reject", Ok(_)) | (_, Err(_)) => false,
+            (result, Ok((v, ignored))) => {
+                warned += usize::from(!ignored.is_empty());
+                v.ty() == ty
+                    && components(v) == expected(&ty, result)
+                    && (f[3] == "yes") == !ignored.is_empty()
+            }
+        };
+        if !ok {
+            failures.push(format!("{} {:?}: want {} (warning {}), got {got:?}", f[0], text, f[2], f[3]));
+        }
+    }
+    assert!(failures.is_empty(), "{} of {rows} rows differ:\n{}", failures.len(), failures.join("\n"));
+    // The table covers every kind of case.
+    assert!(rows >= 500 && warned >= 50, "{rows} rows, {warned} with warnings");
+}
+
+#[test]
+fn rejections_and_warnings_say_what_was_read() {
+    let (v, ignored) = Value::parse_noting(
+        &Type::Matrix44,
+        "1,0,0,0, 0,0.5.0,0,0, 0,0,1,0, 0,0,0,1",
+        Default::default(),
+    )
+    .unwrap();
+    assert_eq!(v.floats().unwrap()[5], 0.5);
+    assert_eq!(
+        ignored.iter().map(|i| i.to_string()).collect::<Vec<_>>(),
+        ["component '0.5.0' is read as 0.5 (MaterialX ignores the trailing '.0')"]
+    );
+    let e = Value::parse(&Type::Float, "1e39").unwrap_err().to_string();
+    assert_eq!(e, "'1e39' is not a valid float value: component '1e39' is not a number in the float range");
+    let e = Value::parse(&Type::Integer, "2147483648").unwrap_err().to_string();
+    assert!(e.contains("an integer in the 32-bit range"), "{e}");
+    let e = Value::parse(&Type::Color3, "nan, 0, 0").unwrap_err().to_string();
+    assert!(e.contains("component 'nan' is not a number"), "{e}");
+}
+
+/// A raw tab or line break inside an attribute is a space (XML attribute normalization, as
+/// MaterialX's pugixml reads it), so it separates components; a character reference keeps
+/// its tab, which is not a separator.
+#[test]
+fn raw_white_space_in_attributes_is_a_space() {
+    let doc = |value: &str| {
+        format!(
+            "<?xml version=\"1.0\"?>\n<materialx version=\"1.39\">\n  <constant name=\"c\" type=\"color3\">\n    <input name=\"value\" type=\"color3\" value=\"{value}\" />\n  </constant>\n  <output name=\"out\" type=\"color3\" nodename=\"c\" />\n</materialx>\n"
+        )
+    };
+    let value_of = |text: &str| {
+        let d = mxjit::front::load_str(text, "ws.mtlx", &Default::default()).unwrap();
+        let c = d.child(mxjit::document::Document::ROOT, "c").unwrap();
+        let i = d.child(c, "value").unwrap();
+        d.get(i).attr("value").unwrap().to_string()
+    };
+    assert_eq!(value_of(&doc("0.25\t0.5\r\n0.75")), "0.25 0.5 0.75");
+    assert_eq!(value_of(&doc("0.25&#9;0.5&#9;0.75")), "0.25\t0.5\t0.75");
+    assert!(Value::parse(&Type::Color3, "0.25 0.5 0.75").is_ok());
+    assert!(Value::parse(&Type::Color3, "0.25\t0.5\t0.75").is_err());
+}
