@@ -31,7 +31,7 @@ use mxjit::front::{load_file, load_str, LoadOptions};
 use mxjit::interp::{Interp, V};
 use mxjit::ir::{self, BuildOptions, Expr, Graph, Request};
 use mxjit::library::Library;
-use mxjit::synth::chain_doc;
+use mxjit_cli::synth::chain_doc;
 use mxjit_runtime::ShadingContext;
 
 const MANIFEST: &str = env!("CARGO_MANIFEST_DIR");

@@ -7,7 +7,7 @@ use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Through
 use mxjit::front::{load_str, LoadOptions};
 use mxjit::ir::{self, BuildOptions, Request};
 use mxjit::library::Library;
-use mxjit::synth::chain_doc;
+use mxjit_cli::synth::chain_doc;
 
 fn bench(c: &mut Criterion) {
     let lib = Library::stdlib();

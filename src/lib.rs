@@ -60,33 +60,21 @@
 //! ```
 #![deny(missing_docs)]
 
-#[cfg(feature = "bake")]
-pub mod bake;
-pub mod bench;
-#[cfg(feature = "cli")]
-pub mod cli;
 pub mod codegen;
 pub mod diag;
-pub mod diff;
 pub mod document;
 pub mod front;
-#[cfg(feature = "fuzzing")]
-pub mod fuzzing;
 pub mod interp;
 pub mod ir;
-pub mod json;
 pub mod library;
 pub mod ops;
-/// A small CPU path tracer (BVH, next-event estimation with MIS) whose surfaces a host shades.
-#[cfg(feature = "render")]
-pub mod render;
 pub mod resolve;
-pub mod stability;
-pub mod synth;
 pub mod texture;
 pub mod types;
 
 pub use codegen::{CompiledMaterial, OptLevel};
+/// The runtime crate: the [`ShadingContext`] and the helpers generated code calls.
+pub use mxjit_runtime as runtime;
 pub use mxjit_runtime::ShadingContext;
 
 use std::path::Path;

@@ -331,7 +331,10 @@ fn read_f32(s: &str, nonfinite: bool) -> Read<'_, f32> {
             ("inf", f32::INFINITY),
             ("nan", f32::NAN),
         ] {
-            if word.get(..w.len()).is_some_and(|p| p.eq_ignore_ascii_case(w)) {
+            if word
+                .get(..w.len())
+                .is_some_and(|p| p.eq_ignore_ascii_case(w))
+            {
                 return Ok((if neg { -v } else { v }, &word[w.len()..]));
             }
         }
@@ -669,7 +672,10 @@ mod tests {
         assert!(Value::parse(&Type::Float, "abc").is_err());
         assert!(Value::parse(&Type::Boolean, "yes").is_err());
         // MaterialX reads the leading number; parse_noting reports the rest.
-        assert_eq!(Value::parse(&Type::Integer, "1.5").unwrap(), Value::Integer(1));
+        assert_eq!(
+            Value::parse(&Type::Integer, "1.5").unwrap(),
+            Value::Integer(1)
+        );
         assert_eq!(
             Value::parse(&Type::Vector2, "0.5 0.5").unwrap(),
             Value::Floats(Type::Vector2, vec![0.5, 0.5])

@@ -1,6 +1,6 @@
-//! Fuzz target `compile`: see `mxjit::fuzzing::compile`.
+//! Fuzz target `compile`: see `mxjit_cli::fuzzing::compile`.
 #![no_main]
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| {
-    mxjit::fuzzing::compile(data);
+    mxjit_cli::fuzzing::compile(data);
 });

@@ -1,6 +1,6 @@
-//! Fuzz target `differential`: see `mxjit::fuzzing::differential`.
+//! Fuzz target `differential`: see `mxjit_cli::fuzzing::differential`.
 #![no_main]
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| {
-    mxjit::fuzzing::differential(data);
+    mxjit_cli::fuzzing::differential(data);
 });

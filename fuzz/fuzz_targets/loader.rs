@@ -1,6 +1,6 @@
-//! Fuzz target `loader`: see `mxjit::fuzzing::loader`.
+//! Fuzz target `loader`: see `mxjit_cli::fuzzing::loader`.
 #![no_main]
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| {
-    mxjit::fuzzing::loader(data);
+    mxjit_cli::fuzzing::loader(data);
 });

@@ -211,7 +211,12 @@ pub struct Built {
 /// nodegraph instances with the same definition and bound inputs) is built once, so the
 /// work is that of one graph with every output; each graph then holds only what its path
 /// reaches. A path that fails to build leaves the others unaffected.
-pub fn build_each(lib: &Library, doc: &Arc<Document>, paths: &[String], opts: &BuildOptions) -> Built {
+pub fn build_each(
+    lib: &Library,
+    doc: &Arc<Document>,
+    paths: &[String],
+    opts: &BuildOptions,
+) -> Built {
     let mut b = Builder::new(lib, doc, opts);
     let slots: Vec<Result<usize>> = paths
         .iter()

@@ -97,7 +97,7 @@ pub fn oracle(cases: &[Case], tol: f64) {
 
 /// The probe documents (tests/probes/*.mtlx), sorted.
 pub fn probe_documents() -> Vec<std::path::PathBuf> {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/probes");
+    let dir = std::path::Path::new(crate::ROOT).join("tests/probes");
     let mut files: Vec<_> = std::fs::read_dir(&dir)
         .unwrap()
         .map(|e| e.unwrap().path())

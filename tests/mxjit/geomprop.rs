@@ -36,9 +36,8 @@ fn rgba(ty: &Type, w: &[f32]) -> [f32; 4] {
 #[test]
 fn unconnected_geometric_inputs_ignore_literals_as_the_reference_does() {
     let index = std::fs::read_to_string(dir().join("index.tsv")).expect("index.tsv");
-    let tolerances = read_tolerances(
-        &Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/probes/tolerances.tsv"),
-    );
+    let tolerances =
+        read_tolerances(&Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/probes/tolerances.tsv"));
     let stdlib = Library::stdlib();
     let mut failures = vec![];
     let mut checked = 0;
@@ -49,7 +48,10 @@ fn unconnected_geometric_inputs_ignore_literals_as_the_reference_does() {
         let path = dir().join(format!("{nodedef}.mtlx"));
         let doc = Arc::new(load_file(&path, &LoadOptions::default()).unwrap());
         let lib = stdlib.for_document(&doc).unwrap();
-        let paths = ["geomprop/absent".to_string(), "geomprop/literal".to_string()];
+        let paths = [
+            "geomprop/absent".to_string(),
+            "geomprop/literal".to_string(),
+        ];
         let built = build_each(&lib, &doc, &paths, &BuildOptions::default());
         // Each literal (one per geometric input of n_literal) is noted once.
         let notes: Vec<_> = built
@@ -59,7 +61,10 @@ fn unconnected_geometric_inputs_ignore_literals_as_the_reference_does() {
             .collect();
         let literals = f[2].split(',').count();
         if notes.len() != literals {
-            failures.push(format!("{nodedef}: {} notes for {literals} literals: {notes:?}", notes.len()));
+            failures.push(format!(
+                "{nodedef}: {} notes for {literals} literals: {notes:?}",
+                notes.len()
+            ));
         }
         let store = TextureStore::new(StoreOptions::default());
         let category = lib.get(lib.by_name(nodedef).unwrap()).node.clone();
@@ -89,7 +94,10 @@ fn unconnected_geometric_inputs_ignore_literals_as_the_reference_does() {
             let mut compared = 0;
             for row in margin..size - margin {
                 for col in (margin..size - margin).filter(|c| !skip(*c, row)) {
-                    cm.eval_into(&ShadingContext::bake_pixel_quad(col, row, size, size), &mut buf);
+                    cm.eval_into(
+                        &ShadingContext::bake_pixel_quad(col, row, size, size),
+                        &mut buf,
+                    );
                     let got = rgba(&g.outputs[0].ty, &buf);
                     compared += 1;
                     for k in 0..4 {
@@ -100,7 +108,10 @@ fn unconnected_geometric_inputs_ignore_literals_as_the_reference_does() {
                     }
                 }
             }
-            assert!(compared >= size * size / 4, "{nodedef}: {compared} pixels compared");
+            assert!(
+                compared >= size * size / 4,
+                "{nodedef}: {compared} pixels compared"
+            );
             if worst.0 > tol {
                 failures.push(format!(
                     "{nodedef} {out}: error {:e} > {tol:e} at pixel {:?}",

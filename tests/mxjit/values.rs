@@ -83,12 +83,23 @@ fn every_table_row_reads_as_materialx_reads_it() {
             }
         };
         if !ok {
-            failures.push(format!("{} {:?}: want {} (warning {}), got {got:?}", f[0], text, f[2], f[3]));
+            failures.push(format!(
+                "{} {:?}: want {} (warning {}), got {got:?}",
+                f[0], text, f[2], f[3]
+            ));
         }
     }
-    assert!(failures.is_empty(), "{} of {rows} rows differ:\n{}", failures.len(), failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} of {rows} rows differ:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
     // The table covers every kind of case.
-    assert!(rows >= 500 && warned >= 50, "{rows} rows, {warned} with warnings");
+    assert!(
+        rows >= 500 && warned >= 50,
+        "{rows} rows, {warned} with warnings"
+    );
 }
 
 #[test]
@@ -105,10 +116,17 @@ fn rejections_and_warnings_say_what_was_read() {
         ["component '0.5.0' is read as 0.5 (MaterialX ignores the trailing '.0')"]
     );
     let e = Value::parse(&Type::Float, "1e39").unwrap_err().to_string();
-    assert_eq!(e, "'1e39' is not a valid float value: component '1e39' is not a number in the float range");
-    let e = Value::parse(&Type::Integer, "2147483648").unwrap_err().to_string();
+    assert_eq!(
+        e,
+        "'1e39' is not a valid float value: component '1e39' is not a number in the float range"
+    );
+    let e = Value::parse(&Type::Integer, "2147483648")
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("an integer in the 32-bit range"), "{e}");
-    let e = Value::parse(&Type::Color3, "nan, 0, 0").unwrap_err().to_string();
+    let e = Value::parse(&Type::Color3, "nan, 0, 0")
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("component 'nan' is not a number"), "{e}");
 }
 

@@ -1,0 +1,432 @@
+//! CPU texture baking with the reference oracle's convention (../shared/oracle/README.md).
+//!
+//! An output bakes to a W x H image: pixel (col, row) is shaded at
+//! [`ShadingContext::bake_pixel_quad`]`(col, row, W, H)` (row 0 at the top, a footprint of
+//! one pixel, derivatives across 2 x 2 pixel quads as a GPU and the reference's bakes have
+//! them), or with [`BakeOptions::quad`] off at [`ShadingContext::bake_pixel`] (differences
+//! to the next pixel right and down). The output's value is mapped to channels as the
+//! oracle maps it:
+//!
+//! | type | channels |
+//! |---|---|
+//! | float, boolean, integer | RGBA `(x, x, x, 1)` |
+//! | vector2 | `(x, y, 0, 1)` |
+//! | vector3, color3 | `(x, y, z, 1)` |
+//! | vector4, color4 | `(x, y, z, w)` |
+//! | surfaceshader, material | `(r, g, b, 1)`: the shader's unlit color |
+//! | matrix33, matrix44 | 9 or 16 channels `m00` .. `m33` (row-major) |
+//!
+//! A shader's unlit color is what mxjit evaluates for it: `surface_unlit`'s emitted color;
+//! a shader node mxjit does not implement but was given an interface for (for instance the
+//! pbr nodes loaded with `--library`) is handed to the host, and bakes as the zero closure,
+//! black. mxjit does not light surfaces; the reference's bakes of lit shaders are renders
+//! under its default lighting and are not comparable (its compare.py skips shader types).
+//! The reference writes an image for matrix outputs with no values in it (0, 0, 0, 1); mxjit
+//! writes the matrix.
+//!
+//! Pixels run in parallel on a rayon pool of [`BakeOptions::threads`] threads, a row at a
+//! time; the JIT's compiled material is shared by all threads, the interpreters are one per
+//! rayon task.
+
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
+use std::time::Instant;
+
+use mxjit_runtime::ShadingContext;
+use rayon::prelude::*;
+
+use mxjit::codegen::{CompiledMaterial, OptLevel};
+use mxjit::document::Document;
+use mxjit::interp::{Interp, V};
+use mxjit::ir::{BuildOptions, Graph, Request};
+use mxjit::library::Library;
+use mxjit::texture::TextureStore;
+use mxjit::types::Type;
+
+/// Which evaluator bakes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Engine {
+    /// The Cranelift JIT (`OptLevel::Speed`).
+    Jit,
+    /// The JIT without optimisation (`OptLevel::None`).
+    JitNone,
+    /// The JIT with inline approximations of transcendental functions (`OptLevel::Fast`).
+    JitFast,
+    /// The f32 interpreter.
+    Interp,
+    /// The f64 interpreter.
+    Interp64,
+}
+
+impl Engine {
+    /// Parses `jit`, `jit-none`, `jit-fast`, `interp` or `interp64`.
+    pub fn parse(s: &str) -> Option<Engine> {
+        Some(match s {
+            "jit" => Engine::Jit,
+            "jit-none" => Engine::JitNone,
+            "jit-fast" => Engine::JitFast,
+            "interp" => Engine::Interp,
+            "interp64" => Engine::Interp64,
+            _ => return None,
+        })
+    }
+}
+
+/// How to bake.
+#[derive(Clone, Debug)]
+pub struct BakeOptions {
+    /// Image width in pixels.
+    pub width: usize,
+    /// Image height in pixels.
+    pub height: usize,
+    /// The evaluator.
+    pub engine: Engine,
+    /// Threads of the pool (0: rayon's default, one per core).
+    pub threads: usize,
+    /// Quad derivatives ([`ShadingContext::bake_pixel_quad`], the default) instead of
+    /// forward ones ([`ShadingContext::bake_pixel`]).
+    pub quad: bool,
+    /// IR build options.
+    pub build: BuildOptions,
+    /// The instruction set the JIT compiles for ([`mxjit::codegen::Isa`]; the results are
+    /// the same bits with either).
+    pub isa: mxjit::codegen::Isa,
+}
+
+impl Default for BakeOptions {
+    fn default() -> Self {
+        BakeOptions {
+            width: 512,
+            height: 512,
+            engine: Engine::Jit,
+            threads: 0,
+            quad: true,
+            build: BuildOptions::default(),
+            isa: mxjit::codegen::Isa::Host,
+        }
+    }
+}
+
+/// One baked output.
+#[derive(Clone, Debug)]
+pub struct Baked {
+    /// The output's element path.
+    pub name: String,
+    /// Its type.
+    pub ty: Type,
+    /// `ok`, or why it was not baked.
+    pub status: String,
+    /// Channels per pixel (4, or 9 and 16 for matrices; see the module docs).
+    pub channels: usize,
+    /// Pixels, rows top to bottom, `channels` values each (empty unless `status` is `ok`).
+    pub pixels: Vec<f32>,
+    /// Time to build the IR and compile (or bind, for the interpreters), in milliseconds.
+    pub compile_ms: f64,
+    /// Time to evaluate every pixel, in milliseconds.
+    pub eval_ms: f64,
+}
+
+impl Baked {
+    /// Whether the output was baked.
+    pub fn ok(&self) -> bool {
+        self.status == "ok"
+    }
+}
+
+/// Channels per pixel of an output type (`None`: not bakeable).
+pub fn channels(ty: &Type) -> Option<usize> {
+    match ty {
+        Type::Matrix33 => Some(9),
+        Type::Matrix44 => Some(16),
+        Type::Integer
+        | Type::Boolean
+        | Type::Float
+        | Type::Vector2
+        | Type::Vector3
+        | Type::Color3
+        | Type::Vector4
+        | Type::Color4
+        | Type::SurfaceShader
+        | Type::Material => Some(4),
+        _ => None,
+    }
+}
+
+/// The channels of an output (`out`: [`channels`] values) from its words in a compiled
+/// material's layout ([`mxjit::codegen::OutputSlot`]); missing words read 0 (a shader with
+/// no value is the zero closure).
+pub fn to_channels(ty: &Type, words: &[f32], out: &mut [f32]) {
+    let w = |i: usize| words.get(i).copied().unwrap_or(0.0);
+    let rgba = match ty {
+        Type::Integer => {
+            let x = w(0).to_bits() as i32 as f32;
+            [x, x, x, 1.0]
+        }
+        Type::Boolean | Type::Float => [w(0), w(0), w(0), 1.0],
+        Type::Vector2 => [w(0), w(1), 0.0, 1.0],
+        Type::Vector3 | Type::Color3 | Type::SurfaceShader | Type::Material => {
+            [w(0), w(1), w(2), 1.0]
+        }
+        Type::Vector4 | Type::Color4 => [w(0), w(1), w(2), w(3)],
+        _ => {
+            for (k, o) in out.iter_mut().enumerate() {
+                *o = w(k);
+            }
+            return;
+        }
+    };
+    out.copy_from_slice(&rgba);
+}
+
+/// The pixels of output `slot` of a compiled material at `width` x `height` ([`channels`]
+/// values each, rows top to bottom), shaded on the current rayon pool a row per task, with
+/// quad or forward derivatives (the module docs). `progress` is called with 1 after each
+/// row.
+pub fn bake_compiled(
+    cm: &CompiledMaterial,
+    slot: usize,
+    width: usize,
+    height: usize,
+    quad: bool,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Vec<f32> {
+    let s = &cm.outputs()[slot];
+    let nch = channels(&s.ty).unwrap_or(4);
+    let mut pixels = vec![0.0f32; width * height * nch];
+    pixels
+        .par_chunks_mut(width * nch)
+        .enumerate()
+        .for_each_init(
+            || vec![0.0f32; cm.lanes()],
+            |buf, (row, line)| {
+                for (col, px) in line.chunks_exact_mut(nch).enumerate() {
+                    cm.eval_into(&pixel_context(col, row, width, height, quad), buf);
+                    to_channels(&s.ty, &buf[s.offset..], px);
+                }
+                progress(1);
+            },
+        );
+    pixels
+}
+
+/// The shading context of pixel (col, row) of a bake.
+fn pixel_context(col: usize, row: usize, w: usize, h: usize, quad: bool) -> ShadingContext {
+    if quad {
+        ShadingContext::bake_pixel_quad(col, row, w, h)
+    } else {
+        ShadingContext::bake_pixel(col, row, w, h)
+    }
+}
+
+/// Bakes each path of `doc`, reading textures through `store`. `progress` is called with
+/// the number of rows just finished (from any thread), for a progress bar.
+pub fn bake(
+    doc: &Arc<Document>,
+    lib: &Library,
+    paths: &[String],
+    opts: &BakeOptions,
+    store: &Arc<TextureStore>,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Vec<Baked> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(opts.threads)
+        .build();
+    paths
+        .iter()
+        .map(|p| match &pool {
+            Ok(pool) => pool.install(|| bake_one(doc, lib, p, opts, store, progress)),
+            Err(e) => failed(p, Type::Float, format!("error: no thread pool: {e}")),
+        })
+        .collect()
+}
+
+fn failed(path: &str, ty: Type, status: String) -> Baked {
+    Baked {
+        name: path.to_string(),
+        ty,
+        status,
+        channels: 0,
+        pixels: vec![],
+        compile_ms: 0.0,
+        eval_ms: 0.0,
+    }
+}
+
+fn bake_one(
+    doc: &Arc<Document>,
+    lib: &Library,
+    path: &str,
+    opts: &BakeOptions,
+    store: &Arc<TextureStore>,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Baked {
+    let t0 = Instant::now();
+    let g = match mxjit::ir::build(lib, doc, &Request::Paths(vec![path.into()]), &opts.build) {
+        Ok(g) => g,
+        Err(e) => return failed(path, Type::Float, format!("error: {e}")),
+    };
+    let ty = g.outputs[0].ty.clone();
+    let Some(nch) = channels(&ty) else {
+        return failed(path, ty.clone(), format!("not bakeable: {ty} output"));
+    };
+    let (w, h) = (opts.width, opts.height);
+    let mut pixels = vec![0.0f32; w * h * nch];
+    let (compile_ms, t1) = match opts.engine {
+        Engine::Jit | Engine::JitNone | Engine::JitFast => {
+            let opt = match opts.engine {
+                Engine::JitNone => OptLevel::None,
+                Engine::JitFast => OptLevel::Fast,
+                _ => OptLevel::Speed,
+            };
+            let cm = match mxjit::texture::bind(&g, store)
+                .map_err(|e| e.to_string())
+                .and_then(|b| {
+                    mxjit::codegen::with_isa(opts.isa, || {
+                        CompiledMaterial::compile_bound(&g, opt, &b)
+                    })
+                    .map_err(|e| e.to_string())
+                }) {
+                Ok(c) => c,
+                Err(e) => return failed(path, ty, format!("error: {e}")),
+            };
+            let compile_ms = t0.elapsed().as_secs_f64() * 1e3;
+            let t1 = Instant::now();
+            pixels = bake_compiled(&cm, 0, w, h, opts.quad, progress);
+            (compile_ms, t1)
+        }
+        Engine::Interp | Engine::Interp64 => {
+            // One interpreter up front, to report a binding error once.
+            if let Err(e) = Interp::<f32>::with_store(&g, store) {
+                return failed(path, ty, format!("error: {e}"));
+            }
+            let compile_ms = t0.elapsed().as_secs_f64() * 1e3;
+            let t1 = Instant::now();
+            let error = Mutex::new(None::<String>);
+            let stop = AtomicBool::new(false);
+            let f64_mode = opts.engine == Engine::Interp64;
+            pixels.par_chunks_mut(w * nch).enumerate().for_each_init(
+                || Interpreters::new(&g, store, f64_mode),
+                |it, (row, line)| {
+                    if stop.load(Ordering::Relaxed) {
+                        return;
+                    }
+                    match it {
+                        Ok(it) => {
+                            for (col, px) in line.chunks_exact_mut(nch).enumerate() {
+                                let words = it.eval(&pixel_context(col, row, w, h, opts.quad));
+                                to_channels(&ty, &words, px);
+                            }
+                            progress(1);
+                        }
+                        Err(e) => {
+                            stop.store(true, Ordering::Relaxed);
+                            if let Ok(mut slot) = error.lock() {
+                                slot.get_or_insert_with(|| e.clone());
+                            }
+                        }
+                    }
+                },
+            );
+            if let Some(e) = error.into_inner().ok().flatten() {
+                return failed(path, ty, format!("error: {e}"));
+            }
+            (compile_ms, t1)
+        }
+    };
+    Baked {
+        name: path.to_string(),
+        ty,
+        status: "ok".into(),
+        channels: nch,
+        pixels,
+        compile_ms,
+        eval_ms: t1.elapsed().as_secs_f64() * 1e3,
+    }
+}
+
+/// An f32 or f64 interpreter of one graph, for one rayon task.
+enum Interpreters<'g> {
+    F32(Interp<'g, f32>),
+    F64(Interp<'g, f64>),
+}
+
+impl<'g> Interpreters<'g> {
+    fn new(g: &'g Graph, store: &Arc<TextureStore>, f64_mode: bool) -> Result<Self, String> {
+        Ok(if f64_mode {
+            Interpreters::F64(Interp::with_store(g, store).map_err(|e| e.to_string())?)
+        } else {
+            Interpreters::F32(Interp::with_store(g, store).map_err(|e| e.to_string())?)
+        })
+    }
+
+    /// The first output's words in the compiled layout (a shader with no value: none).
+    fn eval(&mut self, ctx: &ShadingContext) -> Vec<f32> {
+        fn words<R: mxjit_runtime::Real>(v: &[V<'_, R>]) -> Vec<f32> {
+            v.first().and_then(V::output_words).unwrap_or_default()
+        }
+        match self {
+            Interpreters::F32(it) => words(&it.eval(ctx)),
+            Interpreters::F64(it) => words(&it.eval(ctx)),
+        }
+    }
+}
+
+/// The file name the oracle gives an output's bake: the path with `/` replaced by `__`.
+pub fn file_stem(output: &str) -> String {
+    output.replace('/', "__")
+}
+
+/// The sRGB encoding of a linear value in [0, 1] (IEC 61966-2-1).
+pub fn srgb_encode(x: f32) -> f32 {
+    if x <= 0.003_130_8 {
+        12.92 * x
+    } else {
+        1.055 * x.powf(1.0 / 2.4) - 0.055
+    }
+}
+
+/// An output's pixels as 8-bit RGBA for a PNG: colors (color3, color4, shaders and
+/// materials) sRGB-encoded, every other type's values as they are; each clamped to [0, 1]
+/// (NaN gives 0) and rounded. Alpha is never encoded. `None` for matrices.
+pub fn rgba8(b: &Baked) -> Option<Vec<u8>> {
+    if b.channels != 4 {
+        return None;
+    }
+    let color = matches!(
+        b.ty,
+        Type::Color3 | Type::Color4 | Type::SurfaceShader | Type::Material
+    );
+    let q = |x: f32| (x.clamp(0.0, 1.0) * 255.0).round() as u8; // NaN clamps to NaN, casts to 0
+    Some(
+        b.pixels
+            .chunks_exact(4)
+            .flat_map(|p| {
+                let e = |x: f32| {
+                    if color {
+                        srgb_encode(x.clamp(0.0, 1.0))
+                    } else {
+                        x
+                    }
+                };
+                [q(e(p[0])), q(e(p[1])), q(e(p[2])), q(p[3])]
+            })
+            .collect(),
+    )
+}
+
+/// `{"output": {"type": ..., "status": "ok"}, ...}` as the oracle's index.json writes it
+/// (a failed output has `"status": "error"` and the reason in `"error"`).
+pub fn index_json(baked: &[Baked]) -> String {
+    let mut index = serde_json::Map::new();
+    for b in baked {
+        let mut entry = serde_json::json!({
+            "type": b.ty.name(),
+            "status": if b.ok() { "ok" } else { "error" },
+        });
+        if !b.ok() {
+            entry["error"] = b.status.clone().into();
+        }
+        index.insert(b.name.clone(), entry);
+    }
+    crate::report::to_text(&serde_json::Value::Object(index))
+}

@@ -1,0 +1,174 @@
+//! JIT against the f32 interpreter: every probe compiles and gives bit-identical results
+//! (NaN equals NaN) at every pixel of a 16 x 16 bake.
+
+use std::sync::Arc;
+
+use mxjit::codegen::{CompiledMaterial, OptLevel};
+use mxjit::interp::Interp;
+use mxjit::ir::{self, Request};
+use mxjit::library::Library;
+use mxjit_runtime::ShadingContext;
+
+use crate::common::same_bits as same;
+
+#[test]
+fn compiled_probes_match_the_interpreter_bit_for_bit() {
+    let files = crate::common::probe_documents();
+    let (mut compiled, mut mismatches) = (0, vec![]);
+    for f in &files {
+        let doc = Arc::new(mxjit::front::load_file(f, &Default::default()).unwrap());
+        let lib = Library::stdlib().for_document(&doc).unwrap();
+        let opts = ir::BuildOptions {
+            fold: false,
+            ..Default::default()
+        };
+        let g = ir::build(&lib, &doc, &Request::All, &opts).unwrap();
+        let Ok(cm) = CompiledMaterial::compile(&g, OptLevel::Speed) else {
+            continue;
+        };
+        compiled += 1;
+        let mut it = Interp::<f32>::new(&g).unwrap();
+        let mut buf = vec![0f32; cm.lanes()];
+        for row in 0..16 {
+            for col in 0..16 {
+                let ctx = ShadingContext::bake_pixel(col, row, 16, 16);
+                cm.eval_into(&ctx, &mut buf);
+                let want = it.eval(&ctx);
+                for (slot, w) in cm.outputs().iter().zip(&want) {
+                    let Some(w) = w.output_words() else {
+                        continue;
+                    };
+                    let got = &buf[slot.offset..slot.offset + slot.lanes];
+                    if !got.iter().zip(&w).all(|(a, b)| same(*a, *b)) {
+                        mismatches.push(format!(
+                            "{}: {} at ({col}, {row}): jit {got:?}, interp {w:?}",
+                            f.display(),
+                            slot.name
+                        ));
+                    }
+                }
+            }
+        }
+    }
+    println!(
+        "jit: {compiled} of {} probes compiled, {} mismatching pixels",
+        files.len(),
+        mismatches.len()
+    );
+    assert!(
+        mismatches.is_empty(),
+        "{}",
+        mismatches[..mismatches.len().min(20)].join("\n")
+    );
+    assert_eq!(compiled, files.len(), "every probe compiles");
+}
+
+#[test]
+fn compiled_material_is_send_sync_and_evaluates_context_reads() {
+    fn assert_send_sync<T: Send + Sync>() {}
+    assert_send_sync::<CompiledMaterial>();
+    let text = r#"<?xml version="1.0"?><materialx version="1.39">
+      <position name="p" type="vector3"><input name="space" type="string" value="world" /></position>
+      <add name="a" type="vector3"><input name="in1" type="vector3" nodename="p" /><input name="in2" type="float" value="0.5" /></add>
+      <divide name="d" type="float"><input name="in1" type="float" value="1" /><input name="in2" type="float" value="0" /></divide>
+      <output name="out" type="vector3" nodename="a" />
+      <output name="safe" type="float" nodename="d" />
+    </materialx>"#;
+    let doc = Arc::new(mxjit::front::load_str(text, "t.mtlx", &Default::default()).unwrap());
+    let lib = Library::stdlib().for_document(&doc).unwrap();
+    let opts = ir::BuildOptions {
+        fold: false,
+        ..Default::default()
+    };
+    let g = ir::build(&lib, &doc, &Request::All, &opts).unwrap();
+    let cm = CompiledMaterial::compile(&g, OptLevel::None).unwrap();
+    let ctx = ShadingContext {
+        position_world: [1.0, 2.0, 3.0],
+        ..Default::default()
+    };
+    let mut out = [0f32; 4];
+    // Evaluate from another thread: the closure is Send + Sync.
+    let cm2 = cm.clone();
+    let handle = std::thread::spawn(move || {
+        let mut o = [0f32; 4];
+        cm2.eval_into(&ctx, &mut o);
+        o
+    });
+    out.copy_from_slice(&handle.join().unwrap());
+    assert_eq!(out, [1.5, 2.5, 3.5, 0.0]);
+}
+
+/// Compiling, evaluating and dropping other materials never changes a compiled one, and a
+/// clone keeps the code alive after the original drops.
+#[test]
+fn compiled_materials_are_independent() {
+    let doc_for = |k: f32| {
+        let text = format!(
+            r#"<?xml version="1.0"?><materialx version="1.39">
+              <texcoord name="uv" type="vector2" />
+              <multiply name="m" type="vector2"><input name="in1" type="vector2" nodename="uv" /><input name="in2" type="float" value="{k}" /></multiply>
+              <noise2d name="n" type="float"><input name="texcoord" type="vector2" nodename="m" /></noise2d>
+              <output name="out" type="float" nodename="n" />
+            </materialx>"#
+        );
+        let doc = Arc::new(mxjit::front::load_str(&text, "t.mtlx", &Default::default()).unwrap());
+        let lib = Library::stdlib().for_document(&doc).unwrap();
+        let g = ir::build(&lib, &doc, &Request::All, &Default::default()).unwrap();
+        CompiledMaterial::compile(&g, OptLevel::Speed).unwrap()
+    };
+    let ctx = ShadingContext::bake(0.3, 0.7);
+    let eval = |cm: &CompiledMaterial| {
+        let mut o = [0f32; 1];
+        cm.eval_into(&ctx, &mut o);
+        o[0]
+    };
+    let a = doc_for(3.0);
+    let before = eval(&a);
+    for k in 0..20 {
+        let b = doc_for(5.0 + k as f32);
+        assert_ne!(eval(&b).to_bits(), before.to_bits());
+        drop(b);
+        assert_eq!(eval(&a).to_bits(), before.to_bits());
+    }
+    let kept = a.clone();
+    drop(a);
+    assert_eq!(eval(&kept).to_bits(), before.to_bits());
+}
+
+/// A parameter value of the wrong type or lane count is an error, never a write past the
+/// parameter.
+#[test]
+fn set_param_checks_type_and_lanes() {
+    use mxjit::types::{Type, Value};
+    let text = r#"<?xml version="1.0"?><materialx version="1.39">
+      <multiply name="m" type="color3"><input name="in1" type="color3" value="1, 2, 3" /><input name="in2" type="float" value="2" /></multiply>
+      <output name="out" type="color3" nodename="m" />
+    </materialx>"#;
+    let doc = Arc::new(mxjit::front::load_str(text, "t.mtlx", &Default::default()).unwrap());
+    let lib = Library::stdlib().for_document(&doc).unwrap();
+    let opts = ir::BuildOptions {
+        params: vec!["m/in1".into(), "m/in2".into()],
+        ..Default::default()
+    };
+    let g = ir::build(&lib, &doc, &Request::All, &opts).unwrap();
+    let mut cm = CompiledMaterial::compile(&g, OptLevel::Speed).unwrap();
+    let i1 = g.params.iter().position(|p| p.name == "m/in1").unwrap();
+    let i2 = g.params.iter().position(|p| p.name == "m/in2").unwrap();
+    assert!(cm
+        .set_param(i1, &Value::Floats(Type::Color3, vec![1.0]))
+        .is_err());
+    assert!(cm
+        .set_param(i1, &Value::Floats(Type::Float, vec![1.0]))
+        .is_err());
+    assert!(cm.set_param(i2, &Value::Integer(3)).is_err());
+    assert!(cm
+        .set_param(9, &Value::Floats(Type::Float, vec![1.0]))
+        .is_err());
+    cm.set_param(i1, &Value::Floats(Type::Color3, vec![0.5, 1.0, 1.5]))
+        .unwrap();
+    cm.set_param(i2, &Value::Floats(Type::Float, vec![4.0]))
+        .unwrap();
+    let mut out = [0f32; 3];
+    cm.eval_into(&ShadingContext::default(), &mut out);
+    assert_eq!(out, [2.0, 4.0, 6.0]);
+}
