@@ -20,16 +20,18 @@
 
 use std::f32::consts::{FRAC_1_PI, PI};
 
-use super::math::{v3, V3};
+use glam::{vec3, Vec3};
+
+use super::math::luminance;
 use super::SurfaceInputs;
 
 /// A sampled direction.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct BsdfSample {
     /// The incoming direction (world space, unit).
-    pub wi: V3,
+    pub wi: Vec3,
     /// `f |n.wi| / pdf`.
-    pub weight: V3,
+    pub weight: Vec3,
     /// The mixture pdf of `wi` (solid angle).
     pub pdf: f32,
     /// Whether the specular lobe was sampled.
@@ -39,11 +41,11 @@ pub(crate) struct BsdfSample {
 /// The BSDF at one shading point, in the shading frame.
 #[derive(Clone, Debug)]
 pub(crate) struct Bsdf {
-    t: V3,
-    b: V3,
-    n: V3,
-    ng: V3,
-    base: V3,
+    t: Vec3,
+    b: Vec3,
+    n: Vec3,
+    ng: Vec3,
+    base: Vec3,
     metal: f32,
     spec_w: f32,
     f0_d: f32,
@@ -52,7 +54,7 @@ pub(crate) struct Bsdf {
     /// The probability of sampling the specular lobe (for the current `wo`).
     p_spec: f32,
     /// The outgoing direction in the local frame.
-    wo_local: V3,
+    wo_local: Vec3,
 }
 
 #[inline]
@@ -66,14 +68,14 @@ impl Bsdf {
     /// The BSDF of `si` at a point with geometric normal `ng` and shading normal `ns` (both
     /// unit, `ng` on the side of `wo`), seen from the unit direction `wo` (pointing away
     /// from the surface).
-    pub fn new(si: &SurfaceInputs, ng: V3, ns: V3, wo: V3) -> Bsdf {
+    pub fn new(si: &SurfaceInputs, ng: Vec3, ns: Vec3, wo: Vec3) -> Bsdf {
         let mut n = ns;
         // A shading normal facing away from the viewer is bent until it faces it.
         let c = n.dot(wo);
         if c < 1e-3 {
             n = (n - wo * (c - 1e-3)).normalize_or(ng);
         }
-        let (t, b) = n.frame();
+        let (t, b) = n.any_orthonormal_pair();
         let clamp01 = |x: f32| {
             if x.is_finite() {
                 x.clamp(0.0, 1.0)
@@ -81,10 +83,10 @@ impl Bsdf {
                 0.0
             }
         };
-        let base = V3::from_array(
-            si.base_color
-                .map(|x| if x.is_finite() { x.max(0.0) } else { 0.0 }),
-        );
+        let base = si
+            .base_color
+            .map(|x| if x.is_finite() { x.max(0.0) } else { 0.0 });
+        let base = Vec3::from_array(base);
         let metal = clamp01(si.metalness);
         let spec_w = clamp01(si.specular);
         let ior = if si.ior.is_finite() { si.ior } else { 1.5 };
@@ -92,7 +94,7 @@ impl Bsdf {
         let f0_d = if r.is_finite() { (r * r).min(1.0) } else { 1.0 };
         let rough = clamp01(si.roughness);
         let alpha = (rough * rough).max(1e-3);
-        let wo_local = v3(wo.dot(t), wo.dot(b), wo.dot(n));
+        let wo_local = vec3(wo.dot(t), wo.dot(b), wo.dot(n));
         let mut bsdf = Bsdf {
             t,
             b,
@@ -108,9 +110,9 @@ impl Bsdf {
         };
         let cos_o = wo_local.z.max(0.0);
         let fd = bsdf.spec_w * (bsdf.f0_d + (1.0 - bsdf.f0_d) * schlick_w(cos_o));
-        let fm = base + (V3::ONE - base) * schlick_w(cos_o);
-        let ws = ((1.0 - metal) * fd + metal * fm.luminance()).max(0.0);
-        let wd = ((1.0 - metal) * (1.0 - fd) * base.luminance()).max(0.0);
+        let fm = base + (Vec3::ONE - base) * schlick_w(cos_o);
+        let ws = ((1.0 - metal) * fd + metal * luminance(fm)).max(0.0);
+        let wd = ((1.0 - metal) * (1.0 - fd) * luminance(base)).max(0.0);
         bsdf.p_spec = if ws + wd > 0.0 {
             let p = ws / (ws + wd);
             if ws > 0.0 && wd > 0.0 {
@@ -125,20 +127,20 @@ impl Bsdf {
     }
 
     /// The shading normal used (after bending toward the viewer).
-    pub fn normal(&self) -> V3 {
+    pub fn normal(&self) -> Vec3 {
         self.n
     }
 
-    fn to_local(&self, w: V3) -> V3 {
-        v3(w.dot(self.t), w.dot(self.b), w.dot(self.n))
+    fn to_local(&self, w: Vec3) -> Vec3 {
+        vec3(w.dot(self.t), w.dot(self.b), w.dot(self.n))
     }
 
-    fn to_world(&self, w: V3) -> V3 {
+    fn to_world(&self, w: Vec3) -> Vec3 {
         self.t * w.x + self.b * w.y + self.n * w.z
     }
 
     /// GGX D for a local unit half vector.
-    fn d(&self, h: V3) -> f32 {
+    fn d(&self, h: Vec3) -> f32 {
         if h.z <= 0.0 {
             return 0.0;
         }
@@ -148,7 +150,7 @@ impl Bsdf {
     }
 
     /// Smith's Lambda for a local unit direction.
-    fn lambda(&self, w: V3) -> f32 {
+    fn lambda(&self, w: Vec3) -> f32 {
         let z2 = w.z * w.z;
         if z2 <= 0.0 {
             return f32::INFINITY;
@@ -157,25 +159,25 @@ impl Bsdf {
         0.5 * ((1.0 + self.alpha * self.alpha * t2).sqrt() - 1.0)
     }
 
-    fn fresnel(&self, cos_h: f32) -> (f32, V3) {
+    fn fresnel(&self, cos_h: f32) -> (f32, Vec3) {
         let w = schlick_w(cos_h);
         let fd = self.spec_w * (self.f0_d + (1.0 - self.f0_d) * w);
-        let fm = self.base + (V3::ONE - self.base) * w;
+        let fm = self.base + (Vec3::ONE - self.base) * w;
         (fd, fm)
     }
 
     /// The BSDF value `f` (without the cosine) and the mixture pdf of sampling `wi`.
-    pub fn eval(&self, wi: V3) -> (V3, f32) {
+    pub fn eval(&self, wi: Vec3) -> (Vec3, f32) {
         if wi.dot(self.ng) <= 0.0 {
-            return (V3::ZERO, 0.0);
+            return (Vec3::ZERO, 0.0);
         }
         let wo = self.wo_local;
         let wl = self.to_local(wi);
         if wl.z <= 0.0 || wo.z <= 0.0 {
-            return (V3::ZERO, 0.0);
+            return (Vec3::ZERO, 0.0);
         }
         let Some(h) = (wo + wl).try_normalize() else {
-            return (V3::ZERO, 0.0);
+            return (Vec3::ZERO, 0.0);
         };
         let cos_h = wo.dot(h).max(0.0);
         let (fd, fm) = self.fresnel(cos_h);
@@ -183,14 +185,14 @@ impl Bsdf {
         let diffuse = self.base * ((1.0 - self.metal) * (1.0 - fd_o) * FRAC_1_PI);
         let d = self.d(h);
         let g2 = 1.0 / (1.0 + self.lambda(wo) + self.lambda(wl));
-        let f_spec =
-            (V3::splat((1.0 - self.metal) * fd) + fm * self.metal) * (d * g2 / (4.0 * wo.z * wl.z));
+        let f_spec = (Vec3::splat((1.0 - self.metal) * fd) + fm * self.metal)
+            * (d * g2 / (4.0 * wo.z * wl.z));
         let f = diffuse + f_spec;
         let pdf_spec = d / (4.0 * (1.0 + self.lambda(wo)) * wo.z);
         let pdf_diff = wl.z * FRAC_1_PI;
         let pdf = self.p_spec * pdf_spec + (1.0 - self.p_spec) * pdf_diff;
         if !f.is_finite() || !pdf.is_finite() {
-            return (V3::ZERO, 0.0);
+            return (Vec3::ZERO, 0.0);
         }
         (f, pdf)
     }
@@ -213,7 +215,7 @@ impl Bsdf {
         } else {
             let r = u.0.sqrt();
             let phi = 2.0 * PI * u.1;
-            v3(r * phi.cos(), r * phi.sin(), (1.0 - u.0).max(0.0).sqrt())
+            vec3(r * phi.cos(), r * phi.sin(), (1.0 - u.0).max(0.0).sqrt())
         };
         let wi = self.to_world(wl).normalize_or(self.n);
         let (f, pdf) = self.eval(wi);
@@ -234,13 +236,13 @@ impl Bsdf {
 }
 
 /// Heitz 2018, "Sampling the GGX Distribution of Visible Normals" (isotropic alpha).
-fn sample_vndf(wo: V3, alpha: f32, u: (f32, f32)) -> V3 {
-    let vh = v3(alpha * wo.x, alpha * wo.y, wo.z).normalize_or(v3(0.0, 0.0, 1.0));
+fn sample_vndf(wo: Vec3, alpha: f32, u: (f32, f32)) -> Vec3 {
+    let vh = vec3(alpha * wo.x, alpha * wo.y, wo.z).normalize_or(Vec3::Z);
     let lensq = vh.x * vh.x + vh.y * vh.y;
     let t1 = if lensq > 0.0 {
-        v3(-vh.y, vh.x, 0.0) * (1.0 / lensq.sqrt())
+        vec3(-vh.y, vh.x, 0.0) * (1.0 / lensq.sqrt())
     } else {
-        v3(1.0, 0.0, 0.0)
+        Vec3::X
     };
     let t2 = vh.cross(t1);
     let r = u.0.sqrt();
@@ -250,7 +252,7 @@ fn sample_vndf(wo: V3, alpha: f32, u: (f32, f32)) -> V3 {
     let s = 0.5 * (1.0 + vh.z);
     p2 = (1.0 - s) * (1.0 - p1 * p1).max(0.0).sqrt() + s * p2;
     let nh = t1 * p1 + t2 * p2 + vh * (1.0 - p1 * p1 - p2 * p2).max(0.0).sqrt();
-    v3(alpha * nh.x, alpha * nh.y, nh.z.max(0.0)).normalize_or(v3(0.0, 0.0, 1.0))
+    vec3(alpha * nh.x, alpha * nh.y, nh.z.max(0.0)).normalize_or(Vec3::Z)
 }
 
 #[cfg(test)]
@@ -274,7 +276,7 @@ mod tests {
     /// sampling: both estimate the same integral, so they must agree.
     #[test]
     fn pdf_normalised_and_sampling_consistent() {
-        let n = v3(0.0, 0.0, 1.0);
+        let n = Vec3::Z;
         for &(base, metal, rough, spec) in &[
             (0.5, 0.0, 0.5, 0.0),
             (0.8, 0.0, 0.3, 1.0),
@@ -284,7 +286,7 @@ mod tests {
             (1.0, 0.0, 1.0, 1.0),
         ] {
             for &cos_o in &[1.0f32, 0.5, 0.2, 0.05] {
-                let wo = v3((1.0 - cos_o * cos_o).sqrt(), 0.0, cos_o);
+                let wo = vec3((1.0 - cos_o * cos_o).sqrt(), 0.0, cos_o);
                 let bsdf = Bsdf::new(&inputs(base, metal, rough, spec), n, n, wo);
                 let mut rng = Pcg32::new(7, 11);
                 // Jittered-stratified uniform hemisphere samples (a sharp lobe at grazing
@@ -299,10 +301,10 @@ mod tests {
                     let z = u1;
                     let r = (1.0 - z * z).max(0.0).sqrt();
                     let phi = 2.0 * PI * u2;
-                    let wi = v3(r * phi.cos(), r * phi.sin(), z);
+                    let wi = vec3(r * phi.cos(), r * phi.sin(), z);
                     let (f, pdf) = bsdf.eval(wi);
                     pdf_int += pdf as f64 * 2.0 * std::f64::consts::PI;
-                    alb_u += (f.luminance() * z) as f64 * 2.0 * std::f64::consts::PI;
+                    alb_u += (luminance(f) * z) as f64 * 2.0 * std::f64::consts::PI;
                 }
                 pdf_int /= (grid * grid) as f64;
                 alb_u /= (grid * grid) as f64;
@@ -310,7 +312,7 @@ mod tests {
                 for _ in 0..count {
                     let lobe = rng.next_f32();
                     if let Some(s) = bsdf.sample(lobe, rng.next_2d()) {
-                        alb_i += s.weight.luminance() as f64;
+                        alb_i += luminance(s.weight) as f64;
                     }
                 }
                 alb_i /= count as f64;
@@ -335,9 +337,9 @@ mod tests {
     /// sample weights G2 / G1 close to 1.
     #[test]
     fn near_mirror() {
-        let n = v3(0.0, 0.0, 1.0);
+        let n = Vec3::Z;
         for cos_o in [1.0f32, 0.5, 0.1] {
-            let wo = v3((1.0 - cos_o * cos_o).sqrt(), 0.0, cos_o);
+            let wo = vec3((1.0 - cos_o * cos_o).sqrt(), 0.0, cos_o);
             let bsdf = Bsdf::new(&inputs(1.0, 1.0, 0.0, 1.0), n, n, wo);
             let mut rng = Pcg32::new(3, 4);
             let (mut sum, mut near) = (0f64, 0);
@@ -346,11 +348,11 @@ mod tests {
                 let Some(s) = bsdf.sample(lobe, rng.next_2d()) else {
                     continue;
                 };
-                let mirror = v3(-wo.x, -wo.y, wo.z);
+                let mirror = vec3(-wo.x, -wo.y, wo.z);
                 // GGX has long tails: P(tan theta_h > t) = 1 / (1 + t^2 / alpha^2), so 0.04 %
                 // of the samples are more than 0.1 from the mirror direction.
                 near += usize::from((s.wi - mirror).length() < 0.1);
-                sum += s.weight.luminance() as f64;
+                sum += luminance(s.weight) as f64;
             }
             let mean = sum / 10_000.0;
             assert!(near > 9_900, "cos {cos_o}: {near}");
@@ -360,8 +362,8 @@ mod tests {
 
     #[test]
     fn lambert_albedo() {
-        let n = v3(0.0, 0.0, 1.0);
-        let wo = v3(0.0, 0.6, 0.8);
+        let n = Vec3::Z;
+        let wo = vec3(0.0, 0.6, 0.8);
         let bsdf = Bsdf::new(&inputs(0.5, 0.0, 0.5, 0.0), n, n, wo);
         let mut rng = Pcg32::new(3, 5);
         for _ in 0..1000 {
@@ -369,7 +371,7 @@ mod tests {
             let s = bsdf.sample(lobe, rng.next_2d()).unwrap();
             // Cosine sampling of a pure Lambert lobe: every weight is the albedo.
             assert!(
-                (s.weight - V3::splat(0.5)).abs().max_component() < 1e-4,
+                (s.weight - Vec3::splat(0.5)).abs().max_element() < 1e-4,
                 "{s:?}"
             );
         }

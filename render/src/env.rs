@@ -14,7 +14,9 @@
 use std::f32::consts::PI;
 use std::path::Path;
 
-use super::math::{v3, V3};
+use glam::{vec3, Vec3};
+
+use super::math::luminance;
 
 /// A piecewise-constant 1D distribution.
 #[derive(Clone, Debug)]
@@ -76,11 +78,11 @@ impl Distribution1D {
 /// The environment's radiance source.
 #[derive(Clone, Debug)]
 enum Source {
-    Constant(V3),
+    Constant(Vec3),
     Map {
         width: usize,
         height: usize,
-        texels: Vec<V3>,
+        texels: Vec<Vec3>,
         marginal: Distribution1D,
         rows: Vec<Distribution1D>,
     },
@@ -97,17 +99,18 @@ pub(crate) struct Environment {
 
 impl Default for Environment {
     fn default() -> Self {
-        Environment::constant(V3::ZERO)
+        Environment::constant(Vec3::ZERO)
     }
 }
 
 impl Environment {
     /// A constant environment.
-    pub fn constant(c: V3) -> Environment {
-        let c = c.max_elem(V3::ZERO);
+    pub fn constant(c: Vec3) -> Environment {
+        // `Vec3::max` takes `Vec3::ZERO` where `c` is NaN.
+        let c = c.max(Vec3::ZERO);
         Environment {
-            black: c.is_zero() || !c.is_finite(),
-            source: Source::Constant(if c.is_finite() { c } else { V3::ZERO }),
+            black: c == Vec3::ZERO || !c.is_finite(),
+            source: Source::Constant(if c.is_finite() { c } else { Vec3::ZERO }),
             rot: (0.0, 1.0),
         }
     }
@@ -117,18 +120,18 @@ impl Environment {
     pub fn map(
         width: usize,
         height: usize,
-        texels: Vec<V3>,
+        texels: Vec<Vec3>,
         intensity: f32,
         rotation_deg: f32,
     ) -> Environment {
-        let texels: Vec<V3> = texels
+        let texels: Vec<Vec3> = texels
             .into_iter()
             .map(|t| {
                 let t = t * intensity;
                 if t.is_finite() {
-                    t.max_elem(V3::ZERO)
+                    t.max(Vec3::ZERO)
                 } else {
-                    V3::ZERO
+                    Vec3::ZERO
                 }
             })
             .collect();
@@ -138,7 +141,7 @@ impl Environment {
             let sin_t = (PI * (y as f32 + 0.5) / height as f32).sin();
             let w: Vec<f32> = texels[y * width..(y + 1) * width]
                 .iter()
-                .map(|t| t.luminance().max(0.0) * sin_t)
+                .map(|t| luminance(*t).max(0.0) * sin_t)
                 .collect();
             let d = Distribution1D::new(&w);
             row_weights.push(d.sum as f32);
@@ -172,12 +175,12 @@ impl Environment {
             use exr::prelude::*;
             let img = read_first_rgba_layer_from_file(
                 path,
-                |res: Vec2<usize>, _| (res.0, vec![V3::ZERO; res.0 * res.1]),
-                |px: &mut (usize, Vec<V3>),
+                |res: Vec2<usize>, _| (res.0, vec![Vec3::ZERO; res.0 * res.1]),
+                |px: &mut (usize, Vec<Vec3>),
                  pos: Vec2<usize>,
                  (r, g, b, _a): (f32, f32, f32, f32)| {
                     let w = px.0;
-                    px.1[pos.1 * w + pos.0] = v3(r, g, b);
+                    px.1[pos.1 * w + pos.0] = vec3(r, g, b);
                 },
             )
             .map_err(|e| e.to_string())?;
@@ -192,7 +195,7 @@ impl Environment {
                 .map_err(|e| e.to_string())?
                 .into_rgb32f();
             let (w, h) = (img.width() as usize, img.height() as usize);
-            let texels = img.pixels().map(|p| v3(p.0[0], p.0[1], p.0[2])).collect();
+            let texels = img.pixels().map(|p| vec3(p.0[0], p.0[1], p.0[2])).collect();
             (w, h, texels)
         };
         if w == 0 || h == 0 {
@@ -206,19 +209,19 @@ impl Environment {
         self.black
     }
 
-    fn to_local(&self, d: V3) -> V3 {
+    fn to_local(&self, d: Vec3) -> Vec3 {
         // Rotation by -rot about +y.
         let (s, c) = self.rot;
-        v3(c * d.x - s * d.z, d.y, s * d.x + c * d.z)
+        vec3(c * d.x - s * d.z, d.y, s * d.x + c * d.z)
     }
 
-    fn to_world(&self, d: V3) -> V3 {
+    fn to_world(&self, d: Vec3) -> Vec3 {
         let (s, c) = self.rot;
-        v3(c * d.x + s * d.z, d.y, -s * d.x + c * d.z)
+        vec3(c * d.x + s * d.z, d.y, -s * d.x + c * d.z)
     }
 
     /// (u, v) of a local direction.
-    fn uv(d: V3) -> (f32, f32) {
+    fn uv(d: Vec3) -> (f32, f32) {
         let u = 0.5 + d.x.atan2(-d.z) / (2.0 * PI);
         let v = d.y.clamp(-1.0, 1.0).acos() / PI;
         (u, v)
@@ -231,7 +234,7 @@ impl Environment {
     }
 
     /// The radiance arriving along `-dir` (seen looking along `dir`).
-    pub fn radiance(&self, dir: V3) -> V3 {
+    pub fn radiance(&self, dir: Vec3) -> Vec3 {
         match &self.source {
             Source::Constant(c) => *c,
             Source::Map {
@@ -248,7 +251,7 @@ impl Environment {
     }
 
     /// The solid-angle pdf of [`Environment::sample`] choosing `dir`.
-    pub fn pdf(&self, dir: V3) -> f32 {
+    pub fn pdf(&self, dir: Vec3) -> f32 {
         if self.black {
             return 0.0;
         }
@@ -275,7 +278,7 @@ impl Environment {
 
     /// A direction toward the environment, its radiance and its pdf (`None` where the
     /// sample is degenerate).
-    pub fn sample(&self, u: (f32, f32)) -> Option<(V3, V3, f32)> {
+    pub fn sample(&self, u: (f32, f32)) -> Option<(Vec3, Vec3, f32)> {
         if self.black {
             return None;
         }
@@ -284,7 +287,7 @@ impl Environment {
                 let z = 1.0 - 2.0 * u.0;
                 let r = (1.0 - z * z).max(0.0).sqrt();
                 let phi = 2.0 * PI * u.1;
-                Some((v3(r * phi.cos(), r * phi.sin(), z), *c, 1.0 / (4.0 * PI)))
+                Some((vec3(r * phi.cos(), r * phi.sin(), z), *c, 1.0 / (4.0 * PI)))
             }
             Source::Map { marginal, rows, .. } => {
                 let (v, y) = marginal.sample(u.0);
@@ -293,7 +296,7 @@ impl Environment {
                 let phi = (uu - 0.5) * 2.0 * PI;
                 let (st, ct) = theta.sin_cos();
                 let (sp, cp) = phi.sin_cos();
-                let dir = self.to_world(v3(st * sp, ct, -st * cp));
+                let dir = self.to_world(vec3(st * sp, ct, -st * cp));
                 // The texel and pdf of the direction itself (the same functions that
                 // evaluate directions found by BSDF sampling).
                 let pdf = self.pdf(dir);
@@ -317,9 +320,9 @@ mod tests {
             .map(|i| {
                 let (x, y) = (i % w, i / w);
                 if x == 3 && y == 2 {
-                    v3(50.0, 40.0, 30.0)
+                    vec3(50.0, 40.0, 30.0)
                 } else {
-                    v3(0.1 + x as f32 * 0.01, 0.2, 0.3 + y as f32 * 0.05)
+                    vec3(0.1 + x as f32 * 0.01, 0.2, 0.3 + y as f32 * 0.05)
                 }
             })
             .collect();
@@ -340,9 +343,9 @@ mod tests {
             let z = 1.0 - 2.0 * a;
             let r = (1.0 - z * z).max(0.0).sqrt();
             let phi = 2.0 * PI * b;
-            let d = v3(r * phi.cos(), r * phi.sin(), z);
+            let d = vec3(r * phi.cos(), r * phi.sin(), z);
             pdf_int += env.pdf(d) as f64 * 4.0 * std::f64::consts::PI;
-            rad_u += env.radiance(d).luminance() as f64 * 4.0 * std::f64::consts::PI;
+            rad_u += luminance(env.radiance(d)) as f64 * 4.0 * std::f64::consts::PI;
         }
         pdf_int /= n as f64;
         rad_u /= n as f64;
@@ -360,7 +363,7 @@ mod tests {
                 env.pdf(d)
             );
             assert_eq!(env.radiance(d), l);
-            rad_i += (l.luminance() / pdf) as f64;
+            rad_i += (luminance(l) / pdf) as f64;
         }
         rad_i /= n as f64;
         assert!(none < 10, "{none} samples failed");
@@ -371,14 +374,14 @@ mod tests {
     #[test]
     fn mapping_directions() {
         // The middle of the image looks down -z; row 0 is up.
-        let (u, v) = Environment::uv(v3(0.0, 0.0, -1.0));
+        let (u, v) = Environment::uv(Vec3::NEG_Z);
         assert!((u - 0.5).abs() < 1e-6 && (v - 0.5).abs() < 1e-6);
-        let (_, v) = Environment::uv(v3(0.0, 1.0, 0.0));
+        let (_, v) = Environment::uv(Vec3::Y);
         assert!(v.abs() < 1e-6);
-        let (u, _) = Environment::uv(v3(1.0, 0.0, 0.0));
+        let (u, _) = Environment::uv(Vec3::X);
         assert!((u - 0.75).abs() < 1e-6);
         let env = test_map();
-        let d = v3(0.3, -0.4, 0.5).normalize_or(V3::ZERO);
+        let d = vec3(0.3, -0.4, 0.5).normalize_or(Vec3::ZERO);
         assert!((env.to_world(env.to_local(d)) - d).length() < 1e-6);
     }
 }

@@ -15,22 +15,24 @@
 
 use std::f32::consts::PI;
 
-use super::math::{v3, Aabb, Transform, V3};
+use glam::{vec3, Vec3};
+
+use super::math::{Aabb, Transform};
 
 /// A ray with its reciprocal direction.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Ray {
-    pub o: V3,
-    pub d: V3,
-    pub inv_d: V3,
+    pub o: Vec3,
+    pub d: Vec3,
+    pub inv_d: Vec3,
 }
 
 impl Ray {
-    pub fn new(o: V3, d: V3) -> Ray {
+    pub fn new(o: Vec3, d: Vec3) -> Ray {
         Ray {
             o,
             d,
-            inv_d: v3(1.0 / d.x, 1.0 / d.y, 1.0 / d.z),
+            inv_d: d.recip(),
         }
     }
 }
@@ -41,7 +43,12 @@ pub(crate) enum Shape {
     /// A sphere of this radius about the object-space origin.
     Sphere { radius: f32 },
     /// A parallelogram: corner `p0` and edges `e1` (u) and `e2` (v), world space.
-    Quad { p0: V3, e1: V3, e2: V3, n: V3 },
+    Quad {
+        p0: Vec3,
+        e1: Vec3,
+        e2: Vec3,
+        n: Vec3,
+    },
     /// A triangle mesh in world space.
     Mesh(Mesh),
 }
@@ -49,8 +56,8 @@ pub(crate) enum Shape {
 /// A triangle mesh in world space (normals unit length; both optional per mesh).
 #[derive(Clone, Debug, Default)]
 pub(crate) struct Mesh {
-    pub positions: Vec<V3>,
-    pub normals: Option<Vec<V3>>,
+    pub positions: Vec<Vec3>,
+    pub normals: Option<Vec<Vec3>>,
     pub uvs: Option<Vec<[f32; 2]>>,
     pub tris: Vec<[u32; 3]>,
 }
@@ -67,23 +74,23 @@ pub(crate) struct Object {
 /// A quad area light.
 #[derive(Clone, Debug)]
 pub(crate) struct QuadLight {
-    pub p0: V3,
-    pub e1: V3,
-    pub e2: V3,
+    pub p0: Vec3,
+    pub e1: Vec3,
+    pub e2: Vec3,
     /// The emitting side's unit normal.
-    pub n: V3,
+    pub n: Vec3,
     pub area: f32,
-    pub radiance: V3,
+    pub radiance: Vec3,
     pub two_sided: bool,
 }
 
 impl QuadLight {
     /// The radiance leaving the light toward `-dir` (a ray with direction `dir` hits it).
-    pub fn emitted(&self, dir: V3) -> V3 {
+    pub fn emitted(&self, dir: Vec3) -> Vec3 {
         if self.two_sided || self.n.dot(dir) < 0.0 {
             self.radiance
         } else {
-            V3::ZERO
+            Vec3::ZERO
         }
     }
 }
@@ -113,9 +120,9 @@ pub(crate) struct Hit {
 #[inline]
 fn intersect_tri(
     ray: &Ray,
-    p0: V3,
-    e1: V3,
-    e2: V3,
+    p0: Vec3,
+    e1: Vec3,
+    e2: Vec3,
     quad: bool,
     tmax: f32,
 ) -> Option<(f32, f32, f32)> {
@@ -145,7 +152,7 @@ fn intersect_tri(
 
 /// The sphere's nearest root in (0, tmax) of the object-space ray (o, d).
 #[inline]
-fn intersect_sphere(o: V3, d: V3, r: f32, tmax: f32) -> Option<f32> {
+fn intersect_sphere(o: Vec3, d: Vec3, r: f32, tmax: f32) -> Option<f32> {
     let a = d.dot(d);
     if a == 0.0 {
         return None;
@@ -175,21 +182,21 @@ fn intersect_sphere(o: V3, d: V3, r: f32, tmax: f32) -> Option<f32> {
 /// space unless named `_obj`).
 #[derive(Clone, Debug)]
 pub(crate) struct SurfacePoint {
-    pub p: V3,
-    pub p_obj: V3,
+    pub p: Vec3,
+    pub p_obj: Vec3,
     /// The geometric normal (unit; outward for spheres, the transformed +z for quads, the
     /// side of the interpolated normals for meshes that have them).
-    pub ng: V3,
+    pub ng: Vec3,
     /// The interpolated shading normal (unit).
-    pub ns: V3,
-    pub n_obj: V3,
+    pub ns: Vec3,
+    pub n_obj: Vec3,
     pub uv: [f32; 2],
-    pub dpdu: V3,
-    pub dpdv: V3,
-    pub tangent: V3,
-    pub bitangent: V3,
-    pub tangent_obj: V3,
-    pub bitangent_obj: V3,
+    pub dpdu: Vec3,
+    pub dpdv: Vec3,
+    pub tangent: Vec3,
+    pub bitangent: Vec3,
+    pub tangent_obj: Vec3,
+    pub bitangent_obj: Vec3,
 }
 
 /// All the geometry of a scene with its BVH.
@@ -234,7 +241,7 @@ impl Geometry {
             nodes: vec![],
         };
         let bounds: Vec<Aabb> = prims.iter().map(|p| g.prim_bounds(*p)).collect();
-        let centroids: Vec<V3> = bounds.iter().map(|b| b.centroid()).collect();
+        let centroids: Vec<Vec3> = bounds.iter().map(|b| b.centroid()).collect();
         let mut order: Vec<u32> = (0..prims.len() as u32).collect();
         if !prims.is_empty() {
             g.nodes.push(Node {
@@ -261,12 +268,12 @@ impl Geometry {
                     Shape::Sphere { radius } => {
                         let mut b = Aabb::EMPTY;
                         for k in 0..8 {
-                            let c = v3(
+                            let c = vec3(
                                 if k & 1 == 0 { -radius } else { *radius },
                                 if k & 2 == 0 { -radius } else { *radius },
                                 if k & 4 == 0 { -radius } else { *radius },
                             );
-                            b = b.grow(o.xf.to_world.point(c));
+                            b = b.grow(o.xf.to_world.transform_point3(c));
                         }
                         b
                     }
@@ -307,7 +314,7 @@ impl Geometry {
         order: &mut [u32],
         offset: usize,
         bounds: &[Aabb],
-        cent: &[V3],
+        cent: &[Vec3],
         depth: usize,
     ) {
         let mut bb = Aabb::EMPTY;
@@ -403,13 +410,15 @@ impl Geometry {
 
     #[inline]
     fn slab(b: &Aabb, ray: &Ray, tmax: f32) -> Option<f32> {
-        let t0 = (b.min - ray.o).mul_elem(ray.inv_d);
-        let t1 = (b.max - ray.o).mul_elem(ray.inv_d);
-        let tn = t0.min_elem(t1);
-        let tf = t0.max_elem(t1);
-        let near = tn.x.max(tn.y).max(tn.z).max(0.0);
+        let t0 = (b.min - ray.o) * ray.inv_d;
+        let t1 = (b.max - ray.o) * ray.inv_d;
+        // Per axis with `f32::min` and `max`, which ignore a NaN (0 * inf: the ray lies in
+        // a slab's plane); `Vec3::min` and `max` pass on their argument's.
+        let tn = [t0.x.min(t1.x), t0.y.min(t1.y), t0.z.min(t1.z)];
+        let tf = [t0.x.max(t1.x), t0.y.max(t1.y), t0.z.max(t1.z)];
+        let near = tn[0].max(tn[1]).max(tn[2]).max(0.0);
         // Slightly widened far bound (conservative against rounding).
-        let far = tf.x.min(tf.y).min(tf.z).min(tmax) * (1.0 + 4.0 * f32::EPSILON);
+        let far = tf[0].min(tf[1]).min(tf[2]).min(tmax) * (1.0 + 4.0 * f32::EPSILON);
         if near <= far {
             Some(near)
         } else {
@@ -423,8 +432,8 @@ impl Geometry {
                 let o = &self.objects[i as usize];
                 match &o.shape {
                     Shape::Sphere { radius } => {
-                        let ro = o.xf.to_object.point(ray.o);
-                        let rd = o.xf.to_object.vector(ray.d);
+                        let ro = o.xf.to_object.transform_point3(ray.o);
+                        let rd = o.xf.to_object.transform_vector3(ray.d);
                         intersect_sphere(ro, rd, *radius, tmax).map(|t| Hit {
                             t,
                             prim: p,
@@ -534,14 +543,14 @@ impl Geometry {
         let sp = match &o.shape {
             Shape::Sphere { radius } => {
                 let r = *radius;
-                let ro = xf.to_object.point(ray.o);
-                let rd = xf.to_object.vector(ray.d);
+                let ro = xf.to_object.transform_point3(ray.o);
+                let rd = xf.to_object.transform_vector3(ray.d);
                 let mut po = ro + rd * hit.t;
                 // Back onto the sphere.
-                po = po.normalize_or(v3(0.0, 0.0, 1.0)) * r;
-                let n_obj = po / r;
-                let p = xf.to_world.point(po);
-                let ng = xf.to_object.normal_by_inverse(n_obj).normalize_or(n_obj);
+                po = po.normalize_or(Vec3::Z) * r;
+                let n_obj = po * r.recip();
+                let p = xf.to_world.transform_point3(po);
+                let ng = xf.normal_to_world(n_obj).normalize_or(n_obj);
                 let theta = (-po.y / r).clamp(-1.0, 1.0).acos();
                 let mut phi = (-po.z).atan2(po.x);
                 if phi < 0.0 {
@@ -551,16 +560,16 @@ impl Geometry {
                 let (st, ct) = theta.sin_cos();
                 let (sp, cp) = phi.sin_cos();
                 // At a pole dP/du is 0 and the tangent frame is arbitrary.
-                let dpdu_o = v3(-r * st * sp, 0.0, -r * st * cp) * (2.0 * PI);
-                let dpdv_o = v3(r * ct * cp, r * st, -r * ct * sp) * PI;
-                let dpdu = xf.to_world.vector(dpdu_o);
-                let dpdv = xf.to_world.vector(dpdv_o);
+                let dpdu_o = vec3(-r * st * sp, 0.0, -r * st * cp) * (2.0 * PI);
+                let dpdv_o = vec3(r * ct * cp, r * st, -r * ct * sp) * PI;
+                let dpdu = xf.to_world.transform_vector3(dpdu_o);
+                let dpdv = xf.to_world.transform_vector3(dpdv_o);
                 frame(p, po, ng, ng, n_obj, uv, dpdu, dpdv, xf, false)
             }
             Shape::Quad { p0, e1, e2, n } => {
                 let p = *p0 + *e1 * hit.b1 + *e2 * hit.b2;
-                let po = xf.to_object.point(p);
-                let n_obj = v3(0.0, 0.0, 1.0);
+                let po = xf.to_object.transform_point3(p);
+                let n_obj = Vec3::Z;
                 frame(p, po, *n, *n, n_obj, [hit.b1, hit.b2], *e1, *e2, xf, false)
             }
             Shape::Mesh(m) => {
@@ -572,7 +581,7 @@ impl Geometry {
                 let p = p0 * b0 + p1 * b1 + p2 * b2;
                 let e1 = p1 - p0;
                 let e2 = p2 - p0;
-                let mut ng = e1.cross(e2).normalize_or(v3(0.0, 0.0, 1.0));
+                let mut ng = e1.cross(e2).normalize_or(Vec3::Z);
                 let ns = match &m.normals {
                     Some(ns) => {
                         let n = (ns[a] * b0 + ns[b] * b1 + ns[c] * b2).normalize_or(ng);
@@ -601,13 +610,13 @@ impl Geometry {
                         if det != 0.0 && dpdu.is_finite() && dpdv.is_finite() {
                             (uv, dpdu, dpdv)
                         } else {
-                            (uv, V3::ZERO, V3::ZERO)
+                            (uv, Vec3::ZERO, Vec3::ZERO)
                         }
                     }
-                    None => ([0.0, 0.0], V3::ZERO, V3::ZERO),
+                    None => ([0.0, 0.0], Vec3::ZERO, Vec3::ZERO),
                 };
-                let po = xf.to_object.point(p);
-                let n_obj = xf.to_world.normal_by_inverse(ns).normalize_or(ns);
+                let po = xf.to_object.transform_point3(p);
+                let n_obj = xf.normal_to_object(ns).normalize_or(ns);
                 frame(p, po, ng, ns, n_obj, uv, dpdu, dpdv, xf, true)
             }
         };
@@ -620,14 +629,14 @@ impl Geometry {
 /// `handed`, flipped to the side of `dpdv`, as mirrored uvs need).
 #[allow(clippy::too_many_arguments)]
 fn frame(
-    p: V3,
-    p_obj: V3,
-    ng: V3,
-    ns: V3,
-    n_obj: V3,
+    p: Vec3,
+    p_obj: Vec3,
+    ng: Vec3,
+    ns: Vec3,
+    n_obj: Vec3,
     uv: [f32; 2],
-    dpdu: V3,
-    dpdv: V3,
+    dpdu: Vec3,
+    dpdv: Vec3,
     xf: &Transform,
     handed: bool,
 ) -> SurfacePoint {
@@ -639,10 +648,10 @@ fn frame(
             }
             (t, b)
         }
-        None => ns.frame(),
+        None => ns.any_orthonormal_pair(),
     };
-    let tangent_obj = xf.to_object.vector(t).normalize_or(v3(1.0, 0.0, 0.0));
-    let bitangent_obj = xf.to_object.vector(b).normalize_or(v3(0.0, 1.0, 0.0));
+    let tangent_obj = xf.to_object.transform_vector3(t).normalize_or(Vec3::X);
+    let bitangent_obj = xf.to_object.transform_vector3(b).normalize_or(Vec3::Y);
     SurfacePoint {
         p,
         p_obj,
@@ -670,11 +679,11 @@ mod tests {
         let mut rng = Pcg32::new(1, 2);
         let mut m = Mesh::default();
         for _ in 0..300 {
-            let c = v3(rng.next_f32(), rng.next_f32(), rng.next_f32()) * 10.0;
+            let c = vec3(rng.next_f32(), rng.next_f32(), rng.next_f32()) * 10.0;
             let base = m.positions.len() as u32;
             for _ in 0..3 {
                 m.positions
-                    .push(c + v3(rng.next_f32(), rng.next_f32(), rng.next_f32()));
+                    .push(c + vec3(rng.next_f32(), rng.next_f32(), rng.next_f32()));
             }
             m.tris.push([base, base + 1, base + 2]);
         }
@@ -692,9 +701,9 @@ mod tests {
         ];
         let g = Geometry::new(objects, vec![]);
         for _ in 0..2000 {
-            let o = v3(rng.next_f32(), rng.next_f32(), rng.next_f32()) * 14.0 - V3::splat(2.0);
-            let d = (v3(rng.next_f32(), rng.next_f32(), rng.next_f32()) - V3::splat(0.5))
-                .normalize_or(v3(1.0, 0.0, 0.0));
+            let o = vec3(rng.next_f32(), rng.next_f32(), rng.next_f32()) * 14.0 - Vec3::splat(2.0);
+            let d = (vec3(rng.next_f32(), rng.next_f32(), rng.next_f32()) - Vec3::splat(0.5))
+                .normalize_or(Vec3::X);
             let ray = Ray::new(o, d);
             let fast = g.intersect(&ray, f32::INFINITY).map(|h| (h.t, h.prim));
             let mut slow: Option<(f32, Prim)> = None;

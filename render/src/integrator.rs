@@ -11,7 +11,9 @@ use rayon::prelude::*;
 
 use super::bsdf::Bsdf;
 use super::geom::{Hit, Object, Prim, Ray, SurfacePoint};
-use super::math::{offset_ray_origin, V3};
+use glam::Vec3;
+
+use super::math::{offset_ray_origin, row_major_row_vectors};
 use super::rng::Pcg32;
 use super::scene::Scene;
 use super::{RenderOptions, RenderOutput, RenderStats, Shade, SurfaceInputs};
@@ -31,17 +33,17 @@ const DIFFUSE_SPREAD: f32 = 0.5;
 /// The camera: a pinhole at `pos` looking along `fwd`.
 #[derive(Clone, Debug)]
 pub(crate) struct Camera {
-    pub pos: V3,
-    pub fwd: V3,
-    pub right: V3,
-    pub up: V3,
+    pub pos: Vec3,
+    pub fwd: Vec3,
+    pub right: Vec3,
+    pub up: Vec3,
     /// tan(vertical fov / 2).
     pub tan_half: f32,
 }
 
 impl Camera {
     /// The unit direction through film position (`fx`, `fy`) in pixels (row 0 the top).
-    pub fn dir(&self, fx: f32, fy: f32, w: usize, h: usize) -> V3 {
+    pub fn dir(&self, fx: f32, fy: f32, w: usize, h: usize) -> Vec3 {
         let aspect = w as f32 / h as f32;
         let sx = (2.0 * fx / w as f32 - 1.0) * self.tan_half * aspect;
         let sy = (1.0 - 2.0 * fy / h as f32) * self.tan_half;
@@ -54,20 +56,20 @@ impl Camera {
 #[derive(Clone, Copy, Debug)]
 struct Footprint {
     /// Origin and direction of the rays one pixel right and one pixel down.
-    diff: Option<(V3, V3, V3, V3)>,
+    diff: Option<(Vec3, Vec3, Vec3, Vec3)>,
     width: f32,
     spread: f32,
 }
 
 /// dP/dx and dP/dy as (du/dx, dv/dx) and (du/dy, dv/dy): least squares on the tangent plane.
-fn uv_derivs(dpdu: V3, dpdv: V3, dpdx: V3, dpdy: V3) -> [f32; 4] {
+fn uv_derivs(dpdu: Vec3, dpdv: Vec3, dpdx: Vec3, dpdy: Vec3) -> [f32; 4] {
     let (a, b, c) = (dpdu.dot(dpdu), dpdu.dot(dpdv), dpdv.dot(dpdv));
     let det = a * c - b * b;
     if det.abs() <= 1e-30 || !det.is_finite() {
         return [0.0; 4];
     }
     let inv = 1.0 / det;
-    let solve = |d: V3| {
+    let solve = |d: Vec3| {
         let (p, q) = (dpdu.dot(d), dpdv.dot(d));
         ((c * p - b * q) * inv, (a * q - b * p) * inv)
     };
@@ -101,8 +103,8 @@ fn sanitize(mut si: SurfaceInputs) -> SurfaceInputs {
     si.opacity = fin(si.opacity, 1.0).clamp(0.0, 1.0);
     si.normal = si
         .normal
-        .and_then(|n| V3::from_array(n).try_normalize())
-        .map(V3::to_array);
+        .and_then(|n| Vec3::from_array(n).try_normalize())
+        .map(|n| n.to_array());
     si
 }
 
@@ -115,8 +117,8 @@ struct Tracer<'a> {
 
 /// A light sample toward the shading point.
 struct LightSample {
-    wi: V3,
-    radiance: V3,
+    wi: Vec3,
+    radiance: Vec3,
     /// The solid-angle pdf including the light's selection probability.
     pdf: f32,
     dist: f32,
@@ -132,7 +134,7 @@ impl<'a> Tracer<'a> {
     }
 
     /// The shading context of a surface point with position derivatives `dpdx`, `dpdy`.
-    fn context(obj: &Object, sp: &SurfacePoint, dpdx: V3, dpdy: V3) -> ShadingContext {
+    fn context(obj: &Object, sp: &SurfacePoint, dpdx: Vec3, dpdy: Vec3) -> ShadingContext {
         let xf = &obj.xf;
         let uvw = [sp.uv[0], sp.uv[1], 0.0];
         ShadingContext {
@@ -147,12 +149,12 @@ impl<'a> Tracer<'a> {
             texcoord: [uvw; MAX_TEXCOORDS],
             frame: 0.0,
             time: 0.0,
-            object_to_world: xf.to_world.to_row_major(),
-            world_to_object: xf.to_object.to_row_major(),
+            object_to_world: row_major_row_vectors(&xf.to_world),
+            world_to_object: row_major_row_vectors(&xf.to_object),
             footprint: uv_derivs(sp.dpdu, sp.dpdv, dpdx, dpdy),
             position_derivs: [
-                xf.to_object.vector(dpdx).to_array(),
-                xf.to_object.vector(dpdy).to_array(),
+                xf.to_object.transform_vector3(dpdx).to_array(),
+                xf.to_object.transform_vector3(dpdy).to_array(),
                 dpdx.to_array(),
                 dpdy.to_array(),
             ],
@@ -162,7 +164,7 @@ impl<'a> Tracer<'a> {
 
     /// dP/dx, dP/dy at a hit at distance `t` along the ray: the differential rays traced to
     /// the hit's tangent plane, or the cone's width along the tangent and bitangent.
-    fn position_derivs(fp: &Footprint, t: f32, sp: &SurfacePoint) -> (V3, V3) {
+    fn position_derivs(fp: &Footprint, t: f32, sp: &SurfacePoint) -> (Vec3, Vec3) {
         if let Some((ox, dx, oy, dy)) = fp.diff {
             let n = sp.ng;
             let (ndx, ndy) = (n.dot(dx), n.dot(dy));
@@ -182,7 +184,7 @@ impl<'a> Tracer<'a> {
 
     /// The fraction of light that passes from `o` along `d` up to `tmax`: lights block,
     /// objects let `1 - opacity` through (their materials are shaded for it).
-    fn transmittance(&mut self, o: V3, d: V3, tmax: f32, fp_width: f32, spread: f32) -> f32 {
+    fn transmittance(&mut self, o: Vec3, d: Vec3, tmax: f32, fp_width: f32, spread: f32) -> f32 {
         let g = &self.scene.geometry;
         let (mut o, mut tmax, mut width) = (o, tmax, fp_width);
         let mut tr = 1.0f32;
@@ -216,7 +218,7 @@ impl<'a> Tracer<'a> {
         self.scene.geometry.lights.len() + usize::from(!self.scene.env.is_black())
     }
 
-    fn sample_light(&self, p: V3, rng: &mut Pcg32) -> Option<LightSample> {
+    fn sample_light(&self, p: Vec3, rng: &mut Pcg32) -> Option<LightSample> {
         let n = self.light_sources();
         if n == 0 {
             return None;
@@ -228,15 +230,15 @@ impl<'a> Tracer<'a> {
             let l = &lights[pick];
             let q = l.p0 + l.e1 * u.0 + l.e2 * u.1;
             let to = q - p;
-            let d2 = to.length_sq();
+            let d2 = to.length_squared();
             let dist = d2.sqrt();
             if dist <= 0.0 || !dist.is_finite() {
                 return None;
             }
-            let wi = to / dist;
+            let wi = to * dist.recip();
             let radiance = l.emitted(wi);
             let cos_l = l.n.dot(wi).abs();
-            if radiance.is_zero() || cos_l <= 0.0 {
+            if radiance == Vec3::ZERO || cos_l <= 0.0 {
                 return None;
             }
             let pdf = d2 / (l.area * cos_l) / n as f32;
@@ -258,12 +260,12 @@ impl<'a> Tracer<'a> {
     }
 
     /// The radiance along one camera ray.
-    fn trace(&mut self, ray: Ray, mut fp: Footprint, rng: &mut Pcg32) -> V3 {
+    fn trace(&mut self, ray: Ray, mut fp: Footprint, rng: &mut Pcg32) -> Vec3 {
         let scene = self.scene;
         let g = &scene.geometry;
         let n_sources = self.light_sources() as f32;
-        let mut radiance = V3::ZERO;
-        let mut beta = V3::ONE;
+        let mut radiance = Vec3::ZERO;
+        let mut beta = Vec3::ONE;
         let mut ray = ray;
         // The pdf of the BSDF sample that spawned `ray` (None: a camera ray).
         let mut prev_pdf: Option<f32> = None;
@@ -273,19 +275,19 @@ impl<'a> Tracer<'a> {
             let hit: Option<Hit> = g.intersect(&ray, f32::INFINITY);
             let Some(hit) = hit else {
                 let le = scene.env.radiance(ray.d);
-                if !le.is_zero() {
+                if le != Vec3::ZERO {
                     let w = match prev_pdf {
                         Some(p) => power_heuristic(p, scene.env.pdf(ray.d) / n_sources),
                         None => 1.0,
                     };
-                    radiance += beta.mul_elem(le) * w;
+                    radiance += beta * le * w;
                 }
                 break;
             };
             if let Prim::Light(li) = hit.prim {
                 let l = &g.lights[li as usize];
                 let le = l.emitted(ray.d);
-                if !le.is_zero() {
+                if le != Vec3::ZERO {
                     let w = match prev_pdf {
                         Some(p) => {
                             let cos_l = l.n.dot(ray.d).abs();
@@ -294,7 +296,7 @@ impl<'a> Tracer<'a> {
                         }
                         None => 1.0,
                     };
-                    radiance += beta.mul_elem(le) * w;
+                    radiance += beta * le * w;
                 }
                 break; // lights do not reflect
             }
@@ -320,15 +322,15 @@ impl<'a> Tracer<'a> {
             }
             passes = 0;
             if si.unlit {
-                radiance += beta.mul_elem(V3::from_array(si.emission));
+                radiance += beta * Vec3::from_array(si.emission);
                 break;
             }
             // Emission of a surface that is not a light: no light sampling reaches it.
-            radiance += beta.mul_elem(V3::from_array(si.emission));
+            radiance += beta * Vec3::from_array(si.emission);
             if depth >= scene.max_depth {
                 break;
             }
-            let ns = si.normal.map(V3::from_array).unwrap_or(sp.ns);
+            let ns = si.normal.map(Vec3::from_array).unwrap_or(sp.ns);
             let ns = if front { ns } else { -ns };
             let bsdf = Bsdf::new(&si, ng, ns, wo);
             let origin = offset_ray_origin(sp.p, ng);
@@ -337,15 +339,15 @@ impl<'a> Tracer<'a> {
             // Next-event estimation.
             if let Some(ls) = self.sample_light(sp.p, rng) {
                 let (f, bsdf_pdf) = bsdf.eval(ls.wi);
-                if !f.is_zero() {
+                if f != Vec3::ZERO {
                     let cos = ls.wi.dot(bsdf.normal()).max(0.0);
                     let tmax = if ls.dist.is_finite() {
                         ls.dist * (1.0 - 1e-4)
                     } else {
                         ls.dist
                     };
-                    let contrib = beta.mul_elem(f).mul_elem(ls.radiance) * (cos / ls.pdf);
-                    if !contrib.is_zero() && contrib.is_finite() {
+                    let contrib = beta * f * ls.radiance * (cos / ls.pdf);
+                    if contrib != Vec3::ZERO && contrib.is_finite() {
                         let tr = self.transmittance(origin, ls.wi, tmax, width, fp.spread);
                         if tr > 0.0 {
                             radiance += contrib * (tr * power_heuristic(ls.pdf, bsdf_pdf));
@@ -360,7 +362,7 @@ impl<'a> Tracer<'a> {
             let Some(s) = bsdf.sample(lobe, u) else {
                 break;
             };
-            beta = beta.mul_elem(s.weight);
+            beta *= s.weight;
             prev_pdf = Some(s.pdf);
             depth += 1;
             fp = Footprint {
@@ -374,13 +376,13 @@ impl<'a> Tracer<'a> {
                     },
             };
             if depth >= RR_DEPTH {
-                let p = beta.max_component().min(0.95);
+                let p = beta.max_element().min(0.95);
                 if p.is_nan() || p <= 0.0 || rng.next_f32() >= p {
                     break;
                 }
-                beta = beta / p;
+                beta *= p.recip();
             }
-            if beta.is_zero() || !beta.is_finite() {
+            if beta == Vec3::ZERO || !beta.is_finite() {
                 break;
             }
             ray = Ray::new(origin, s.wi);
@@ -495,16 +497,16 @@ pub(crate) fn render(scene: &Scene, opts: &RenderOptions) -> RenderOutput {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::math::v3;
+    use glam::vec3;
 
     #[test]
     fn uv_derivs_of_a_scaled_plane() {
         // u = x / 2, v = y / 4: dP/du = (2, 0, 0), dP/dv = (0, 4, 0).
         let f = uv_derivs(
-            v3(2.0, 0.0, 0.0),
-            v3(0.0, 4.0, 0.0),
-            v3(0.2, 0.4, 0.0),
-            v3(0.0, -0.8, 0.0),
+            vec3(2.0, 0.0, 0.0),
+            vec3(0.0, 4.0, 0.0),
+            vec3(0.2, 0.4, 0.0),
+            vec3(0.0, -0.8, 0.0),
         );
         let want = [0.1, 0.1, 0.0, -0.2];
         for (a, b) in f.iter().zip(want) {

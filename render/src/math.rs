@@ -1,364 +1,120 @@
-//! Small vector and matrix types of the renderer (f32; row vectors as the shading context
-//! has them).
+//! The renderer's math beyond glam: luminance, transforms with their inverses, bounding
+//! boxes, sRGB encoding and ray-origin offsets. Points, directions and RGB colors are
+//! [`glam::Vec3`]; transforms are [`glam::Affine3A`] (column vectors, `p' = M p`).
+//!
+//! Directions are normalised with `Vec3::try_normalize` (`None`) and `Vec3::normalize_or`
+//! (a fallback), never with `Vec3::normalize` (NaN for a zero vector; clippy.toml
+//! disallows it). Both give up exactly where a guard of "length above 1e-30 and finite"
+//! would: an f32 squared length is 0 or at least 2^-149, so the length is 0 or above
+//! 3.7e-23, and glam's test (a finite, positive reciprocal of the length) rejects just 0,
+//! infinity (the squared length overflowed) and NaN (`normalisation_guards` checks it).
 
-use std::ops::{Add, AddAssign, Div, Index, Mul, MulAssign, Neg, Sub};
+use glam::{vec3, Affine3A, Mat3, Mat4, Vec3};
 
-/// A 3-component vector (a point, a direction or an RGB color).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub(crate) struct V3 {
-    pub x: f32,
-    pub y: f32,
-    pub z: f32,
-}
-
+/// Rec. 709 luminance of a linear RGB color.
 #[inline]
-pub(crate) const fn v3(x: f32, y: f32, z: f32) -> V3 {
-    V3 { x, y, z }
+pub(crate) fn luminance(c: Vec3) -> f32 {
+    0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z
 }
 
-impl V3 {
-    pub const ZERO: V3 = v3(0.0, 0.0, 0.0);
-    pub const ONE: V3 = v3(1.0, 1.0, 1.0);
-
-    #[inline]
-    pub fn from_array(a: [f32; 3]) -> V3 {
-        v3(a[0], a[1], a[2])
-    }
-    #[inline]
-    pub fn to_array(self) -> [f32; 3] {
-        [self.x, self.y, self.z]
-    }
-    #[inline]
-    pub fn splat(s: f32) -> V3 {
-        v3(s, s, s)
-    }
-    #[inline]
-    pub fn dot(self, o: V3) -> f32 {
-        self.x * o.x + self.y * o.y + self.z * o.z
-    }
-    #[inline]
-    pub fn cross(self, o: V3) -> V3 {
-        v3(
-            self.y * o.z - self.z * o.y,
-            self.z * o.x - self.x * o.z,
-            self.x * o.y - self.y * o.x,
-        )
-    }
-    #[inline]
-    pub fn length_sq(self) -> f32 {
-        self.dot(self)
-    }
-    #[inline]
-    pub fn length(self) -> f32 {
-        self.length_sq().sqrt()
-    }
-    /// The unit vector along `self`; `None` for a zero, tiny or non-finite vector.
-    #[inline]
-    pub fn try_normalize(self) -> Option<V3> {
-        let l = self.length();
-        if l > 1e-30 && l.is_finite() {
-            Some(self * (1.0 / l))
-        } else {
-            None
-        }
-    }
-    /// The unit vector along `self`, or `fallback` where it has none.
-    #[inline]
-    pub fn normalize_or(self, fallback: V3) -> V3 {
-        self.try_normalize().unwrap_or(fallback)
-    }
-    #[inline]
-    pub fn mul_elem(self, o: V3) -> V3 {
-        v3(self.x * o.x, self.y * o.y, self.z * o.z)
-    }
-    #[inline]
-    pub fn min_elem(self, o: V3) -> V3 {
-        v3(self.x.min(o.x), self.y.min(o.y), self.z.min(o.z))
-    }
-    #[inline]
-    pub fn max_elem(self, o: V3) -> V3 {
-        v3(self.x.max(o.x), self.y.max(o.y), self.z.max(o.z))
-    }
-    #[inline]
-    pub fn max_component(self) -> f32 {
-        self.x.max(self.y).max(self.z)
-    }
-    #[cfg(test)]
-    pub fn abs(self) -> V3 {
-        v3(self.x.abs(), self.y.abs(), self.z.abs())
-    }
-    /// Rec. 709 luminance.
-    #[inline]
-    pub fn luminance(self) -> f32 {
-        0.2126 * self.x + 0.7152 * self.y + 0.0722 * self.z
-    }
-    #[inline]
-    pub fn is_finite(self) -> bool {
-        self.x.is_finite() && self.y.is_finite() && self.z.is_finite()
-    }
-    #[inline]
-    pub fn is_zero(self) -> bool {
-        self.x == 0.0 && self.y == 0.0 && self.z == 0.0
-    }
-    /// An orthonormal pair (t, b) with t x b = self (self a unit vector; Duff et al. 2017).
-    pub fn frame(self) -> (V3, V3) {
-        let n = self;
-        let sign = 1f32.copysign(n.z);
-        let a = -1.0 / (sign + n.z);
-        let b = n.x * n.y * a;
-        let t = v3(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x);
-        let bt = v3(b, sign + n.y * n.y * a, -n.y);
-        (t, bt)
-    }
+/// Rotation by `degrees` about the unit `axis`, counter-clockwise looking down the axis
+/// toward the origin (right-handed). The sine and cosine are computed in f64 (a quarter
+/// turn's cosine rounds to 6e-17, where f32's `to_radians` and `cos` give -4e-8).
+pub(crate) fn rotation(axis: Vec3, degrees: f32) -> Affine3A {
+    let a = axis;
+    let th = (degrees as f64).to_radians();
+    let (s, c) = (th.sin() as f32, th.cos() as f32);
+    let t = 1.0 - c;
+    Affine3A::from_mat3(Mat3::from_cols(
+        vec3(
+            t * a.x * a.x + c,
+            t * a.x * a.y + s * a.z,
+            t * a.x * a.z - s * a.y,
+        ),
+        vec3(
+            t * a.x * a.y - s * a.z,
+            t * a.y * a.y + c,
+            t * a.y * a.z + s * a.x,
+        ),
+        vec3(
+            t * a.x * a.z + s * a.y,
+            t * a.y * a.z - s * a.x,
+            t * a.z * a.z + c,
+        ),
+    ))
 }
 
-impl Index<usize> for V3 {
-    type Output = f32;
-    #[inline]
-    fn index(&self, i: usize) -> &f32 {
-        match i {
-            0 => &self.x,
-            1 => &self.y,
-            _ => &self.z,
-        }
-    }
-}
-
-impl Add for V3 {
-    type Output = V3;
-    #[inline]
-    fn add(self, o: V3) -> V3 {
-        v3(self.x + o.x, self.y + o.y, self.z + o.z)
-    }
-}
-impl AddAssign for V3 {
-    #[inline]
-    fn add_assign(&mut self, o: V3) {
-        *self = *self + o;
-    }
-}
-impl Sub for V3 {
-    type Output = V3;
-    #[inline]
-    fn sub(self, o: V3) -> V3 {
-        v3(self.x - o.x, self.y - o.y, self.z - o.z)
-    }
-}
-impl Mul<f32> for V3 {
-    type Output = V3;
-    #[inline]
-    fn mul(self, s: f32) -> V3 {
-        v3(self.x * s, self.y * s, self.z * s)
-    }
-}
-impl Mul<V3> for f32 {
-    type Output = V3;
-    #[inline]
-    fn mul(self, v: V3) -> V3 {
-        v * self
-    }
-}
-impl MulAssign<f32> for V3 {
-    #[inline]
-    fn mul_assign(&mut self, s: f32) {
-        *self = *self * s;
-    }
-}
-impl Div<f32> for V3 {
-    type Output = V3;
-    #[inline]
-    fn div(self, s: f32) -> V3 {
-        self * (1.0 / s)
-    }
-}
-impl Neg for V3 {
-    type Output = V3;
-    #[inline]
-    fn neg(self) -> V3 {
-        v3(-self.x, -self.y, -self.z)
-    }
-}
-
-/// An affine transform as a 4x4 matrix, row-major, acting on row vectors (`p' = p * M`,
-/// the translation in the last row), the convention of `ShadingContext`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Mat4 {
-    pub m: [[f32; 4]; 4],
-}
-
-impl Mat4 {
-    pub const IDENTITY: Mat4 = Mat4 {
-        m: [
-            [1.0, 0.0, 0.0, 0.0],
-            [0.0, 1.0, 0.0, 0.0],
-            [0.0, 0.0, 1.0, 0.0],
-            [0.0, 0.0, 0.0, 1.0],
-        ],
-    };
-
-    pub fn translate(t: V3) -> Mat4 {
-        let mut r = Mat4::IDENTITY;
-        r.m[3] = [t.x, t.y, t.z, 1.0];
-        r
-    }
-
-    pub fn scale(s: V3) -> Mat4 {
-        let mut r = Mat4::IDENTITY;
-        r.m[0][0] = s.x;
-        r.m[1][1] = s.y;
-        r.m[2][2] = s.z;
-        r
-    }
-
-    /// Rotation by `degrees` about the unit `axis`, counter-clockwise looking down the axis
-    /// toward the origin (right-handed).
-    pub fn rotate(axis: V3, degrees: f32) -> Mat4 {
-        let a = axis;
-        let th = (degrees as f64).to_radians();
-        let (s, c) = (th.sin() as f32, th.cos() as f32);
-        let t = 1.0 - c;
-        // The column-vector matrix R (p' = R p), transposed for row vectors.
-        let r = [
-            [
-                t * a.x * a.x + c,
-                t * a.x * a.y - s * a.z,
-                t * a.x * a.z + s * a.y,
-            ],
-            [
-                t * a.x * a.y + s * a.z,
-                t * a.y * a.y + c,
-                t * a.y * a.z - s * a.x,
-            ],
-            [
-                t * a.x * a.z - s * a.y,
-                t * a.y * a.z + s * a.x,
-                t * a.z * a.z + c,
-            ],
-        ];
-        let mut m = Mat4::IDENTITY;
-        for (i, row) in r.iter().enumerate() {
-            for (j, &x) in row.iter().enumerate() {
-                m.m[j][i] = x;
-            }
-        }
-        m
-    }
-
-    /// `self * o`: applies `self` first, then `o`.
-    pub fn then(&self, o: &Mat4) -> Mat4 {
-        let mut r = [[0f32; 4]; 4];
-        for (i, row) in r.iter_mut().enumerate() {
-            for (j, x) in row.iter_mut().enumerate() {
-                let mut acc = 0f64;
-                for k in 0..4 {
-                    acc += self.m[i][k] as f64 * o.m[k][j] as f64;
-                }
-                *x = acc as f32;
-            }
-        }
-        Mat4 { m: r }
-    }
-
-    #[inline]
-    pub fn point(&self, p: V3) -> V3 {
-        let m = &self.m;
-        v3(
-            p.x * m[0][0] + p.y * m[1][0] + p.z * m[2][0] + m[3][0],
-            p.x * m[0][1] + p.y * m[1][1] + p.z * m[2][1] + m[3][1],
-            p.x * m[0][2] + p.y * m[1][2] + p.z * m[2][2] + m[3][2],
-        )
-    }
-
-    #[inline]
-    pub fn vector(&self, v: V3) -> V3 {
-        let m = &self.m;
-        v3(
-            v.x * m[0][0] + v.y * m[1][0] + v.z * m[2][0],
-            v.x * m[0][1] + v.y * m[1][1] + v.z * m[2][1],
-            v.x * m[0][2] + v.y * m[1][2] + v.z * m[2][2],
-        )
-    }
-
-    /// A normal transformed by the transform whose inverse `self` is: `n * inverse^T`
-    /// (not normalised).
-    #[inline]
-    pub fn normal_by_inverse(&self, n: V3) -> V3 {
-        let m = &self.m;
-        v3(
-            m[0][0] * n.x + m[0][1] * n.y + m[0][2] * n.z,
-            m[1][0] * n.x + m[1][1] * n.y + m[1][2] * n.z,
-            m[2][0] * n.x + m[2][1] * n.y + m[2][2] * n.z,
-        )
-    }
-
-    /// The 16 entries, row-major.
-    pub fn to_row_major(self) -> [f32; 16] {
-        let mut r = [0f32; 16];
-        for i in 0..4 {
-            for j in 0..4 {
-                r[i * 4 + j] = self.m[i][j];
-            }
-        }
-        r
-    }
-}
-
-/// A transform with its inverse (built together from the operations, so the inverse is
-/// exact up to rounding).
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// An object's transform with its inverse (built together from the scene's operations, so
+/// the inverse is exact up to rounding).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub(crate) struct Transform {
-    pub to_world: Mat4,
-    pub to_object: Mat4,
-}
-
-impl Default for Transform {
-    fn default() -> Self {
-        Transform {
-            to_world: Mat4::IDENTITY,
-            to_object: Mat4::IDENTITY,
-        }
-    }
+    pub to_world: Affine3A,
+    pub to_object: Affine3A,
 }
 
 impl Transform {
-    /// Appends an operation applied after the ones so far (`m`, with inverse `inv`).
-    pub fn then(&self, m: Mat4, inv: Mat4) -> Transform {
+    /// Appends an operation applied after the ones so far (`m`, with inverse `inv`); the
+    /// products are computed in f64 and rounded once.
+    pub fn then(&self, m: Affine3A, inv: Affine3A) -> Transform {
         Transform {
-            to_world: self.to_world.then(&m),
-            to_object: inv.then(&self.to_object),
+            to_world: (m.as_daffine3() * self.to_world.as_daffine3()).as_affine3a(),
+            to_object: (self.to_object.as_daffine3() * inv.as_daffine3()).as_affine3a(),
         }
     }
+
+    /// An object-space normal in world space: by the inverse transpose (not normalised).
+    #[inline]
+    pub fn normal_to_world(&self, n: Vec3) -> Vec3 {
+        self.to_object.matrix3.transpose() * n
+    }
+
+    /// A world-space normal in object space: by the transpose (not normalised).
+    #[inline]
+    pub fn normal_to_object(&self, n: Vec3) -> Vec3 {
+        self.to_world.matrix3.transpose() * n
+    }
+}
+
+/// The 16 entries of `m` as the shading context holds a matrix: row-major, acting on row
+/// vectors (`p' = p M`, the translation in the last row). That matrix is the transpose of
+/// glam's column-vector one, so its rows are glam's columns.
+pub(crate) fn row_major_row_vectors(m: &Affine3A) -> [f32; 16] {
+    Mat4::from(*m).to_cols_array()
 }
 
 /// An axis-aligned bounding box.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Aabb {
-    pub min: V3,
-    pub max: V3,
+    pub min: Vec3,
+    pub max: Vec3,
 }
 
 impl Aabb {
     pub const EMPTY: Aabb = Aabb {
-        min: v3(f32::INFINITY, f32::INFINITY, f32::INFINITY),
-        max: v3(f32::NEG_INFINITY, f32::NEG_INFINITY, f32::NEG_INFINITY),
+        min: Vec3::INFINITY,
+        max: Vec3::NEG_INFINITY,
     };
+
+    // `Vec3::min` and `max` take the argument's component where the comparison is false
+    // (a NaN on either side): with the new coordinates as the receiver, a NaN among them
+    // leaves the box's (as `f32::min` and `max` would), so a box never holds a NaN.
 
     #[inline]
     pub fn union(&self, o: &Aabb) -> Aabb {
         Aabb {
-            min: self.min.min_elem(o.min),
-            max: self.max.max_elem(o.max),
+            min: o.min.min(self.min),
+            max: o.max.max(self.max),
         }
     }
     #[inline]
-    pub fn grow(&self, p: V3) -> Aabb {
+    pub fn grow(&self, p: Vec3) -> Aabb {
         Aabb {
-            min: self.min.min_elem(p),
-            max: self.max.max_elem(p),
+            min: p.min(self.min),
+            max: p.max(self.max),
         }
     }
     #[inline]
-    pub fn centroid(&self) -> V3 {
+    pub fn centroid(&self) -> Vec3 {
         (self.min + self.max) * 0.5
     }
     /// Half the surface area (for SAH costs); 0 for an empty box.
@@ -386,7 +142,7 @@ pub(crate) fn srgb_encode(x: f32) -> f32 {
 /// Moves a ray origin `p` off the surface with geometric normal `n` (unit, pointing to the
 /// side the ray leaves to) by a few ulps of its coordinates (Wächter and Binder, "A Fast
 /// and Robust Method for Avoiding Self-Intersection", Ray Tracing Gems, 2019).
-pub(crate) fn offset_ray_origin(p: V3, n: V3) -> V3 {
+pub(crate) fn offset_ray_origin(p: Vec3, n: Vec3) -> Vec3 {
     const ORIGIN: f32 = 1.0 / 32.0;
     const FLOAT_SCALE: f32 = 1.0 / 65536.0;
     const INT_SCALE: f32 = 256.0;
@@ -400,7 +156,7 @@ pub(crate) fn offset_ray_origin(p: V3, n: V3) -> V3 {
             moved
         }
     };
-    v3(off(p.x, n.x), off(p.y, n.y), off(p.z, n.z))
+    vec3(off(p.x, n.x), off(p.y, n.y), off(p.z, n.z))
 }
 
 #[cfg(test)]
@@ -411,38 +167,121 @@ mod tests {
     fn transform_inverse() {
         let t = Transform::default()
             .then(
-                Mat4::scale(v3(2.0, 3.0, 0.5)),
-                Mat4::scale(v3(0.5, 1.0 / 3.0, 2.0)),
+                Affine3A::from_scale(vec3(2.0, 3.0, 0.5)),
+                Affine3A::from_scale(vec3(0.5, 1.0 / 3.0, 2.0)),
             )
             .then(
-                Mat4::rotate(v3(0.0, 1.0, 0.0), 30.0),
-                Mat4::rotate(v3(0.0, 1.0, 0.0), -30.0),
+                rotation(vec3(0.0, 1.0, 0.0), 30.0),
+                rotation(vec3(0.0, 1.0, 0.0), -30.0),
             )
             .then(
-                Mat4::translate(v3(1.0, 2.0, 3.0)),
-                Mat4::translate(v3(-1.0, -2.0, -3.0)),
+                Affine3A::from_translation(vec3(1.0, 2.0, 3.0)),
+                Affine3A::from_translation(vec3(-1.0, -2.0, -3.0)),
             );
-        let p = v3(0.3, -0.7, 1.1);
-        let q = t.to_object.point(t.to_world.point(p));
+        let p = vec3(0.3, -0.7, 1.1);
+        let q = t.to_object.transform_point3(t.to_world.transform_point3(p));
         assert!((p - q).length() < 1e-5, "{p:?} {q:?}");
+        // The scale applies first: (1, 0, 0) becomes (2, 0, 0), then turns toward -z.
+        let x = t.to_world.transform_vector3(Vec3::X);
+        let want = vec3(2.0 * 30f32.to_radians().cos(), 0.0, -2.0 * 0.5);
+        assert!((x - want).length() < 1e-5, "{x:?}");
         // Rotation about x by -90 degrees takes +z to +y.
-        let r = Mat4::rotate(v3(1.0, 0.0, 0.0), -90.0).vector(v3(0.0, 0.0, 1.0));
-        assert!((r - v3(0.0, 1.0, 0.0)).length() < 1e-6, "{r:?}");
+        let r = rotation(Vec3::X, -90.0).transform_vector3(Vec3::Z);
+        assert!((r - Vec3::Y).length() < 1e-6, "{r:?}");
         // About y by 90 degrees takes +x to -z.
-        let r = Mat4::rotate(v3(0.0, 1.0, 0.0), 90.0).vector(v3(1.0, 0.0, 0.0));
-        assert!((r - v3(0.0, 0.0, -1.0)).length() < 1e-6, "{r:?}");
+        let r = rotation(Vec3::Y, 90.0).transform_vector3(Vec3::X);
+        assert!((r - Vec3::NEG_Z).length() < 1e-6, "{r:?}");
+        // Normals go by the inverse transpose: the transformed xy plane's normal is
+        // orthogonal to it, and goes back to +z.
+        let n = t.normal_to_world(Vec3::Z);
+        assert!(n.dot(t.to_world.transform_vector3(Vec3::X)).abs() < 1e-5);
+        assert!(n.dot(t.to_world.transform_vector3(Vec3::Y)).abs() < 1e-5);
+        let n_obj = t.normal_to_object(n);
+        assert!((n_obj.normalize_or(Vec3::ZERO) - Vec3::Z).length() < 1e-5);
     }
 
+    /// The shading context's matrices: row-major, row vectors, the translation in the last
+    /// row.
+    #[test]
+    fn shading_context_matrix_layout() {
+        let t = Transform::default()
+            .then(
+                Affine3A::from_scale(vec3(2.0, 3.0, 4.0)),
+                Affine3A::from_scale(vec3(0.5, 1.0 / 3.0, 0.25)),
+            )
+            .then(
+                Affine3A::from_translation(vec3(5.0, 6.0, 7.0)),
+                Affine3A::from_translation(vec3(-5.0, -6.0, -7.0)),
+            );
+        let m = row_major_row_vectors(&t.to_world);
+        #[rustfmt::skip]
+        let want = [
+            2.0, 0.0, 0.0, 0.0,
+            0.0, 3.0, 0.0, 0.0,
+            0.0, 0.0, 4.0, 0.0,
+            5.0, 6.0, 7.0, 1.0,
+        ];
+        assert_eq!(m, want);
+        let p = vec3(0.5, -1.0, 2.0);
+        let column = |i: usize| [m[i], m[4 + i], m[8 + i], m[12 + i]];
+        let pm = (0..3).map(|i| {
+            let c = column(i);
+            p.x * c[0] + p.y * c[1] + p.z * c[2] + c[3]
+        });
+        for (a, b) in pm.zip(t.to_world.transform_point3(p).to_array()) {
+            assert_eq!(a, b);
+        }
+    }
+
+    /// glam's orthonormal pair (Duff et al. 2017) has t x b = n, which the tangent frames
+    /// rely on.
     #[test]
     fn frame_is_orthonormal() {
         for n in [
-            v3(0.0, 0.0, 1.0),
-            v3(0.0, 0.0, -1.0),
-            v3(1.0, 2.0, 3.0).normalize_or(V3::ZERO),
+            vec3(0.0, 0.0, 1.0),
+            vec3(0.0, 0.0, -1.0),
+            vec3(1.0, 0.0, -0.0),
+            vec3(1.0, 2.0, 3.0).normalize_or(Vec3::ZERO),
+            vec3(0.3, -0.2, -1e-4).normalize_or(Vec3::ZERO),
         ] {
-            let (t, b) = n.frame();
+            let (t, b) = n.any_orthonormal_pair();
             assert!(t.dot(n).abs() < 1e-6 && b.dot(n).abs() < 1e-6 && t.dot(b).abs() < 1e-6);
             assert!((t.cross(b) - n).length() < 1e-5);
         }
+    }
+
+    /// The guards every normalisation relies on: `None` (the fallback) for zero, for
+    /// vectors whose squared length underflows or overflows, and for non-finite ones.
+    #[test]
+    fn normalisation_guards() {
+        let none = [
+            Vec3::ZERO,
+            Vec3::splat(-0.0),
+            Vec3::splat(1e-30),
+            vec3(0.0, 1e-23, 0.0),
+            vec3(f32::INFINITY, 0.0, 0.0),
+            vec3(f32::NAN, 1.0, 0.0),
+            Vec3::splat(f32::MAX),
+            vec3(2e19, 0.0, 0.0),
+        ];
+        for v in none {
+            assert_eq!(v.try_normalize(), None, "{v:?}");
+            assert_eq!(v.normalize_or(Vec3::X), Vec3::X, "{v:?}");
+        }
+        // The smallest and largest lengths that normalise (squared: the smallest subnormal
+        // and just below f32::MAX) give finite unit vectors.
+        for v in [
+            vec3(0.0, f32::from_bits(1).sqrt(), 0.0),
+            vec3(0.0, 1.8e19, 0.0),
+        ] {
+            let u = v.try_normalize().unwrap();
+            assert!(
+                u.is_finite() && (u.length() - 1.0).abs() < 1e-5,
+                "{v:?} {u:?}"
+            );
+            assert_eq!(v.normalize_or(Vec3::X), u);
+        }
+        assert_eq!(vec3(0.0, 1e-10, 0.0).try_normalize(), Some(Vec3::Y));
+        assert_eq!(vec3(0.0, -3.0, 0.0).normalize_or(Vec3::X), Vec3::NEG_Y);
     }
 }

@@ -93,7 +93,9 @@ use std::sync::Arc;
 use super::env::Environment;
 use super::geom::{Geometry, Mesh, Object, QuadLight, Shape};
 use super::integrator::Camera;
-use super::math::{v3, Mat4, Transform, V3};
+use glam::{vec3, Affine3A, Vec3};
+
+use super::math::{rotation, Transform};
 use super::Shade;
 
 /// An error of a scene file: where it is and what is wrong.
@@ -316,8 +318,8 @@ impl Opts {
             _ => None,
         }
     }
-    fn v3(&self, name: &str) -> Option<(V3, usize)> {
-        self.nums(name).map(|(v, c)| (v3(v[0], v[1], v[2]), c))
+    fn vec3(&self, name: &str) -> Option<(Vec3, usize)> {
+        self.nums(name).map(|(v, c)| (vec3(v[0], v[1], v[2]), c))
     }
     fn num(&self, name: &str) -> Option<(f32, usize)> {
         self.nums(name).map(|(v, c)| (v[0], c))
@@ -375,7 +377,7 @@ struct ObjDecl {
 
 #[derive(Clone, Debug)]
 enum EnvDecl {
-    Color(V3, f32),
+    Color(Vec3, f32),
     File(PathBuf, f32, f32, usize),
 }
 
@@ -500,11 +502,14 @@ impl Parser {
                 }
                 let (m, inv) = match name {
                     "translate" => {
-                        let v = v3(nums[0], nums[1], nums[2]);
-                        (Mat4::translate(v), Mat4::translate(-v))
+                        let v = vec3(nums[0], nums[1], nums[2]);
+                        (
+                            Affine3A::from_translation(v),
+                            Affine3A::from_translation(-v),
+                        )
                     }
                     "rotate" => {
-                        let Some(axis) = v3(nums[0], nums[1], nums[2]).try_normalize() else {
+                        let Some(axis) = vec3(nums[0], nums[1], nums[2]).try_normalize() else {
                             return Err(self.err(
                                 line,
                                 t.col,
@@ -512,13 +517,13 @@ impl Parser {
                                 "'rotate' needs a nonzero axis",
                             ));
                         };
-                        (Mat4::rotate(axis, nums[3]), Mat4::rotate(axis, -nums[3]))
+                        (rotation(axis, nums[3]), rotation(axis, -nums[3]))
                     }
                     _ => {
                         let s = if nums.len() == 1 {
-                            V3::splat(nums[0])
+                            Vec3::splat(nums[0])
                         } else {
-                            v3(nums[0], nums[1], nums[2])
+                            vec3(nums[0], nums[1], nums[2])
                         };
                         if s.x == 0.0 || s.y == 0.0 || s.z == 0.0 {
                             return Err(self.err(
@@ -528,10 +533,7 @@ impl Parser {
                                 "'scale' needs nonzero factors",
                             ));
                         }
-                        (
-                            Mat4::scale(s),
-                            Mat4::scale(v3(1.0 / s.x, 1.0 / s.y, 1.0 / s.z)),
-                        )
+                        (Affine3A::from_scale(s), Affine3A::from_scale(s.recip()))
                     }
                 };
                 o.xf = o.xf.then(m, inv);
@@ -714,13 +716,13 @@ impl Parser {
                         false,
                     )?;
                     let need = |name: &str| {
-                        o.v3(name).map(|(v, _)| v).ok_or_else(|| {
+                        o.vec3(name).map(|(v, _)| v).ok_or_else(|| {
                             self.err(line, kw_col, stmt, format!("needs '{name} X Y Z'"))
                         })
                     };
                     let pos = need("position")?;
                     let at = need("look_at")?;
-                    let (up, up_col) = o.v3("up").unwrap_or((v3(0.0, 1.0, 0.0), kw_col));
+                    let (up, up_col) = o.vec3("up").unwrap_or((Vec3::Y, kw_col));
                     let (fov, fov_col) = o.num("fov").unwrap_or((45.0, kw_col));
                     if !(fov > 0.0 && fov < 180.0) {
                         return Err(self.err(
@@ -874,7 +876,7 @@ impl Parser {
                         true,
                     )?;
                     let (w, h) = self.size(&o, line, stmt)?;
-                    let Some((radiance, rcol)) = o.v3("radiance") else {
+                    let Some((radiance, rcol)) = o.vec3("radiance") else {
                         return Err(self.err(line, kw_col, stmt, "needs 'radiance R G B'"));
                     };
                     if radiance.x < 0.0 || radiance.y < 0.0 || radiance.z < 0.0 {
@@ -907,7 +909,7 @@ impl Parser {
                         false,
                     )?;
                     let intensity = o.num("intensity").map_or(1.0, |x| x.0);
-                    let decl = match (o.v3("color"), o.str("file")) {
+                    let decl = match (o.vec3("color"), o.str("file")) {
                         (Some((c, col)), None) => {
                             if c.x < 0.0 || c.y < 0.0 || c.z < 0.0 {
                                 return Err(self.err(
@@ -970,12 +972,12 @@ impl Parser {
 }
 
 /// The world-space corner, edges and unit normal of a `w` x `h` quad under `xf`.
-fn quad_world(xf: &Transform, w: f32, h: f32) -> (V3, V3, V3, V3) {
-    let p0 = xf.to_world.point(v3(-0.5 * w, -0.5 * h, 0.0));
-    let e1 = xf.to_world.vector(v3(w, 0.0, 0.0));
-    let e2 = xf.to_world.vector(v3(0.0, h, 0.0));
-    let nz = v3(0.0, 0.0, 1.0);
-    let n = xf.to_object.normal_by_inverse(nz).normalize_or(nz);
+fn quad_world(xf: &Transform, w: f32, h: f32) -> (Vec3, Vec3, Vec3, Vec3) {
+    let p0 = xf.to_world.transform_point3(vec3(-0.5 * w, -0.5 * h, 0.0));
+    let e1 = xf.to_world.transform_vector3(vec3(w, 0.0, 0.0));
+    let e2 = xf.to_world.transform_vector3(vec3(0.0, h, 0.0));
+    let nz = Vec3::Z;
+    let n = xf.normal_to_world(nz).normalize_or(nz);
     (p0, e1, e2, n)
 }
 
@@ -1000,19 +1002,19 @@ fn load_obj(path: &Path, xf: &Transform) -> Result<Vec<Mesh>, String> {
     for m in models {
         let mesh = m.mesh;
         let nv = mesh.positions.len() / 3;
-        let positions: Vec<V3> = mesh
+        let positions: Vec<Vec3> = mesh
             .positions
             .chunks_exact(3)
-            .map(|p| xf.to_world.point(v3(p[0], p[1], p[2])))
+            .map(|p| xf.to_world.transform_point3(vec3(p[0], p[1], p[2])))
             .collect();
         let normals = (mesh.normals.len() == nv * 3).then(|| {
             mesh.normals
                 .chunks_exact(3)
                 .map(|n| {
-                    let n = v3(n[0], n[1], n[2]);
-                    xf.to_object.normal_by_inverse(n).normalize_or(V3::ZERO)
+                    let n = vec3(n[0], n[1], n[2]);
+                    xf.normal_to_world(n).normalize_or(Vec3::ZERO)
                 })
-                .collect::<Vec<V3>>()
+                .collect::<Vec<Vec3>>()
         });
         let uvs = (mesh.texcoords.len() == nv * 2).then(|| {
             mesh.texcoords
