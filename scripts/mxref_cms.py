@@ -10,7 +10,7 @@ This wrapper sets a DefaultColorManagementSystem, loaded with the same libraries
 cmlib), on every generator the oracle creates, which is what MaterialXView and the render tests
 do; then it runs the oracle script as __main__ with the remaining arguments.
 
-Used by scripts/make_cm_golden.py and tests/oracle_textures.rs.
+Used by scripts/make_cm_golden.py and tests/mxjit/oracle_textures.rs.
 """
 
 import os, runpy, sys

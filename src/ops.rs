@@ -105,7 +105,7 @@ ops! {
 impl Op {
     /// The texture, convolution and bump ops: the nodes that read files or need values at
     /// other shading points (tests count the graphs that have them; the random-graph test
-    /// leaves them out, tests/textures.rs covers them).
+    /// leaves them out, tests/mxjit/textures.rs covers them).
     pub const TEXTURE_AND_CONVOLUTION: &'static [Op] = &[
         Op::Image,
         Op::TiledImage,

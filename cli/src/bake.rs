@@ -38,7 +38,7 @@ use rayon::prelude::*;
 use mxjit::codegen::{CompiledMaterial, OptLevel};
 use mxjit::document::Document;
 use mxjit::interp::{Interp, V};
-use mxjit::ir::{BuildOptions, Graph, Request};
+use mxjit::ir::{BuildOptions, Graph};
 use mxjit::library::Library;
 use mxjit::texture::TextureStore;
 use mxjit::types::Type;
@@ -218,8 +218,20 @@ fn pixel_context(col: usize, row: usize, w: usize, h: usize, quad: bool) -> Shad
     }
 }
 
-/// Bakes each path of `doc`, reading textures through `store`. `progress` is called with
-/// the number of rows just finished (from any thread), for a progress bar.
+/// What [`bake`] gives.
+#[derive(Debug)]
+pub struct Bakes {
+    /// One bake per requested path, in order.
+    pub outputs: Vec<Baked>,
+    /// The document's warnings and notes (each once).
+    pub warnings: Vec<mxjit::diag::Diagnostic>,
+}
+
+/// Bakes each path of `doc`, reading textures through `store`. The paths are built in one
+/// build ([`mxjit::ir::build_each`]: what they share is built once), then each is compiled
+/// and baked; a path that fails to build or compile is a failed [`Baked`] and the others
+/// go on. `progress` is called with the number of rows just finished (from any thread), for
+/// a progress bar.
 pub fn bake(
     doc: &Arc<Document>,
     lib: &Library,
@@ -227,17 +239,31 @@ pub fn bake(
     opts: &BakeOptions,
     store: &Arc<TextureStore>,
     progress: &(dyn Fn(usize) + Sync),
-) -> Vec<Baked> {
+) -> Bakes {
+    let t0 = Instant::now();
+    let built = mxjit::ir::build_each(lib, doc, paths, &opts.build);
+    // The shared build's time, charged in equal parts to the outputs' compile times.
+    let build_ms = t0.elapsed().as_secs_f64() * 1e3 / paths.len().max(1) as f64;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(opts.threads)
         .build();
-    paths
+    let outputs = paths
         .iter()
-        .map(|p| match &pool {
-            Ok(pool) => pool.install(|| bake_one(doc, lib, p, opts, store, progress)),
-            Err(e) => failed(p, Type::Float, format!("error: no thread pool: {e}")),
+        .zip(built.graphs)
+        .map(|(p, g)| match (&pool, g) {
+            (Ok(pool), Ok(g)) => {
+                let mut b = pool.install(|| bake_graph(p, &g, opts, store, progress));
+                b.compile_ms += build_ms;
+                b
+            }
+            (_, Err(e)) => failed(p, Type::Float, format!("error: {e}")),
+            (Err(e), _) => failed(p, Type::Float, format!("error: no thread pool: {e}")),
         })
-        .collect()
+        .collect();
+    Bakes {
+        outputs,
+        warnings: built.warnings,
+    }
 }
 
 fn failed(path: &str, ty: Type, status: String) -> Baked {
@@ -252,19 +278,15 @@ fn failed(path: &str, ty: Type, status: String) -> Baked {
     }
 }
 
-fn bake_one(
-    doc: &Arc<Document>,
-    lib: &Library,
+/// Bakes the graph `g` of `path` (its one output).
+fn bake_graph(
     path: &str,
+    g: &Graph,
     opts: &BakeOptions,
     store: &Arc<TextureStore>,
     progress: &(dyn Fn(usize) + Sync),
 ) -> Baked {
     let t0 = Instant::now();
-    let g = match mxjit::ir::build(lib, doc, &Request::Paths(vec![path.into()]), &opts.build) {
-        Ok(g) => g,
-        Err(e) => return failed(path, Type::Float, format!("error: {e}")),
-    };
     let ty = g.outputs[0].ty.clone();
     let Some(nch) = channels(&ty) else {
         return failed(path, ty.clone(), format!("not bakeable: {ty} output"));
@@ -278,11 +300,11 @@ fn bake_one(
                 Engine::JitFast => OptLevel::Fast,
                 _ => OptLevel::Speed,
             };
-            let cm = match mxjit::texture::bind(&g, store)
+            let cm = match mxjit::texture::bind(g, store)
                 .map_err(|e| e.to_string())
                 .and_then(|b| {
                     mxjit::codegen::with_isa(opts.isa, || {
-                        CompiledMaterial::compile_bound(&g, opt, &b)
+                        CompiledMaterial::compile_bound(g, opt, &b)
                     })
                     .map_err(|e| e.to_string())
                 }) {
@@ -296,7 +318,7 @@ fn bake_one(
         }
         Engine::Interp | Engine::Interp64 => {
             // One interpreter up front, to report a binding error once.
-            if let Err(e) = Interp::<f32>::with_store(&g, store) {
+            if let Err(e) = Interp::<f32>::with_store(g, store) {
                 return failed(path, ty, format!("error: {e}"));
             }
             let compile_ms = t0.elapsed().as_secs_f64() * 1e3;
@@ -305,7 +327,7 @@ fn bake_one(
             let stop = AtomicBool::new(false);
             let f64_mode = opts.engine == Engine::Interp64;
             pixels.par_chunks_mut(w * nch).enumerate().for_each_init(
-                || Interpreters::new(&g, store, f64_mode),
+                || Interpreters::new(g, store, f64_mode),
                 |it, (row, line)| {
                     if stop.load(Ordering::Relaxed) {
                         return;

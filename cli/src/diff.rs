@@ -1,9 +1,10 @@
 //! `mxjit diff`: the JIT against the reference interpreter, in f32 and in f64, at many
 //! shading points; per output the largest absolute, relative and ULP differences.
 //!
-//! Each requested path is built on its own (`Request::Paths`, with
+//! The requested paths are built in one build, a graph each (`mxjit::ir::build_each`, with
 //! [`DiffOptions::build`]: by default folded and color-managed, as `mxjit bake` builds; a
-//! path that reaches an opaque shader yields one output per input it hands to the host). Its texture nodes are bound through the caller's [`TextureStore`].
+//! path that reaches an opaque shader yields one output per input it hands to the host).
+//! Their texture nodes are bound through the caller's [`TextureStore`].
 //! Then the JIT ([`OptLevel::Speed`]), `Interp::<f32>` and `Interp::<f64>` are evaluated at
 //! the same points.
 //!
@@ -92,7 +93,7 @@ use mxjit_runtime::{Real, ShadingContext};
 use mxjit::codegen::{CompiledMaterial, OptLevel};
 use mxjit::document::Document;
 use mxjit::interp::{Interp, V};
-use mxjit::ir::{BuildOptions, Expr, Graph, Request};
+use mxjit::ir::{BuildOptions, Expr, Graph};
 use mxjit::library::Library;
 use mxjit::ops::Op;
 use mxjit::texture::TextureStore;
@@ -588,25 +589,25 @@ pub fn diff(
     opts: &DiffOptions,
 ) -> Vec<OutputDiff> {
     let base = points(opts);
+    // One build for every path (what they share is built once), then a graph each.
+    let built = mxjit::ir::build_each(lib, doc, paths, &opts.build);
     paths
         .iter()
-        .flat_map(|p| diff_path(doc, lib, p, store, opts, &base))
+        .zip(built.graphs)
+        .flat_map(|(p, g)| match g {
+            Ok(g) => diff_path(&g, p, store, opts, &base),
+            Err(e) => vec![OutputDiff::failed(p, None, format!("error: {e}"))],
+        })
         .collect()
 }
 
 fn diff_path(
-    doc: &Arc<Document>,
-    lib: &Library,
+    g: &Graph,
     path: &str,
     store: &Arc<TextureStore>,
     opts: &DiffOptions,
     base: &[Point],
 ) -> Vec<OutputDiff> {
-    let req = Request::Paths(vec![path.to_string()]);
-    let g = match mxjit::ir::build(lib, doc, &req, &opts.build) {
-        Ok(g) => g,
-        Err(e) => return vec![OutputDiff::failed(path, None, format!("error: {e}"))],
-    };
     if g.outputs.is_empty() {
         return vec![OutputDiff {
             status: "not compared: the path has no outputs".into(),
@@ -620,23 +621,23 @@ fn diff_path(
             .map(|o| OutputDiff::failed(&o.name, Some(o.ty.clone()), status.clone()))
             .collect::<Vec<_>>()
     };
-    let mut it32 = match Interp::<f32>::with_store(&g, store) {
+    let mut it32 = match Interp::<f32>::with_store(g, store) {
         Ok(i) => i,
         Err(e) => return all_fail(format!("error: interpreter: {e}")),
     };
-    let mut it64 = match Interp::<f64>::with_store(&g, store) {
+    let mut it64 = match Interp::<f64>::with_store(g, store) {
         Ok(i) => i,
         Err(e) => return all_fail(format!("error: interpreter: {e}")),
     };
-    let cm = match mxjit::texture::bind(&g, store)
+    let cm = match mxjit::texture::bind(g, store)
         .map_err(|e| e.to_string())
         .and_then(|b| {
-            CompiledMaterial::compile_bound(&g, OptLevel::Speed, &b).map_err(|e| e.to_string())
+            CompiledMaterial::compile_bound(g, OptLevel::Speed, &b).map_err(|e| e.to_string())
         }) {
         Ok(c) => c,
         Err(e) => return all_fail(format!("error: JIT: {e}")),
     };
-    let pts = with_geomprops(base, &geomprop_reads(&g), opts.seed);
+    let pts = with_geomprops(base, &geomprop_reads(g), opts.seed);
     let n = cm.outputs().len();
     let mut acc: Vec<[Acc; 3]> = (0..n)
         .map(|_| {

@@ -1,7 +1,7 @@
 //! The bodies of the fuzz targets (feature `fuzzing`).
 //!
 //! `fuzz/` (cargo fuzz, nightly) wraps each function in a libFuzzer target of the same name;
-//! tests/fuzz.rs runs the kept crash inputs (`fuzz/regressions/<target>/`) and a seeded
+//! tests/mxjit/fuzz.rs runs the kept crash inputs (`fuzz/regressions/<target>/`) and a seeded
 //! sample of generated inputs through them on stable, so every crash the fuzzers found stays
 //! a regression test. A target returns normally for any input; a panic, an abort, a trap or a
 //! memory error is a finding.

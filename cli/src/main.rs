@@ -516,10 +516,14 @@ fn run(cli: Cli) -> Result<ExitCode, mxjit::diag::Error> {
                 ProgressBar::hidden()
             };
             let t0 = std::time::Instant::now();
-            let baked =
+            let bakes =
                 mxjit_cli::bake::bake(&doc, &l, &paths, &bopts, &store, &|n| bar.inc(n as u64));
             let secs = t0.elapsed().as_secs_f64();
             bar.finish_and_clear();
+            for w in &bakes.warnings {
+                eprintln!("{w}");
+            }
+            let baked = bakes.outputs;
             let errors = write_bakes(&outdir, &baked, width, height, format);
             for b in baked.iter().filter(|b| !b.ok()) {
                 eprintln!("{}: {}", b.name, b.status);

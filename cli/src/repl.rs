@@ -25,7 +25,7 @@ use mxjit::codegen::{CompiledMaterial, OptLevel};
 use mxjit::diag::Span;
 use mxjit::document::{Attr, Document, ElemId, Element};
 use mxjit::front::LoadOptions;
-use mxjit::ir::{BuildOptions, Graph, Request};
+use mxjit::ir::{BuildOptions, Graph};
 use mxjit::library::Library;
 use mxjit::texture::{StoreOptions, TextureStore};
 use mxjit::types::{Type, Value};
@@ -135,8 +135,21 @@ impl Repl {
         self.cache.clear();
         self.undo.clear();
         self.store = Self::new_store(&self.search);
-        let n = mxjit::resolve::outputs(&self.doc).len();
-        Ok(format!("loaded {} ({n} outputs)", path.display()))
+        let outputs: Vec<String> = mxjit::resolve::outputs(&self.doc)
+            .into_iter()
+            .map(|r| r.path)
+            .collect();
+        // The document's warnings and notes, once: from one build of every output (the
+        // IR only; outputs compile on first use).
+        // (A library error shows when an output is used.)
+        let mut msg = format!("loaded {} ({} outputs)", path.display(), outputs.len());
+        if let Ok((doc, lib)) = self.library() {
+            let built = mxjit::ir::build_each(&lib, &doc, &outputs, &BuildOptions::default());
+            for d in lib.warnings.iter().chain(&built.warnings) {
+                msg.push_str(&format!("\n{d}"));
+            }
+        }
+        Ok(msg)
     }
 
     /// Runs one command line; `Ok` holds what to print (maybe empty).
@@ -355,24 +368,36 @@ impl Repl {
     }
 
     fn compile(&mut self, output: &str) -> Result<Entry, String> {
+        self.compile_many(&[output.to_string()])?.remove(0)
+    }
+
+    /// Compiles `outputs`, built together ([`mxjit::ir::build_each`]: what they share is
+    /// built once); each compiles or fails on its own.
+    fn compile_many(&mut self, outputs: &[String]) -> Result<Vec<Result<Entry, String>>, String> {
         let t = Instant::now();
         let (doc, lib) = self.library()?;
         let opts = BuildOptions {
             params: self.value_inputs(),
             ..Default::default()
         };
-        let req = Request::Paths(vec![output.to_string()]);
-        let graph = mxjit::ir::build(&lib, &doc, &req, &opts).map_err(|e| e.to_string())?;
-        let bound = mxjit::texture::bind(&graph, &self.store).map_err(|e| e.to_string())?;
-        let cm = CompiledMaterial::compile_bound(&graph, OptLevel::Speed, &bound)
-            .map_err(|e| e.to_string())?;
-        let reach = self
-            .find(output)
-            .map(|o| upstream(&self.doc, o))
-            .unwrap_or_default();
-        self.compiles += 1;
+        let built = mxjit::ir::build_each(&lib, &doc, outputs, &opts);
+        let mut entries = vec![];
+        for (output, graph) in outputs.iter().zip(built.graphs) {
+            entries.push((|| {
+                let graph = graph.map_err(|e| e.to_string())?;
+                let bound = mxjit::texture::bind(&graph, &self.store).map_err(|e| e.to_string())?;
+                let cm = CompiledMaterial::compile_bound(&graph, OptLevel::Speed, &bound)
+                    .map_err(|e| e.to_string())?;
+                let reach = self
+                    .find(output)
+                    .map(|o| upstream(&self.doc, o))
+                    .unwrap_or_default();
+                self.compiles += 1;
+                Ok(Entry { graph, cm, reach })
+            })());
+        }
         self.last_compile = Some(t.elapsed());
-        Ok(Entry { graph, cm, reach })
+        Ok(entries)
     }
 
     fn eval(&mut self, args: &[&str]) -> Result<String, String> {
@@ -562,7 +587,9 @@ impl Repl {
         let mut errors = vec![];
         for n in names {
             self.cache.remove(n);
-            match self.compile(n) {
+        }
+        for (n, entry) in names.iter().zip(self.compile_many(names)?) {
+            match entry {
                 Ok(e) => {
                     self.cache.insert(n.clone(), e);
                 }

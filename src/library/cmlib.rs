@@ -16,10 +16,24 @@ use crate::types::{Type, Value};
 /// The space every cmlib node converts to.
 pub const TARGET: ColorSpace = ColorSpace::LinRec709;
 
+/// The source spaces, in `cmlib_defs.mtlx` order.
+const SOURCES: [ColorSpace; 10] = [
+    ColorSpace::G18Rec709,
+    ColorSpace::G22Rec709,
+    ColorSpace::Rec709Display,
+    ColorSpace::Acescg,
+    ColorSpace::G22Ap1,
+    ColorSpace::SrgbTexture,
+    ColorSpace::LinAdobergb,
+    ColorSpace::Adobergb,
+    ColorSpace::SrgbDisplayp3,
+    ColorSpace::LinDisplayp3,
+];
+
 /// The cmlib nodedefs, in `cmlib_defs.mtlx` order.
 pub fn nodedefs() -> Vec<NodeDef> {
     let mut out = vec![];
-    for &from in ColorSpace::ALL.iter().filter(|c| **c != TARGET) {
+    for from in SOURCES {
         let node = format!("{}_to_{}", from.name(), TARGET.name());
         for (ty, zero) in [
             (Type::Color3, vec![0.0, 0.0, 0.0]),
@@ -48,8 +62,5 @@ pub fn nodedefs() -> Vec<NodeDef> {
 /// `srgb_texture`).
 pub fn source_space(node: &str) -> Option<ColorSpace> {
     let from = node.strip_suffix(&format!("_to_{}", TARGET.name()))?;
-    ColorSpace::ALL
-        .iter()
-        .copied()
-        .find(|c| *c != TARGET && c.name() == from)
+    SOURCES.into_iter().find(|c| c.name() == from)
 }

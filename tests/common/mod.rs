@@ -1,4 +1,4 @@
-//! The harness shared by the interpreter family tests (tests/interp_*.rs): evaluate one
+//! The harness shared by the interpreter family tests (tests/mxjit/interp_*.rs): evaluate one
 //! nodegraph output unfolded in f32 and f64 and compare bit for bit or with a tolerance.
 #![allow(dead_code, unused_imports)]
 

@@ -13,7 +13,7 @@
 //!   max(1, |Speed|)) at `FAST_MIN_AGREEING` of the points at least (its approximations
 //!   of sin, cos, pow ... may move a hard pattern edge by a pixel, nothing more).
 //!
-//! Size facts, asserted and printed (`cargo test --test bench_graphs -- --nocapture`):
+//! Size facts, asserted and printed (`cargo test --test mxjit bench_graphs:: -- --nocapture`):
 //! arithmetic.mtlx keeps at least 100 math-group operations in its IR; material300.mtlx's
 //! nodegraph has at least 300 nodes and its IR at least 250 operations after folding;
 //! texture.mtlx binds at least 8 texture nodes and decodes its 3 files, each once. The

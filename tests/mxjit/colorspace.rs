@@ -16,7 +16,7 @@ use mxjit::ir::{build, BuildOptions, Request};
 use mxjit::library::Library;
 use mxjit::ShadingContext;
 
-/// As runtime/tests/cm.rs: llvmpipe's `pow` is a few ulp off, so rows with a transfer
+/// As runtime/tests/runtime/cm.rs: llvmpipe's `pow` is a few ulp off, so rows with a transfer
 /// function are held to 4e-6 of the row's largest channel.
 const TOL: f64 = 4e-6;
 
@@ -166,4 +166,56 @@ fn working_color_space_is_the_documents() {
     // The same space as the document's: untouched.
     let same = eval(&doc(&row, "srgb_texture"), true, false);
     assert_eq!(same, [0.5, 0.25, 0.75]);
+}
+
+/// The cmlib nodes used directly in a document (tests/data/cmlib/cmlib.mtlx, baked by the
+/// reference at 16 x 16 by scripts/make_cmlib_golden.py): every one of the 20 nodedefs,
+/// compiled by the JIT and interpreted in f32, within 1e-5 of the reference (relative to
+/// max(1, |reference|)), and the JIT equal to the interpreter.
+#[test]
+fn cmlib_nodes_match_the_reference() {
+    use crate::common::golden::{read_exr, rel_err};
+    let dir = std::path::Path::new(crate::ROOT).join("tests/data/cmlib");
+    let doc =
+        Arc::new(mxjit::front::load_file(&dir.join("cmlib.mtlx"), &Default::default()).unwrap());
+    let lib = Library::stdlib().for_document(&doc).unwrap();
+    let paths: Vec<String> = mxjit::library::cmlib::nodedefs()
+        .iter()
+        .map(|nd| format!("cm/{}", nd.name))
+        .collect();
+    let built = mxjit::ir::build_each(&lib, &doc, &paths, &BuildOptions::default());
+    let mut worst = 0f64;
+    for (path, g) in paths.iter().zip(built.graphs) {
+        let g = g.unwrap_or_else(|e| panic!("{path}: {e}"));
+        let nd = path.trim_start_matches("cm/");
+        let (n, golden) = read_exr(&dir.join(format!("golden/cm__{nd}.exr"))).unwrap();
+        let cm = CompiledMaterial::compile(&g, OptLevel::Speed).unwrap();
+        let mut it = Interp::<f32>::new(&g).unwrap();
+        let mut buf = vec![0f32; cm.lanes()];
+        for row in 0..n {
+            for col in 0..n {
+                let ctx = ShadingContext::bake_pixel(col, row, n, n);
+                cm.eval_into(&ctx, &mut buf);
+                let words = it.eval(&ctx)[0].output_words().unwrap();
+                assert_eq!(
+                    buf.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+                    words.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+                    "{path} at ({col}, {row})"
+                );
+                let want = golden[row * n + col];
+                let lanes = if nd.ends_with("color4") { 4 } else { 3 };
+                for k in 0..lanes {
+                    let e = rel_err(buf[k] as f64, want[k] as f64);
+                    worst = worst.max(e);
+                    assert!(
+                        e <= 1e-5,
+                        "{path} at ({col}, {row}) lane {k}: {} vs {}",
+                        buf[k],
+                        want[k]
+                    );
+                }
+            }
+        }
+    }
+    println!("cmlib: 20 nodedefs at 16 x 16 within {worst:.2e} of the reference");
 }

@@ -4,7 +4,7 @@
 //!
 //! Every output the reference baked with status `ok` is built and evaluated at each pixel of
 //! the bake convention (../shared/oracle/README.md; uv = ((col + 0.5) / 32, 1 - (row + 0.5) / 32),
-//! `ShadingContext::bake(u, v)` with the footprint of one pixel, as in tests/probes.rs) and
+//! `ShadingContext::bake(u, v)` with the footprint of one pixel, as in tests/mxjit/probes.rs) and
 //! compared with the reference EXR: max |got - ref| / max(1, |ref|) over pixels and channels
 //! (NaN equals only NaN) must not exceed the largest tolerance (tests/probes/tolerances.tsv)
 //! of the node categories in the output's graph.
@@ -105,131 +105,6 @@ fn shared() -> Option<PathBuf> {
     }
 }
 
-// A minimal JSON reader for index.json (objects, arrays, strings, numbers, literals; only
-// objects and strings are kept).
-#[derive(Debug)]
-enum Json {
-    Obj(Vec<(String, Json)>),
-    Arr,
-    Str(String),
-    Other,
-}
-
-impl Json {
-    fn get(&self, key: &str) -> Option<&Json> {
-        match self {
-            Json::Obj(kv) => kv.iter().find(|(k, _)| k == key).map(|(_, v)| v),
-            _ => None,
-        }
-    }
-
-    fn str(&self) -> Option<&str> {
-        match self {
-            Json::Str(s) => Some(s),
-            _ => None,
-        }
-    }
-}
-
-fn parse_json(text: &str) -> Result<Json, String> {
-    let b: Vec<char> = text.chars().collect();
-    let mut i = 0;
-    let v = json_value(&b, &mut i)?;
-    Ok(v)
-}
-
-fn skip_ws(b: &[char], i: &mut usize) {
-    while *i < b.len() && b[*i].is_whitespace() {
-        *i += 1;
-    }
-}
-
-fn json_string(b: &[char], i: &mut usize) -> Result<String, String> {
-    *i += 1; // opening quote
-    let mut s = String::new();
-    while *i < b.len() {
-        let c = b[*i];
-        *i += 1;
-        match c {
-            '"' => return Ok(s),
-            '\\' => {
-                let e = *b.get(*i).ok_or("bad escape")?;
-                *i += 1;
-                match e {
-                    'n' => s.push('\n'),
-                    't' => s.push('\t'),
-                    'r' => s.push('\r'),
-                    'b' => s.push('\u{8}'),
-                    'f' => s.push('\u{c}'),
-                    'u' => {
-                        let hex: String = b.get(*i..*i + 4).ok_or("bad \\u")?.iter().collect();
-                        *i += 4;
-                        let cp = u32::from_str_radix(&hex, 16).map_err(|e| e.to_string())?;
-                        s.push(char::from_u32(cp).unwrap_or('\u{fffd}'));
-                    }
-                    other => s.push(other),
-                }
-            }
-            c => s.push(c),
-        }
-    }
-    Err("unterminated string".into())
-}
-
-fn json_value(b: &[char], i: &mut usize) -> Result<Json, String> {
-    skip_ws(b, i);
-    match b.get(*i) {
-        Some('{') => {
-            *i += 1;
-            let mut kv = vec![];
-            loop {
-                skip_ws(b, i);
-                match b.get(*i) {
-                    Some('}') => {
-                        *i += 1;
-                        return Ok(Json::Obj(kv));
-                    }
-                    Some(',') => *i += 1,
-                    Some('"') => {
-                        let k = json_string(b, i)?;
-                        skip_ws(b, i);
-                        if b.get(*i) != Some(&':') {
-                            return Err(format!("expected ':' at {i}"));
-                        }
-                        *i += 1;
-                        kv.push((k, json_value(b, i)?));
-                    }
-                    _ => return Err(format!("bad object at {i}")),
-                }
-            }
-        }
-        Some('[') => {
-            *i += 1;
-            loop {
-                skip_ws(b, i);
-                match b.get(*i) {
-                    Some(']') => {
-                        *i += 1;
-                        return Ok(Json::Arr);
-                    }
-                    Some(',') => *i += 1,
-                    _ => {
-                        json_value(b, i)?;
-                    }
-                }
-            }
-        }
-        Some('"') => Ok(Json::Str(json_string(b, i)?)),
-        Some(_) => {
-            while *i < b.len() && !matches!(b[*i], ',' | '}' | ']') && !b[*i].is_whitespace() {
-                *i += 1;
-            }
-            Ok(Json::Other)
-        }
-        None => Err("unexpected end".into()),
-    }
-}
-
 fn index_files(dir: &Path, out: &mut Vec<PathBuf>) {
     let Ok(rd) = std::fs::read_dir(dir) else {
         return;
@@ -276,7 +151,7 @@ fn check_output(
         doc,
         &Request::Paths(vec![key.to_string()]),
         // The reference bakes come from a generator without a color management system:
-        // compare untransformed texture values (the transforms are tested in runtime/tests/cm.rs).
+        // compare untransformed texture values (the transforms are tested in runtime/tests/runtime/cm.rs).
         &BuildOptions {
             color_management: false,
             ..BuildOptions::default()
@@ -418,9 +293,9 @@ fn testsuite_bakes_match_the_interpreter() {
             .unwrap()
             .to_string_lossy()
             .replace('\\', "/");
-        let index = parse_json(&std::fs::read_to_string(idx).unwrap())
+        let index: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(idx).unwrap())
             .unwrap_or_else(|e| panic!("{}: {e}", idx.display()));
-        let Json::Obj(entries) = &index else {
+        let Some(entries) = index.as_object() else {
             panic!("{}: not an object", idx.display())
         };
         let doc_path = suite.join(format!("{rel}.mtlx"));
@@ -434,8 +309,8 @@ fn testsuite_bakes_match_the_interpreter() {
             });
         for (key, v) in entries {
             let name = format!("{rel}: {key}");
-            if v.get("status").and_then(Json::str) != Some("ok") {
-                let why = v.get("error").and_then(Json::str).unwrap_or("");
+            if v["status"].as_str() != Some("ok") {
+                let why = v["error"].as_str().unwrap_or("");
                 let why = why.lines().next().unwrap_or("");
                 skipped.push(format!("{name}: reference error ({why})"));
                 continue;

@@ -1893,7 +1893,7 @@ fn formula_orders_match_the_oracle_bit_for_bit() {
 }
 
 /// The document of the bit-exact cases (one output per case) must load and build; with
-/// `MXJIT_BIT_DOC=/tmp/m/bit/bit.mtlx cargo test --test interp_math bit_exact_doc` it is also
+/// `MXJIT_BIT_DOC=/tmp/m/bit/bit.mtlx cargo test --test mxjit interp_math::bit_exact_doc` it is also
 /// written out for the oracle.
 #[test]
 fn bit_exact_doc() {

@@ -51,7 +51,7 @@ const MAX_NODES: usize = 60;
 // ------------------------------------------------------------------------------------------
 
 /// Texture, convolution and bump nodes: not part of the random graphs (they need files and
-/// constant kernel sizes; tests/textures.rs and tests/jit_testsuite.rs compare them).
+/// constant kernel sizes; tests/mxjit/textures.rs and tests/mxjit/jit_testsuite.rs compare them).
 const EXCLUDED: &[Op] = Op::TEXTURE_AND_CONVOLUTION;
 
 struct Pool {

@@ -3,7 +3,7 @@
 //! 32 x 32 bake (`ShadingContext::bake_pixel`). Skipped with a message when ../shared is
 //! absent.
 //!
-//! Documents are loaded as tests/reference.rs and tests/conformance.rs do (default load
+//! Documents are loaded as tests/mxjit/reference.rs and tests/mxjit/conformance.rs do (default load
 //! options; a document is resolved against the stdlib alone, or with ../shared/reference/pbr
 //! as `--library` when it needs it, as a user would). Each renderable output
 //! (`resolve::outputs`) is built on its own (`Request::Paths`), folded as a user would

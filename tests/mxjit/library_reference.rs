@@ -272,7 +272,11 @@ fn compare_ports(
 }
 
 /// (interface differences, metadata differences) between two nodedefs of the same name.
-fn compare_nodedef(ours: &NodeDef, theirs: &NodeDef) -> (Vec<String>, Vec<String>) {
+fn compare_nodedef(
+    ours: &NodeDef,
+    theirs: &NodeDef,
+    origin: &DefOrigin,
+) -> (Vec<String>, Vec<String>) {
     let mut iface = vec![];
     let mut meta = vec![];
     let mut field = |f: &str, x: String, y: String| {
@@ -293,8 +297,8 @@ fn compare_nodedef(ours: &NodeDef, theirs: &NodeDef) -> (Vec<String>, Vec<String
         theirs.isdefaultversion.to_string(),
     );
     field("target", show(&ours.target), show(&theirs.target));
-    if ours.origin != DefOrigin::Builtin {
-        iface.push(format!("origin is {:?}, not Builtin", ours.origin));
+    if ours.origin != *origin {
+        iface.push(format!("origin is {:?}, not {origin:?}", ours.origin));
     }
     compare_ports("input", &ours.inputs, &theirs.inputs, &mut iface, &mut meta);
     compare_ports(
@@ -351,7 +355,7 @@ fn matches_reference_stdlib() {
         let Some(ours) = our_map.get(theirs.name.as_str()) else {
             continue;
         };
-        let (iface, meta) = compare_nodedef(ours, theirs);
+        let (iface, meta) = compare_nodedef(ours, theirs, &DefOrigin::Builtin);
         for d in &iface {
             println!("interface: {}: {d}", theirs.name);
         }
@@ -586,4 +590,39 @@ fn embedded_library_invariants() {
     let units = stdlib::units();
     assert!(units.contains(&("distance", "meter", 1.0)));
     assert!(units.contains(&("angle", "degree", 1.0)));
+}
+
+const REFERENCE_CMLIB: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../shared/reference/cmlib/cmlib_defs.mtlx"
+);
+
+/// The embedded cmlib nodedefs against the reference's cmlib_defs.mtlx: the same names in
+/// the same order, and no interface or metadata difference.
+#[test]
+fn matches_reference_cmlib() {
+    let Ok(text) = std::fs::read_to_string(REFERENCE_CMLIB) else {
+        println!("skipped: ../shared not present ({REFERENCE_CMLIB} cannot be read)");
+        return;
+    };
+    let reference = read_reference(&text);
+    let ours = mxjit::library::cmlib::nodedefs();
+    let names = |l: &[NodeDef]| l.iter().map(|n| n.name.clone()).collect::<Vec<_>>();
+    assert_eq!(names(&ours), names(&reference.nodedefs));
+    let mut diffs = vec![];
+    for (o, t) in ours.iter().zip(&reference.nodedefs) {
+        let (iface, meta) = compare_nodedef(o, t, &DefOrigin::Cmlib);
+        diffs.extend(
+            iface
+                .into_iter()
+                .chain(meta)
+                .map(|d| format!("{}: {d}", o.name)),
+        );
+    }
+    println!(
+        "cmlib: {} nodedefs, {} differences",
+        ours.len(),
+        diffs.len()
+    );
+    assert!(diffs.is_empty(), "{diffs:#?}");
 }

@@ -16,7 +16,7 @@
 //! `splittb` filter their step by it). Values map to RGBA as the bake does: float, boolean and
 //! integer (x, x, x, 1); vector2 (x, y, 0, 1); vector3/color3 (x, y, z, 1); vector4/color4
 //! (x, y, z, w); a surface shader or material (color, 1) (the reference renders the closure's
-//! emitted color, opaque: see tests/conformance.rs).
+//! emitted color, opaque: see tests/mxjit/conformance.rs).
 //!
 //! A value matches when |got - ref| <= tol * max(1, |ref|), NaN equals only NaN and an
 //! infinity only itself; tol comes from tests/probes/tolerances.tsv by node category. f32 and

@@ -1,7 +1,7 @@
 //! IR and CLIF snapshot tests: each `tests/in/NAME.mtlx` is built (every renderable output)
 //! and printed; the text must equal `tests/out/NAME.ir`, and the CLIF the JIT generates for
 //! it (`mxjit ir --clif`) must equal `tests/out/NAME.clif`. Review changes with `git diff`;
-//! regenerate with `MXJIT_BLESS=1 cargo test --test snapshots`.
+//! regenerate with `MXJIT_BLESS=1 cargo test --test mxjit snapshots::`.
 //!
 //! A document may start with `<!-- mxjit-test params: a/in2 b/in1 -->` to keep those inputs
 //! as run-time parameters, and `<!-- mxjit-test outputs: ng/out material1 -->` to build only

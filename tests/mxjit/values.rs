@@ -79,7 +79,7 @@ fn every_table_row_reads_as_materialx_reads_it() {
                 warned += usize::from(!ignored.is_empty());
                 v.ty() == ty
                     && components(v) == expected(&ty, result)
-                    && (f[3] == "yes") == !ignored.is_empty()
+                    && (f[3] == "yes") != ignored.is_empty()
             }
         };
         if !ok {
@@ -150,4 +150,67 @@ fn raw_white_space_in_attributes_is_a_space() {
     assert_eq!(value_of(&doc("0.25&#9;0.5&#9;0.75")), "0.25\t0.5\t0.75");
     assert!(Value::parse(&Type::Color3, "0.25 0.5 0.75").is_ok());
     assert!(Value::parse(&Type::Color3, "0.25\t0.5\t0.75").is_err());
+}
+
+/// A value whose trailing characters MaterialX ignores builds with MaterialX's value and a
+/// warning at the value's file:line:col that names the element, once per place, even when
+/// a nodegraph definition holding it is instantiated several times.
+#[test]
+fn trailing_characters_give_one_warning_at_the_element() {
+    use mxjit::diag::Severity;
+    let text = r#"<?xml version="1.0"?>
+<materialx version="1.39">
+  <nodedef name="ND_twice_float" node="twice">
+    <input name="in" type="float" value="0" />
+    <output name="out" type="float" />
+  </nodedef>
+  <nodegraph name="NG_twice_float" nodedef="ND_twice_float">
+    <multiply name="m" type="float">
+      <input name="in1" type="float" interfacename="in" />
+      <input name="in2" type="float" value="2.0.0" />
+    </multiply>
+    <output name="out" type="float" nodename="m" />
+  </nodegraph>
+  <twice name="a" type="float"><input name="in" type="float" value="1" /></twice>
+  <twice name="b" type="float"><input name="in" type="float" value="3" /></twice>
+  <transformmatrix name="t" type="vector3">
+    <input name="in" type="vector3" value="1, 1, 1" />
+    <input name="mat" type="matrix44" value="1,0,0,0, 0,0.5.0,0,0, 0,0,1,0, 0,0,0,1" />
+  </transformmatrix>
+  <output name="oa" type="float" nodename="a" />
+  <output name="ob" type="float" nodename="b" />
+  <output name="ot" type="vector3" nodename="t" />
+</materialx>
+"#;
+    let doc =
+        std::sync::Arc::new(mxjit::front::load_str(text, "w.mtlx", &Default::default()).unwrap());
+    let lib = mxjit::library::Library::stdlib()
+        .for_document(&doc)
+        .unwrap();
+    let paths = ["oa", "ob", "ot"].map(String::from);
+    let built = mxjit::ir::build_each(&lib, &doc, &paths, &Default::default());
+    let got: Vec<String> = built.warnings.iter().map(|d| d.to_string()).collect();
+    assert_eq!(
+        got,
+        [
+            "w.mtlx:10:38: warning: float value '2.0.0': component '2.0.0' is read as 2.0 (MaterialX ignores the trailing '.0') (at NG_twice_float/m/in2)\n  note: inside the nodegraph instance a",
+            "w.mtlx:18:39: warning: matrix44 value '1,0,0,0, 0,0.5.0,0,0, 0,0,1,0, 0,0,0,1': component '0.5.0' is read as 0.5 (MaterialX ignores the trailing '.0') (at t/mat)",
+        ]
+    );
+    assert!(built
+        .warnings
+        .iter()
+        .all(|d| d.severity == Severity::Warning));
+    let value = |i: usize| {
+        let g = built.graphs[i].as_ref().unwrap();
+        mxjit::CompiledMaterial::compile(g, mxjit::OptLevel::Speed)
+            .unwrap()
+            .eval(&mxjit::ShadingContext::default())
+            .remove(0)
+            .unwrap()
+    };
+    assert_eq!(value(0), Value::Floats(Type::Float, vec![2.0]));
+    assert_eq!(value(1), Value::Floats(Type::Float, vec![6.0]));
+    // Row-vector convention: (1, 1, 1, 1) M, with M[1][1] = 0.5.
+    assert_eq!(value(2), Value::Floats(Type::Vector3, vec![1.0, 0.5, 1.0]));
 }

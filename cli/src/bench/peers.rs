@@ -3,7 +3,7 @@
 //! calls: the practical ceiling for scalar code.
 //!
 //! Each peer repeats the JIT's precise lowering (`OptLevel::Speed`) operation for operation,
-//! so its lanes are the JIT's bit for bit (tests/peers.rs): IEEE f32 arithmetic in the
+//! so its lanes are the JIT's bit for bit (cli/tests/cli/peers.rs): IEEE f32 arithmetic in the
 //! graph's order (no FMA, no reassociation, no division turned into a multiplication),
 //! `min`/`max`/`clamp` as [`glsl_min`]/[`glsl_max`]/[`glsl_clamp`], `mix(fg, bg, m)` as
 //! `bg + m * (fg - bg)`, `dotproduct` as `(a.z * b.z + a.y * b.y) + a.x * b.x`, the guards

@@ -127,7 +127,7 @@ pub fn absorbing_table(semantics_md: &str) -> Result<Vec<Absorbing>, String> {
     Ok(rows)
 }
 
-/// How a parameter of a one-node sweep document is set (also used by tests/jit_extreme.rs).
+/// How a parameter of a one-node sweep document is set (also used by tests/mxjit/jit_extreme.rs).
 #[derive(Clone, Debug)]
 pub enum ParamKind {
     /// A float-based value of this type and lane count, every lane set alike.

@@ -353,13 +353,8 @@ fn bake_writes_the_reference_file_set_for_the_testsuite() {
             let got_index = std::fs::read_to_string(got_dir.join("index.json"))
                 .unwrap_or_else(|_| panic!("{family}/{name}: no index.json: {stderr}"));
             let keys = |index: &str| -> Vec<String> {
-                let mut k: Vec<String> = index
-                    .lines()
-                    .filter_map(|l| {
-                        let (key, rest) = l.trim().strip_prefix('"')?.split_once('"')?;
-                        rest.starts_with(": {").then(|| key.to_string())
-                    })
-                    .collect();
+                let v: serde_json::Value = serde_json::from_str(index).unwrap();
+                let mut k: Vec<String> = v.as_object().unwrap().keys().cloned().collect();
                 k.sort();
                 k
             };

@@ -115,7 +115,7 @@ fn bakes_are_bit_identical_with_one_and_two_threads() {
                 threads,
                 ..Default::default()
             };
-            bake(&doc, &lib, &paths, &opts, &store, &|_| {})
+            bake(&doc, &lib, &paths, &opts, &store, &|_| {}).outputs
         };
         let (one, two) = (run(1), run(2));
         for (a, b) in one.iter().zip(&two) {

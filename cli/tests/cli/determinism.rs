@@ -3,8 +3,8 @@
 //! them) and with the baseline x86-64 ISA (SSE2 only), each on 1 and on 2 threads. A render
 //! farm of mixed CPUs and thread counts makes no seams.
 //!
-//! (tests/jit_fast.rs checks the host and baseline ISAs at extreme shading points too, and
-//! tests/concurrency.rs compiles from two threads at once.)
+//! (tests/mxjit/jit_fast.rs checks the host and baseline ISAs at extreme shading points too, and
+//! cli/tests/cli/concurrency.rs compiles from two threads at once.)
 
 use std::sync::Arc;
 
@@ -46,7 +46,7 @@ fn every_probe_bakes_the_same_bits_on_both_isas_and_thread_counts() {
                     isa,
                     ..Default::default()
                 };
-                bake(&doc, &lib, &paths, &opts, &store, &|_| {})
+                bake(&doc, &lib, &paths, &opts, &store, &|_| {}).outputs
             })
             .collect();
         for (k, first) in runs[0].iter().enumerate() {

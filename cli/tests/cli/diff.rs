@@ -434,7 +434,7 @@ fn shared() -> Option<PathBuf> {
 }
 
 #[test]
-fn every_testsuite_output_matches_the_f32_interpreter() {
+fn every_testsuite_output_passes_diff() {
     let Some(shared) = shared() else { return };
     let t0 = std::time::Instant::now();
     let opts = LoadOptions::default();
@@ -511,9 +511,8 @@ fn every_testsuite_output_matches_the_f32_interpreter() {
     println!("{} outputs fail the f64 comparison:", fail64.len());
     for (rel, d) in &fail64 {
         let s = &d.vs_interp64;
-        let why = f64_exempt(rel, &d.name).unwrap_or("NOT EXPLAINED");
         println!(
-            "  {rel}: {} ({}): max rel {:.2e}, nonfinite_jit {}, exact {} ({why}); worst at {}",
+            "  {rel}: {} ({}): max rel {:.2e}, nonfinite_jit {}, exact {}; worst at {}",
             d.name,
             d.ty.as_ref().map_or("-".into(), |t| t.to_string()),
             s.max_rel,
@@ -531,20 +530,14 @@ fn every_testsuite_output_matches_the_f32_interpreter() {
         "{} outputs differ from the f32 interpreter",
         fail32.len()
     );
-    let unexplained: Vec<_> = fail64
+    // `mxjit diff` passes everywhere: the f64 interpreter computes what the reference
+    // defines by f32 rounding (the hex-tile hash) in f32 too.
+    let beyond: Vec<_> = fail64
         .iter()
-        .filter(|(rel, d)| f64_exempt(rel, &d.name).is_none())
         .map(|(rel, d)| format!("{rel}: {}", d.name))
         .collect();
     assert!(
-        unexplained.is_empty(),
-        "outputs beyond the f64 tolerance: {unexplained:?}"
+        beyond.is_empty(),
+        "outputs beyond the f64 tolerance: {beyond:?}"
     );
-}
-
-/// Why the f64 interpreter is no yardstick for a testsuite output at random points.
-fn f64_exempt(doc: &str, output: &str) -> Option<&'static str> {
-    (doc == "texture/hextiled.mtlx" && output.starts_with("hextiled")).then_some(
-        "the hex-tile hash is defined by its f32 rounding (runtime/src/texture/hextile.rs, Precision)",
-    )
 }
