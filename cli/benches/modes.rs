@@ -26,7 +26,8 @@ use mxjit::library::Library;
 use mxjit::texture::{StoreOptions, TextureStore};
 use mxjit_cli::bench::{self, BenchOptions, Evaluator, Mode};
 
-const MANIFEST: &str = env!("CARGO_MANIFEST_DIR");
+/// The repository root (the benchmark set and the example textures live there).
+const MANIFEST: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
 
 struct G {
     name: String,

@@ -92,7 +92,7 @@ fn sky(el: f64, az: f64) -> [f32; 3] {
 }
 
 fn main() {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("examples/scenes");
+    let dir = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/scenes"));
     std::fs::create_dir_all(&dir).expect("examples/scenes");
     std::fs::write(dir.join("torus.obj"), torus_obj()).expect("torus.obj");
     let (w, h) = (128usize, 64usize);
