@@ -104,8 +104,8 @@ impl ColorSpace {
         ColorSpace::SrgbTexture,
         ColorSpace::LinAdobergb,
         ColorSpace::Adobergb,
-        ColorSpace::LinDisplayp3,
         ColorSpace::SrgbDisplayp3,
+        ColorSpace::LinDisplayp3,
     ];
 
     /// The names the reference accepts besides the canonical ones, and the space each means

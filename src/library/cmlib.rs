@@ -16,24 +16,15 @@ use crate::types::{Type, Value};
 /// The space every cmlib node converts to.
 pub const TARGET: ColorSpace = ColorSpace::LinRec709;
 
-/// The source spaces, in `cmlib_defs.mtlx` order.
-const SOURCES: [ColorSpace; 10] = [
-    ColorSpace::G18Rec709,
-    ColorSpace::G22Rec709,
-    ColorSpace::Rec709Display,
-    ColorSpace::Acescg,
-    ColorSpace::G22Ap1,
-    ColorSpace::SrgbTexture,
-    ColorSpace::LinAdobergb,
-    ColorSpace::Adobergb,
-    ColorSpace::SrgbDisplayp3,
-    ColorSpace::LinDisplayp3,
-];
+/// The source spaces: every space but the target, in `cmlib_defs.mtlx` order.
+fn sources() -> impl Iterator<Item = ColorSpace> {
+    ColorSpace::ALL.iter().copied().filter(|c| *c != TARGET)
+}
 
 /// The cmlib nodedefs, in `cmlib_defs.mtlx` order.
 pub fn nodedefs() -> Vec<NodeDef> {
     let mut out = vec![];
-    for from in SOURCES {
+    for from in sources() {
         let node = format!("{}_to_{}", from.name(), TARGET.name());
         for (ty, zero) in [
             (Type::Color3, vec![0.0, 0.0, 0.0]),
@@ -62,5 +53,5 @@ pub fn nodedefs() -> Vec<NodeDef> {
 /// `srgb_texture`).
 pub fn source_space(node: &str) -> Option<ColorSpace> {
     let from = node.strip_suffix(&format!("_to_{}", TARGET.name()))?;
-    SOURCES.into_iter().find(|c| c.name() == from)
+    sources().find(|c| c.name() == from)
 }
