@@ -236,6 +236,15 @@ pub struct Ignored {
     pub rest: String,
 }
 
+impl Ignored {
+    /// The warning's message for value `text` of type `ty` whose components `ignored` had
+    /// trailing characters.
+    pub fn message(ty: &Type, text: &str, ignored: &[Ignored]) -> String {
+        let parts: Vec<String> = ignored.iter().map(|i| i.to_string()).collect();
+        format!("{ty} value '{text}': {}", parts.join("; "))
+    }
+}
+
 impl fmt::Display for Ignored {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(

@@ -42,6 +42,7 @@ use mxjit_runtime::ShadingContext;
 use mxjit::codegen::{CompiledMaterial, OptLevel};
 use mxjit::interp::Interp;
 use mxjit::ir::{BuildOptions, Request};
+use mxjit::library::nodedef::PortDef;
 use mxjit::library::Library;
 use mxjit::types::{Type, Value};
 
@@ -95,6 +96,33 @@ pub struct Case {
     pub unstable: bool,
     /// Line in the table (1-based).
     pub line: usize,
+}
+
+/// The elements that make input `port` of the one-node document's node `n` a run-time
+/// parameter holding `value` at first: (a `constant` node line, or nothing; the `<input>`).
+/// An unconnected input with a geometric default reads the shading context whatever value
+/// it holds, so such an input gets its value through a constant node `c_<input>`.
+pub(crate) fn param_input(port: &PortDef, value: &str) -> (String, String) {
+    let (name, ty) = (&port.name, &port.ty);
+    if port.defaultgeomprop.is_some() {
+        (
+            format!("  <constant name=\"c_{name}\" type=\"{ty}\"><input name=\"value\" type=\"{ty}\" value=\"{value}\" /></constant>\n"),
+            format!("<input name=\"{name}\" type=\"{ty}\" nodename=\"c_{name}\" />"),
+        )
+    } else {
+        (
+            String::new(),
+            format!("<input name=\"{name}\" type=\"{ty}\" value=\"{value}\" />"),
+        )
+    }
+}
+
+/// The element path of the parameter [`param_input`] makes for `port`.
+pub(crate) fn param_path(port: &PortDef) -> String {
+    match port.defaultgeomprop {
+        Some(_) => format!("c_{}/value", port.name),
+        None => format!("n/{}", port.name),
+    }
 }
 
 /// Parses a case table; errors name the line.
@@ -303,23 +331,10 @@ pub fn run_case(case: &Case, lib: &Library) -> Outcome {
             Type::Boolean => "false".to_string(),
             t => vec!["0"; t.lanes().unwrap_or(1)].join(", "),
         };
-        let ty = &port.ty;
-        if port.defaultgeomprop.is_some() {
-            // An unconnected input with a geometric default reads the shading context
-            // whatever value it holds: its value comes through a constant node.
-            consts.push_str(&format!(
-                "  <constant name=\"c_{name}\" type=\"{ty}\"><input name=\"value\" type=\"{ty}\" value=\"{zero}\" /></constant>\n"
-            ));
-            ins.push_str(&format!(
-                "<input name=\"{name}\" type=\"{ty}\" nodename=\"c_{name}\" />"
-            ));
-            params.push(format!("c_{name}/value"));
-        } else {
-            ins.push_str(&format!(
-                "<input name=\"{name}\" type=\"{ty}\" value=\"{zero}\" />"
-            ));
-            params.push(format!("n/{name}"));
-        }
+        let (constant, input) = param_input(port, &zero);
+        consts.push_str(&constant);
+        ins.push_str(&input);
+        params.push(param_path(port));
     }
     let ty = nd.ty();
     let text = format!(

@@ -919,12 +919,8 @@ impl<'a> Builder<'a> {
                 d
             })?;
             if !ignored.is_empty() {
-                let parts: Vec<String> = ignored.iter().map(|i| i.to_string()).collect();
-                let mut d = self.diag(
-                    scope,
-                    elem,
-                    format!("{ty} value '{text}': {}", parts.join("; ")),
-                );
+                let msg = crate::types::Ignored::message(&ty, text, &ignored);
+                let mut d = self.diag(scope, elem, msg);
                 d.span = e.attr_span("value").clone();
                 self.warn(d.with_severity(Severity::Warning));
             }

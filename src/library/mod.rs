@@ -345,12 +345,11 @@ fn port_from_element(
             match Value::parse_noting(&ty, text, Default::default()) {
                 Ok((v, ignored)) => {
                     if !ignored.is_empty() {
-                        let parts: Vec<String> = ignored.iter().map(|i| i.to_string()).collect();
                         warnings.push(
                             Diagnostic::new(
                                 e.attr_span(value_attr).clone(),
                                 doc.path(id),
-                                format!("{ty} value '{text}': {}", parts.join("; ")),
+                                crate::types::Ignored::message(&ty, text, &ignored),
                             )
                             .with_severity(crate::diag::Severity::Warning),
                         );

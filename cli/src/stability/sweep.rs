@@ -285,27 +285,9 @@ fn document(nd: &NodeDef, fixed: &[(String, Value)]) -> (String, Vec<ParamSpec>)
             ));
             continue;
         }
-        if p.defaultgeomprop.is_some() {
-            // An unconnected input with a geometric default reads the shading context
-            // whatever value it holds: its parameter is the value of a constant node.
-            consts.push_str(&format!(
-                "  <constant name=\"c_{0}\" type=\"{1}\"><input name=\"value\" type=\"{1}\" value=\"{2}\" /></constant>\n",
-                p.name,
-                p.ty,
-                placeholder(&p.ty)
-            ));
-            ins.push_str(&format!(
-                "<input name=\"{0}\" type=\"{1}\" nodename=\"c_{0}\" />",
-                p.name, p.ty
-            ));
-        } else {
-            ins.push_str(&format!(
-                "<input name=\"{}\" type=\"{}\" value=\"{}\" />",
-                p.name,
-                p.ty,
-                placeholder(&p.ty)
-            ));
-        }
+        let (constant, input) = super::param_input(p, &placeholder(&p.ty));
+        consts.push_str(&constant);
+        ins.push_str(&input);
         let ordinary = ordinary(p, &kind);
         specs.push(ParamSpec {
             input: p.name.clone(),
@@ -480,8 +462,8 @@ pub fn run_only(lib: &Library, table: &[Absorbing], keep: impl Fn(&NodeDef) -> b
 /// The element path of the parameter that sets `input` of node `n` in [`document`].
 fn param_path(nd: &NodeDef, input: &str) -> String {
     match nd.input(input) {
-        Some(p) if p.defaultgeomprop.is_some() => format!("c_{input}/value"),
-        _ => format!("n/{input}"),
+        Some(p) => super::param_path(p),
+        None => format!("n/{input}"),
     }
 }
 
