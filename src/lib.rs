@@ -69,6 +69,7 @@ pub mod ir;
 pub mod library;
 pub mod ops;
 pub mod resolve;
+pub mod sem;
 pub mod texture;
 pub mod types;
 

@@ -284,6 +284,56 @@ impl mxjit_runtime::approx::Ops for ClifOps<'_, '_> {
 
 /// Whether the ISA runs [`ClifOps`] on vectors: x86-64 with SSE4.1 (`roundps`) and FMA
 /// (`vfmadd`), or any other target (whose vector units have both).
+/// [`crate::sem::Ops`] as scalar CLIF instructions: node semantics written once, emitted
+/// here as the interpreter evaluates them (f32 lanes, `i8` conditions).
+struct ClifSem<'x, 'b> {
+    b: &'x mut FunctionBuilder<'b>,
+}
+
+impl crate::sem::Ops for ClifSem<'_, '_> {
+    type F = Value;
+    type B = Value;
+    fn c(&mut self, x: f64) -> Value {
+        self.b.ins().f32const(x as f32)
+    }
+    fn add(&mut self, a: Value, b: Value) -> Value {
+        self.b.ins().fadd(a, b)
+    }
+    fn sub(&mut self, a: Value, b: Value) -> Value {
+        self.b.ins().fsub(a, b)
+    }
+    fn mul(&mut self, a: Value, b: Value) -> Value {
+        self.b.ins().fmul(a, b)
+    }
+    fn div(&mut self, a: Value, b: Value) -> Value {
+        self.b.ins().fdiv(a, b)
+    }
+    fn abs(&mut self, a: Value) -> Value {
+        self.b.ins().fabs(a)
+    }
+    fn min(&mut self, a: Value, b: Value) -> Value {
+        min_max(self.b, a, b, true)
+    }
+    fn max(&mut self, a: Value, b: Value) -> Value {
+        min_max(self.b, a, b, false)
+    }
+    fn lt(&mut self, a: Value, b: Value) -> Value {
+        self.b.ins().fcmp(FloatCC::LessThan, a, b)
+    }
+    fn le(&mut self, a: Value, b: Value) -> Value {
+        self.b.ins().fcmp(FloatCC::LessThanOrEqual, a, b)
+    }
+    fn ge(&mut self, a: Value, b: Value) -> Value {
+        self.b.ins().fcmp(FloatCC::GreaterThanOrEqual, a, b)
+    }
+    fn eq(&mut self, a: Value, b: Value) -> Value {
+        self.b.ins().fcmp(FloatCC::Equal, a, b)
+    }
+    fn select(&mut self, c: Value, a: Value, b: Value) -> Value {
+        self.b.ins().select(c, a, b)
+    }
+}
+
 fn wide_ops(isa: &dyn cranelift_codegen::isa::TargetIsa) -> bool {
     if isa.name() != "x64" {
         return true;
@@ -1264,6 +1314,33 @@ impl FunctionCx<'_, '_> {
         Ok(Lanes::F(out))
     }
 
+    /// A family written in [`crate::sem`], on float arguments: `f` gets the [`ClifSem`]
+    /// instructions, the output's lane count and the arguments' lanes, as the interpreter's
+    /// `sem_floats` gives them to [`crate::sem::Scalar`].
+    fn sem_floats(
+        &mut self,
+        ty: &Type,
+        args: &[Handle],
+        name: &str,
+        f: impl FnOnce(&mut ClifSem<'_, '_>, usize, &[&[Value]]) -> Option<Vec<Value>>,
+    ) -> Result<Lanes, CodegenError> {
+        let n = ty
+            .lanes()
+            .ok_or_else(|| err(format!("{name}: output type {ty} is not compiled yet")))?;
+        let mut ins = Vec::with_capacity(args.len());
+        for a in args {
+            match self.floats_of(*a, name)? {
+                Lanes::F(l) => ins.push(l),
+                _ => return Err(err(format!("{name}: a non-float argument"))),
+            }
+        }
+        let lanes: Vec<&[Value]> = ins.iter().map(|l| &l[..]).collect();
+        let mut o = ClifSem { b: &mut self.b };
+        f(&mut o, n, &lanes)
+            .map(Lanes::F)
+            .ok_or_else(|| err(format!("{name}: no value")))
+    }
+
     fn map1(
         &mut self,
         ty: &Type,
@@ -1450,6 +1527,11 @@ impl FunctionCx<'_, '_> {
                 op.name()
             )));
         }
+        if crate::sem::compositing::OPS.contains(&op) && ty.lanes().is_some() {
+            return self.sem_floats(ty, args, name, |o, n, a| {
+                crate::sem::compositing::eval(o, op, n, a)
+            });
+        }
         match op {
             Op::Constant | Op::Dot => Ok(self.arg(args[0]).clone()),
             Op::Add if ty.lanes().is_some() => {
@@ -1481,41 +1563,12 @@ impl FunctionCx<'_, '_> {
             Op::Invert if ty.lanes().is_some() => {
                 self.map2(ty, args, name, |b, x, amount| b.ins().fsub(amount, x))
             }
-            // Compositing with a mix weight: (m * op(fg, bg)) + ((1 - m) * bg).
-            Op::Plus | Op::Minus | Op::Difference | Op::Screen if ty.lanes().is_some() => self
-                .map3(ty, args, name, move |b, fg, bg, m| {
-                    let one = b.ins().f32const(1.0);
-                    let v = match op {
-                        Op::Plus => b.ins().fadd(bg, fg),
-                        Op::Minus => b.ins().fsub(bg, fg),
-                        Op::Difference => {
-                            let d = b.ins().fsub(bg, fg);
-                            b.ins().fabs(d)
-                        }
-                        _ => {
-                            let a = b.ins().fsub(one, fg);
-                            let c = b.ins().fsub(one, bg);
-                            let p = b.ins().fmul(a, c);
-                            b.ins().fsub(one, p)
-                        }
-                    };
-                    let l = b.ins().fmul(m, v);
-                    let om = b.ins().fsub(one, m);
-                    let r = b.ins().fmul(om, bg);
-                    b.ins().fadd(l, r)
-                }),
             Op::Separate2 | Op::Separate3 | Op::Separate4 => match self.arg(args[0]) {
                 Lanes::F(l) if (output as usize) < l.len() => {
                     Ok(Lanes::F(vec![l[output as usize]]))
                 }
                 _ => Err(err(format!("{name}: separate of a non-float"))),
             },
-            // GLSL mix as llvmpipe evaluates it: bg + m * (fg - bg) (arguments fg, bg, mix).
-            Op::Mix if ty.lanes().is_some() => self.map3(ty, args, name, |b, fg, bg, m| {
-                let d = b.ins().fsub(fg, bg);
-                let p = b.ins().fmul(m, d);
-                b.ins().fadd(bg, p)
-            }),
             // docs/semantics.md: sqrt of a negative gives 0.
             Op::Sqrt if ty.lanes().is_some() => self.map1(ty, args, name, |b, x| {
                 let zero = b.ins().f32const(0.0);
@@ -1749,49 +1802,6 @@ impl FunctionCx<'_, '_> {
                             let m = b.ins().fmul(a, d);
                             b.ins().fadd(ck, m)
                         }
-                    })
-                    .collect();
-                Ok(Lanes::F(out))
-            }
-            // premult: (r a, g a, b a, a); unpremult: rgb / a with a == 0 giving 0.
-            Op::Premult | Op::Unpremult if ty.lanes() == Some(4) => {
-                let c = self.floats_of(args[0], name)?;
-                let c: Vec<Value> = (0..4).map(|k| self.lane(&c, k)).collect();
-                let b = &mut self.b;
-                let a = c[3];
-                let mut out: Vec<Value> = c[..3]
-                    .iter()
-                    .map(|&x| {
-                        if op == Op::Premult {
-                            b.ins().fmul(x, a)
-                        } else {
-                            // safe_div's guard is the interpreter's `a == 0 ? 0 : x / a`.
-                            safe_div(b, x, a)
-                        }
-                    })
-                    .collect();
-                out.push(a);
-                Ok(Lanes::F(out))
-            }
-            // over: (fg + bg (1 - fg.a)) mix + bg (1 - mix), lane by lane.
-            Op::Over if ty.lanes() == Some(4) && args.len() == 3 => {
-                let fg = self.floats_of(args[0], name)?;
-                let bg = self.floats_of(args[1], name)?;
-                let m = self.floats_of(args[2], name)?;
-                let fg: Vec<Value> = (0..4).map(|k| self.lane(&fg, k)).collect();
-                let bg: Vec<Value> = (0..4).map(|k| self.lane(&bg, k)).collect();
-                let m = self.lane(&m, 0);
-                let b = &mut self.b;
-                let one = b.ins().f32const(1.0);
-                let out = (0..4)
-                    .map(|k| {
-                        let ia = b.ins().fsub(one, fg[3]);
-                        let t = b.ins().fmul(bg[k], ia);
-                        let t = b.ins().fadd(fg[k], t);
-                        let t = b.ins().fmul(t, m);
-                        let im = b.ins().fsub(one, m);
-                        let u = b.ins().fmul(bg[k], im);
-                        b.ins().fadd(t, u)
                     })
                     .collect();
                 Ok(Lanes::F(out))

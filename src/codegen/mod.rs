@@ -258,6 +258,13 @@ impl CompiledMaterial {
         }
     }
 
+    /// The nodes of the graph lowered as host-kernel calls (the interpreter's code run from
+    /// the generated function), by node category, one entry per node: what is not native
+    /// yet.
+    pub fn host_kernel_ops(&self) -> Vec<&'static str> {
+        self.code.kernels.iter().map(|k| k.op.name()).collect()
+    }
+
     /// The outputs and where their lanes go.
     pub fn outputs(&self) -> &[OutputSlot] {
         &self.slots

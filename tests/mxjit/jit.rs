@@ -15,6 +15,7 @@ use crate::common::same_bits as same;
 fn compiled_probes_match_the_interpreter_bit_for_bit() {
     let files = crate::common::probe_documents();
     let (mut compiled, mut mismatches) = (0, vec![]);
+    let mut kernels = std::collections::BTreeMap::<&str, usize>::new();
     for f in &files {
         let doc = Arc::new(mxjit::front::load_file(f, &Default::default()).unwrap());
         let lib = Library::stdlib().for_document(&doc).unwrap();
@@ -27,6 +28,14 @@ fn compiled_probes_match_the_interpreter_bit_for_bit() {
             continue;
         };
         compiled += 1;
+        // The probe's node under test: which probes still call a host kernel for it.
+        if let Some(k) = cm.host_kernel_ops().into_iter().find(|k| {
+            f.file_stem()
+                .and_then(|s| s.to_str())
+                .is_some_and(|s| s.starts_with(&format!("ND_{k}_")) || s == format!("ND_{k}"))
+        }) {
+            *kernels.entry(k).or_default() += 1;
+        }
         let mut it = Interp::<f32>::new(&g).unwrap();
         let mut buf = vec![0f32; cm.lanes()];
         for row in 0..16 {
@@ -51,9 +60,10 @@ fn compiled_probes_match_the_interpreter_bit_for_bit() {
         }
     }
     println!(
-        "jit: {compiled} of {} probes compiled, {} mismatching pixels",
+        "jit: {compiled} of {} probes compiled, {} mismatching pixels; {} probes' nodes run as host kernels: {kernels:?}",
         files.len(),
-        mismatches.len()
+        mismatches.len(),
+        kernels.values().sum::<usize>()
     );
     assert!(
         mismatches.is_empty(),

@@ -72,6 +72,30 @@ impl<'a, 'g, R: Real> Cx<'a, 'g, R> {
     }
 }
 
+/// Evaluates a family written in [`crate::sem`] on float arguments: `f` gets the
+/// [`Scalar`](crate::sem::Scalar) instructions, the output's lane count and the arguments'
+/// lanes (a non-float argument as its one lane), and gives the output lanes (`None`: no
+/// value).
+pub(super) fn sem_floats<'g, R: Real>(
+    cx: &Cx<'_, 'g, R>,
+    f: impl FnOnce(&mut crate::sem::Scalar<R>, usize, &[&[R]]) -> Option<Vec<R>>,
+) -> V<'g, R> {
+    let ones: Vec<[R; 1]> = cx.args.iter().map(|a| [a.x()]).collect();
+    let lanes: Vec<&[R]> = cx
+        .args
+        .iter()
+        .zip(&ones)
+        .map(|(a, one)| match a {
+            V::F { .. } => a.lanes(),
+            _ => &one[..],
+        })
+        .collect();
+    match f(&mut crate::sem::Scalar::default(), cx.n(), &lanes) {
+        Some(l) => V::f(&l),
+        None => V::Null,
+    }
+}
+
 /// GLSL `mix(x, y, a)` as llvmpipe evaluates it: `x + a * (y - x)` (checked bit for bit
 /// against the reference; the strict form some nodegraphs need is in adjust.rs).
 pub(super) fn mix<R: Real>(x: R, y: R, a: R) -> R {
