@@ -285,52 +285,105 @@ impl mxjit_runtime::approx::Ops for ClifOps<'_, '_> {
 /// Whether the ISA runs [`ClifOps`] on vectors: x86-64 with SSE4.1 (`roundps`) and FMA
 /// (`vfmadd`), or any other target (whose vector units have both).
 /// [`crate::sem::Ops`] as scalar CLIF instructions: node semantics written once, emitted
-/// here as the interpreter evaluates them (f32 lanes, `i8` conditions).
-struct ClifSem<'x, 'b> {
-    b: &'x mut FunctionBuilder<'b>,
+/// here as the interpreter evaluates them (f32 lanes, i32 integers, `i8` conditions; the
+/// functions CLIF lacks, such as atan2, are calls of the runtime's entries for
+/// `Real`'s functions).
+struct ClifSem<'c, 'a, 'b> {
+    cx: &'c mut FunctionCx<'a, 'b>,
+    /// The first failed runtime import (reported after the lowering).
+    error: Option<CodegenError>,
 }
 
-impl crate::sem::Ops for ClifSem<'_, '_> {
+impl ClifSem<'_, '_, '_> {
+    fn call(&mut self, sym: &str, args: &[Value]) -> Value {
+        match self.cx.lib_call(sym, args) {
+            Ok(v) => v[0],
+            Err(e) => {
+                self.error.get_or_insert(e);
+                self.cx.b.ins().f32const(0.0)
+            }
+        }
+    }
+}
+
+impl crate::sem::Ops for ClifSem<'_, '_, '_> {
     type F = Value;
+    type I = Value;
     type B = Value;
     fn c(&mut self, x: f64) -> Value {
-        self.b.ins().f32const(x as f32)
+        self.cx.b.ins().f32const(x as f32)
+    }
+    fn ic(&mut self, x: i32) -> Value {
+        self.cx.b.ins().iconst(types::I32, x as i64)
     }
     fn add(&mut self, a: Value, b: Value) -> Value {
-        self.b.ins().fadd(a, b)
+        self.cx.b.ins().fadd(a, b)
     }
     fn sub(&mut self, a: Value, b: Value) -> Value {
-        self.b.ins().fsub(a, b)
+        self.cx.b.ins().fsub(a, b)
     }
     fn mul(&mut self, a: Value, b: Value) -> Value {
-        self.b.ins().fmul(a, b)
+        self.cx.b.ins().fmul(a, b)
     }
     fn div(&mut self, a: Value, b: Value) -> Value {
-        self.b.ins().fdiv(a, b)
+        self.cx.b.ins().fdiv(a, b)
     }
     fn abs(&mut self, a: Value) -> Value {
-        self.b.ins().fabs(a)
+        self.cx.b.ins().fabs(a)
+    }
+    fn sqrt(&mut self, a: Value) -> Value {
+        self.cx.b.ins().sqrt(a)
+    }
+    fn floor(&mut self, a: Value) -> Value {
+        self.cx.b.ins().floor(a)
+    }
+    fn atan2(&mut self, y: Value, x: Value) -> Value {
+        self.call("mxr_atan2_f32", &[y, x])
     }
     fn min(&mut self, a: Value, b: Value) -> Value {
-        min_max(self.b, a, b, true)
+        min_max(&mut self.cx.b, a, b, true)
     }
     fn max(&mut self, a: Value, b: Value) -> Value {
-        min_max(self.b, a, b, false)
+        min_max(&mut self.cx.b, a, b, false)
     }
     fn lt(&mut self, a: Value, b: Value) -> Value {
-        self.b.ins().fcmp(FloatCC::LessThan, a, b)
+        self.cx.b.ins().fcmp(FloatCC::LessThan, a, b)
     }
     fn le(&mut self, a: Value, b: Value) -> Value {
-        self.b.ins().fcmp(FloatCC::LessThanOrEqual, a, b)
+        self.cx.b.ins().fcmp(FloatCC::LessThanOrEqual, a, b)
+    }
+    fn gt(&mut self, a: Value, b: Value) -> Value {
+        self.cx.b.ins().fcmp(FloatCC::GreaterThan, a, b)
     }
     fn ge(&mut self, a: Value, b: Value) -> Value {
-        self.b.ins().fcmp(FloatCC::GreaterThanOrEqual, a, b)
+        self.cx.b.ins().fcmp(FloatCC::GreaterThanOrEqual, a, b)
     }
     fn eq(&mut self, a: Value, b: Value) -> Value {
-        self.b.ins().fcmp(FloatCC::Equal, a, b)
+        self.cx.b.ins().fcmp(FloatCC::Equal, a, b)
+    }
+    fn finite(&mut self, a: Value) -> Value {
+        let m = self.cx.b.ins().fabs(a);
+        let inf = self.cx.b.ins().f32const(f32::INFINITY);
+        self.cx.b.ins().fcmp(FloatCC::LessThan, m, inf)
+    }
+    fn ieq(&mut self, a: Value, b: Value) -> Value {
+        self.cx.b.ins().icmp(IntCC::Equal, a, b)
+    }
+    fn ilt(&mut self, a: Value, b: Value) -> Value {
+        self.cx.b.ins().icmp(IntCC::SignedLessThan, a, b)
+    }
+    fn ige(&mut self, a: Value, b: Value) -> Value {
+        self.cx.b.ins().icmp(IntCC::SignedGreaterThanOrEqual, a, b)
+    }
+    fn and(&mut self, a: Value, b: Value) -> Value {
+        self.cx.b.ins().band(a, b)
+    }
+    fn not(&mut self, a: Value) -> Value {
+        // Conditions are i8 0 or 1.
+        self.cx.b.ins().bxor_imm_u(a, 1)
     }
     fn select(&mut self, c: Value, a: Value, b: Value) -> Value {
-        self.b.ins().select(c, a, b)
+        self.cx.b.ins().select(c, a, b)
     }
 }
 
@@ -933,7 +986,7 @@ impl cranelift_codegen::write::FuncWriter for NodeComments<'_> {
     }
 }
 
-impl FunctionCx<'_, '_> {
+impl<'a, 'b> FunctionCx<'a, 'b> {
     /// The function `name` (registered with the module), imported into this function once.
     fn import(
         &mut self,
@@ -1314,30 +1367,47 @@ impl FunctionCx<'_, '_> {
         Ok(Lanes::F(out))
     }
 
-    /// A family written in [`crate::sem`], on float arguments: `f` gets the [`ClifSem`]
-    /// instructions, the output's lane count and the arguments' lanes, as the interpreter's
-    /// `sem_floats` gives them to [`crate::sem::Scalar`].
-    fn sem_floats(
+    /// A family written in [`crate::sem`]: `f` gets the [`ClifSem`] instructions, the
+    /// output's lane count and the arguments (float lanes, integers, booleans), as the
+    /// interpreter's `sem_eval` gives them to [`crate::sem::Scalar`].
+    fn sem_eval(
         &mut self,
         ty: &Type,
         args: &[Handle],
         name: &str,
-        f: impl FnOnce(&mut ClifSem<'_, '_>, usize, &[&[Value]]) -> Option<Vec<Value>>,
+        f: impl for<'x> FnOnce(
+            &mut ClifSem<'x, 'a, 'b>,
+            usize,
+            &crate::sem::Args<'_, ClifSem<'x, 'a, 'b>>,
+        ) -> Option<Vec<Value>>,
     ) -> Result<Lanes, CodegenError> {
+        use crate::sem::Arg;
         let n = ty
             .lanes()
             .ok_or_else(|| err(format!("{name}: output type {ty} is not compiled yet")))?;
-        let mut ins = Vec::with_capacity(args.len());
-        for a in args {
-            match self.floats_of(*a, name)? {
-                Lanes::F(l) => ins.push(l),
-                _ => return Err(err(format!("{name}: a non-float argument"))),
-            }
+        let vals: Vec<Lanes> = args.iter().map(|a| self.arg(*a).clone()).collect();
+        let mut o = ClifSem {
+            cx: self,
+            error: None,
+        };
+        let mut sem_args = Vec::with_capacity(vals.len());
+        for v in &vals {
+            sem_args.push(match v {
+                Lanes::F(l) => Arg::F(&l[..]),
+                Lanes::I(i) => Arg::I(*i),
+                Lanes::B(b) => Arg::B(*b),
+                _ => {
+                    return Err(err(format!(
+                        "{name}: an argument of no float, integer or boolean type"
+                    )))
+                }
+            });
         }
-        let lanes: Vec<&[Value]> = ins.iter().map(|l| &l[..]).collect();
-        let mut o = ClifSem { b: &mut self.b };
-        f(&mut o, n, &lanes)
-            .map(Lanes::F)
+        let out = f(&mut o, n, &crate::sem::Args { args: &sem_args });
+        if let Some(e) = o.error {
+            return Err(e);
+        }
+        out.map(Lanes::F)
             .ok_or_else(|| err(format!("{name}: no value")))
     }
 
@@ -1528,8 +1598,13 @@ impl FunctionCx<'_, '_> {
             )));
         }
         if crate::sem::compositing::OPS.contains(&op) && ty.lanes().is_some() {
-            return self.sem_floats(ty, args, name, |o, n, a| {
+            return self.sem_eval(ty, args, name, |o, n, a| {
                 crate::sem::compositing::eval(o, op, n, a)
+            });
+        }
+        if crate::sem::procedural::OPS.contains(&op) && ty.lanes().is_some() {
+            return self.sem_eval(ty, args, name, |o, n, a| {
+                crate::sem::procedural::eval(o, op, n, a)
             });
         }
         match op {

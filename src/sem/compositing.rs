@@ -5,7 +5,7 @@
 //! Formulas are the reference's inline GLSL and `mx_*.glsl` files in their operation order;
 //! overlay is its reference nodegraph. Degenerate inputs are in docs/semantics.md.
 
-use super::{blend, mix, Four, Lane2, Lane3, Ops};
+use super::{blend, mix, Args, Four, Lane2, Lane3, Ops};
 use crate::ops::Op;
 
 /// The ops of this family.
@@ -35,41 +35,37 @@ pub const OPS: &[Op] = &[
 /// "1e-8" (f32 9.99999994e-9) is guarded in neither precision rather than in f64 only.
 const EPS: f64 = 1e-8f32 as f64;
 
-/// Evaluates `op` of [`OPS`] on float arguments given as lanes (in nodedef input order; a
-/// one-lane argument broadcasts), giving `n` output lanes. `None` for an op of another
-/// family.
-pub fn eval<O: Ops>(o: &mut O, op: Op, n: usize, args: &[&[O::F]]) -> Option<Vec<O::F>> {
-    let lane = |a: &[O::F], i: usize| if a.len() == 1 { a[0] } else { a[i] };
-    let map3 = |o: &mut O, f: Lane3<O>| {
+/// Evaluates `op` of [`OPS`] on its arguments (float lanes; a one-lane argument
+/// broadcasts), giving `n` output lanes. `None` for an op of another family or an argument
+/// of the wrong kind.
+pub fn eval<O: Ops>(o: &mut O, op: Op, n: usize, a: &Args<'_, O>) -> Option<Vec<O::F>> {
+    let map3 = |o: &mut O, f: Lane3<O>| -> Option<Vec<O::F>> {
         (0..n)
-            .map(|i| f(o, lane(args[0], i), lane(args[1], i), lane(args[2], i)))
+            .map(|i| Some(f(o, a.x(0, i)?, a.x(1, i)?, a.x(2, i)?)))
             .collect()
     };
-    let map2 = |o: &mut O, f: Lane2<O>| {
-        (0..n)
-            .map(|i| f(o, lane(args[0], i), lane(args[1], i)))
-            .collect()
+    let map2 = |o: &mut O, f: Lane2<O>| -> Option<Vec<O::F>> {
+        (0..n).map(|i| Some(f(o, a.x(0, i)?, a.x(1, i)?))).collect()
     };
-    let four = |a: &[O::F]| -> [O::F; 4] { core::array::from_fn(|k| lane(a, k)) };
     Some(match op {
-        Op::Premult => premult(o, four(args[0])).to_vec(),
-        Op::Unpremult => unpremult(o, four(args[0])).to_vec(),
-        Op::Plus => map3(o, plus),
-        Op::Minus => map3(o, minus),
-        Op::Difference => map3(o, difference),
-        Op::Screen => map3(o, screen),
-        Op::Burn => map3(o, burn),
-        Op::Dodge => map3(o, dodge),
-        Op::Overlay => map3(o, overlay),
-        Op::Mix => map3(o, |o, fg, bg, m| mix(o, bg, fg, m)),
-        Op::Inside => map2(o, |o, x, mask| o.mul(x, mask)),
+        Op::Premult => premult(o, a.v(0)?).to_vec(),
+        Op::Unpremult => unpremult(o, a.v(0)?).to_vec(),
+        Op::Plus => map3(o, plus)?,
+        Op::Minus => map3(o, minus)?,
+        Op::Difference => map3(o, difference)?,
+        Op::Screen => map3(o, screen)?,
+        Op::Burn => map3(o, burn)?,
+        Op::Dodge => map3(o, dodge)?,
+        Op::Overlay => map3(o, overlay)?,
+        Op::Mix => map3(o, |o, fg, bg, m| mix(o, bg, fg, m))?,
+        Op::Inside => map2(o, |o, x, mask| o.mul(x, mask))?,
         Op::Outside => map2(o, |o, x, mask| {
             let one = o.c(1.0);
             let k = o.sub(one, mask);
             o.mul(x, k)
-        }),
+        })?,
         Op::In | Op::Mask | Op::Out | Op::Matte | Op::Over | Op::DisjointOver => {
-            let (fg, bg, m) = (four(args[0]), four(args[1]), args[2][0]);
+            let (fg, bg, m) = (a.v(0)?, a.v(1)?, a.x(2, 0)?);
             match op {
                 Op::In => porter_duff(o, fg, bg, m, |o, fg, bg, k| o.mul(fg[k], bg[3])),
                 Op::Mask => porter_duff(o, fg, bg, m, |o, fg, bg, k| o.mul(bg[k], fg[3])),

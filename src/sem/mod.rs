@@ -9,10 +9,12 @@
 //! same value because the functions have no side effects and no operation traps (a division
 //! by zero on the side not taken is an IEEE value, dropped by the select).
 //!
-//! Families written here: [`compositing`]. The other families are still the interpreter's
+//! Families written here: [`compositing`], [`procedural`] (ramps, splits, shapes). The
+//! other families are still the interpreter's
 //! own code (`interp::ops`), which the JIT lowers natively or calls as a host kernel.
 
 pub mod compositing;
+pub mod procedural;
 
 use mxjit_runtime::real::{glsl_max, glsl_min};
 use mxjit_runtime::Real;
@@ -21,10 +23,14 @@ use mxjit_runtime::Real;
 pub trait Ops {
     /// A float lane.
     type F: Copy;
+    /// A 32-bit integer.
+    type I: Copy;
     /// A condition.
     type B: Copy;
     /// A float constant, rounded from `x` to the lane's precision (as `Real::lit`).
     fn c(&mut self, x: f64) -> Self::F;
+    /// An integer constant.
+    fn ic(&mut self, x: i32) -> Self::I;
     /// a + b.
     fn add(&mut self, a: Self::F, b: Self::F) -> Self::F;
     /// a - b.
@@ -35,6 +41,12 @@ pub trait Ops {
     fn div(&mut self, a: Self::F, b: Self::F) -> Self::F;
     /// |a|.
     fn abs(&mut self, a: Self::F) -> Self::F;
+    /// The IEEE square root (NaN below 0).
+    fn sqrt(&mut self, a: Self::F) -> Self::F;
+    /// Round down.
+    fn floor(&mut self, a: Self::F) -> Self::F;
+    /// `atan2(y, x)` (the runtime's libm function, `Real::atan2`).
+    fn atan2(&mut self, y: Self::F, x: Self::F) -> Self::F;
     /// GLSL `min` as llvmpipe computes it (IEEE minNum: the non-NaN operand).
     fn min(&mut self, a: Self::F, b: Self::F) -> Self::F;
     /// GLSL `max` as llvmpipe computes it (IEEE maxNum: the non-NaN operand).
@@ -43,12 +55,93 @@ pub trait Ops {
     fn lt(&mut self, a: Self::F, b: Self::F) -> Self::B;
     /// a <= b (false with NaN).
     fn le(&mut self, a: Self::F, b: Self::F) -> Self::B;
+    /// a > b (false with NaN).
+    fn gt(&mut self, a: Self::F, b: Self::F) -> Self::B;
     /// a >= b (false with NaN).
     fn ge(&mut self, a: Self::F, b: Self::F) -> Self::B;
     /// a == b (false with NaN; -0 equals +0).
     fn eq(&mut self, a: Self::F, b: Self::F) -> Self::B;
+    /// a is neither infinite nor NaN.
+    fn finite(&mut self, a: Self::F) -> Self::B;
+    /// Integer a == b.
+    fn ieq(&mut self, a: Self::I, b: Self::I) -> Self::B;
+    /// Integer a < b (signed).
+    fn ilt(&mut self, a: Self::I, b: Self::I) -> Self::B;
+    /// Integer a >= b (signed).
+    fn ige(&mut self, a: Self::I, b: Self::I) -> Self::B;
+    /// Both.
+    fn and(&mut self, a: Self::B, b: Self::B) -> Self::B;
+    /// Not.
+    fn not(&mut self, a: Self::B) -> Self::B;
     /// c ? a : b.
     fn select(&mut self, c: Self::B, a: Self::F, b: Self::F) -> Self::F;
+}
+
+/// An argument of a node: float lanes (one lane broadcasts), an integer or a boolean.
+pub enum Arg<'a, O: Ops> {
+    /// Float lanes.
+    F(&'a [O::F]),
+    /// An integer.
+    I(O::I),
+    /// A boolean.
+    B(O::B),
+}
+
+impl<O: Ops> Clone for Arg<'_, O> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<O: Ops> Copy for Arg<'_, O> {}
+
+impl<'a, O: Ops> Arg<'a, O> {
+    /// Lane `i` (a one-lane value broadcasts); `None` for a non-float argument.
+    pub fn lane(&self, i: usize) -> Option<O::F> {
+        match self {
+            Arg::F(l) if l.len() == 1 => Some(l[0]),
+            Arg::F(l) => l.get(i).copied(),
+            _ => None,
+        }
+    }
+}
+
+/// What a family's `eval` gets: the instructions, the output's lane count and the
+/// arguments in nodedef input order. The accessors give `None` for an argument of the wrong
+/// kind (the IR is typed, so only a malformed graph meets that).
+pub struct Args<'a, O: Ops> {
+    /// The arguments.
+    pub args: &'a [Arg<'a, O>],
+}
+
+impl<'a, O: Ops> Args<'a, O> {
+    /// Lane `k` of float argument `i`.
+    pub fn x(&self, i: usize, k: usize) -> Option<O::F> {
+        self.args.get(i)?.lane(k)
+    }
+    /// Lanes 0..N of float argument `i`.
+    pub fn v<const N: usize>(&self, i: usize) -> Option<[O::F; N]> {
+        let a = self.args.get(i)?;
+        let mut out = Vec::with_capacity(N);
+        for k in 0..N {
+            out.push(a.lane(k)?);
+        }
+        out.try_into().ok()
+    }
+    /// Integer argument `i`.
+    pub fn int(&self, i: usize) -> Option<O::I> {
+        match self.args.get(i)? {
+            Arg::I(v) => Some(*v),
+            _ => None,
+        }
+    }
+    /// Boolean argument `i`.
+    pub fn bool(&self, i: usize) -> Option<O::B> {
+        match self.args.get(i)? {
+            Arg::B(v) => Some(*v),
+            _ => None,
+        }
+    }
 }
 
 /// [`Ops`] evaluated directly on `R` lanes: the interpreter's instructions.
@@ -62,9 +155,13 @@ impl<R> Default for Scalar<R> {
 
 impl<R: Real> Ops for Scalar<R> {
     type F = R;
+    type I = i32;
     type B = bool;
     fn c(&mut self, x: f64) -> R {
         R::lit(x)
+    }
+    fn ic(&mut self, x: i32) -> i32 {
+        x
     }
     fn add(&mut self, a: R, b: R) -> R {
         a + b
@@ -81,6 +178,15 @@ impl<R: Real> Ops for Scalar<R> {
     fn abs(&mut self, a: R) -> R {
         a.abs()
     }
+    fn sqrt(&mut self, a: R) -> R {
+        a.sqrt()
+    }
+    fn floor(&mut self, a: R) -> R {
+        a.floor()
+    }
+    fn atan2(&mut self, y: R, x: R) -> R {
+        y.atan2(x)
+    }
     fn min(&mut self, a: R, b: R) -> R {
         glsl_min(a, b)
     }
@@ -93,11 +199,32 @@ impl<R: Real> Ops for Scalar<R> {
     fn le(&mut self, a: R, b: R) -> bool {
         a <= b
     }
+    fn gt(&mut self, a: R, b: R) -> bool {
+        a > b
+    }
     fn ge(&mut self, a: R, b: R) -> bool {
         a >= b
     }
     fn eq(&mut self, a: R, b: R) -> bool {
         a == b
+    }
+    fn finite(&mut self, a: R) -> bool {
+        a.is_finite()
+    }
+    fn ieq(&mut self, a: i32, b: i32) -> bool {
+        a == b
+    }
+    fn ilt(&mut self, a: i32, b: i32) -> bool {
+        a < b
+    }
+    fn ige(&mut self, a: i32, b: i32) -> bool {
+        a >= b
+    }
+    fn and(&mut self, a: bool, b: bool) -> bool {
+        a && b
+    }
+    fn not(&mut self, a: bool) -> bool {
+        !a
     }
     fn select(&mut self, c: bool, a: R, b: R) -> R {
         if c {
@@ -131,4 +258,85 @@ pub fn blend<O: Ops>(o: &mut O, v: O::F, bg: O::F, m: O::F) -> O::F {
     let k = o.sub(one, m);
     let kb = o.mul(k, bg);
     o.add(mv, kb)
+}
+
+/// `select` of two lane arrays.
+pub fn select_n<O: Ops, const N: usize>(
+    o: &mut O,
+    c: O::B,
+    a: [O::F; N],
+    b: [O::F; N],
+) -> [O::F; N] {
+    core::array::from_fn(|k| o.select(c, a[k], b[k]))
+}
+
+/// Saturation to [0, 1] with NaN giving 0 (the builtin `smoothstep`'s clamp).
+pub fn saturate<O: Ops>(o: &mut O, t: O::F) -> O::F {
+    let (zero, one) = (o.c(0.0), o.c(1.0));
+    let below1 = o.lt(t, one);
+    let inner = o.select(below1, t, one);
+    let above0 = o.gt(t, zero);
+    o.select(above0, inner, zero)
+}
+
+/// The GLSL builtin `smoothstep(e0, e1, x)`; `e0 == e1` is the hard step `x > e0 ? 1 : 0`,
+/// which is what IEEE division gives the reference there.
+pub fn smoothstep<O: Ops>(o: &mut O, e0: O::F, e1: O::F, x: O::F) -> O::F {
+    let (zero, one, two, three) = (o.c(0.0), o.c(1.0), o.c(2.0), o.c(3.0));
+    let d = o.sub(e1, e0);
+    let n = o.sub(x, e0);
+    let pos = o.gt(n, zero);
+    let step = o.select(pos, one, zero);
+    let q = o.div(n, d);
+    let sat = saturate(o, q);
+    let flat = o.eq(d, zero);
+    let t = o.select(flat, step, sat);
+    let t2 = o.mul(two, t);
+    let u = o.sub(three, t2);
+    let v = o.mul(t, u);
+    o.mul(t, v)
+}
+
+/// GLSL `clamp(x, lo, hi) = min(max(x, lo), hi)` with the min/max of [`Ops`]: NaN gives
+/// `lo`, `lo > hi` gives `hi`, as llvmpipe does.
+pub fn clamp<O: Ops>(o: &mut O, x: O::F, lo: O::F, hi: O::F) -> O::F {
+    let m = o.max(x, lo);
+    o.min(m, hi)
+}
+
+/// Division with the OSL rule `a / 0 = 0` (GLSL leaves it undefined).
+pub fn safe_div<O: Ops>(o: &mut O, a: O::F, b: O::F) -> O::F {
+    let zero = o.c(0.0);
+    let q = o.div(a, b);
+    let z = o.eq(b, zero);
+    o.select(z, zero, q)
+}
+
+/// GLSL `mod(x, y) = x - y * floor(x / y)`; `y = 0` gives `x` (OSL).
+pub fn fmod<O: Ops>(o: &mut O, x: O::F, y: O::F) -> O::F {
+    let zero = o.c(0.0);
+    let q = o.div(x, y);
+    let f = o.floor(q);
+    let p = o.mul(y, f);
+    let r = o.sub(x, p);
+    let z = o.eq(y, zero);
+    o.select(z, x, r)
+}
+
+/// `sqrt` with the OSL rule `sqrt(x < 0) = 0`.
+pub fn safe_sqrt<O: Ops>(o: &mut O, x: O::F) -> O::F {
+    let zero = o.c(0.0);
+    let r = o.sqrt(x);
+    let neg = o.lt(x, zero);
+    o.select(neg, zero, r)
+}
+
+/// GLSL `atan(y, x)` with `atan(0, 0) = 0`.
+pub fn safe_atan2<O: Ops>(o: &mut O, y: O::F, x: O::F) -> O::F {
+    let zero = o.c(0.0);
+    let a = o.atan2(y, x);
+    let y0 = o.eq(y, zero);
+    let x0 = o.eq(x, zero);
+    let both = o.and(y0, x0);
+    o.select(both, zero, a)
 }

@@ -18,7 +18,7 @@ pub(super) fn eval<'g, R: Real>(op: Op, cx: &Cx<'_, 'g, R>) -> V<'g, R> {
     if op == Op::Mix && cx.ty.is_shader() {
         return mix_shader(cx);
     }
-    super::sem_floats(cx, |o, n, args| {
+    super::sem_eval(cx, |o, n, args| {
         crate::sem::compositing::eval(o, op, n, args)
     })
 }

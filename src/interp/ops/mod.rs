@@ -72,25 +72,29 @@ impl<'a, 'g, R: Real> Cx<'a, 'g, R> {
     }
 }
 
-/// Evaluates a family written in [`crate::sem`] on float arguments: `f` gets the
-/// [`Scalar`](crate::sem::Scalar) instructions, the output's lane count and the arguments'
-/// lanes (a non-float argument as its one lane), and gives the output lanes (`None`: no
-/// value).
-pub(super) fn sem_floats<'g, R: Real>(
+/// Evaluates a family written in [`crate::sem`]: `f` gets the
+/// [`Scalar`](crate::sem::Scalar) instructions, the output's lane count and the arguments
+/// (float lanes, integers, booleans), and gives the output lanes (`None`: no value).
+pub(super) fn sem_eval<'g, R: Real>(
     cx: &Cx<'_, 'g, R>,
-    f: impl FnOnce(&mut crate::sem::Scalar<R>, usize, &[&[R]]) -> Option<Vec<R>>,
+    f: impl FnOnce(
+        &mut crate::sem::Scalar<R>,
+        usize,
+        &crate::sem::Args<'_, crate::sem::Scalar<R>>,
+    ) -> Option<Vec<R>>,
 ) -> V<'g, R> {
-    let ones: Vec<[R; 1]> = cx.args.iter().map(|a| [a.x()]).collect();
-    let lanes: Vec<&[R]> = cx
+    use crate::sem::Arg;
+    let args: Vec<Arg<'_, crate::sem::Scalar<R>>> = cx
         .args
         .iter()
-        .zip(&ones)
-        .map(|(a, one)| match a {
-            V::F { .. } => a.lanes(),
-            _ => &one[..],
+        .map(|a| match a {
+            V::I(i) => Arg::I(*i),
+            V::B(b) => Arg::B(*b),
+            _ => Arg::F(a.lanes()),
         })
         .collect();
-    match f(&mut crate::sem::Scalar::default(), cx.n(), &lanes) {
+    let args = crate::sem::Args { args: &args };
+    match f(&mut crate::sem::Scalar::default(), cx.n(), &args) {
         Some(l) => V::f(&l),
         None => V::Null,
     }
