@@ -304,6 +304,19 @@ impl ClifSem<'_, '_, '_> {
             }
         }
     }
+
+    /// Calls entry `sym`, which writes `N` floats through a final out pointer (the frame's
+    /// result buffer), and reads them back.
+    fn call_out<const N: usize>(&mut self, sym: &str, args: &[Value]) -> [Value; N] {
+        let ptr = self.cx.module.target_config().pointer_type();
+        let out = self.cx.b.ins().stack_addr(ptr, self.cx.out_slot, 0);
+        let mut all = args.to_vec();
+        all.push(out);
+        if let Err(e) = self.cx.lib_call(sym, &all) {
+            self.error.get_or_insert(e);
+        }
+        core::array::from_fn(|k| self.cx.load_f32(out, k * 4))
+    }
 }
 
 impl crate::sem::Ops for ClifSem<'_, '_, '_> {
@@ -339,6 +352,15 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
     }
     fn atan2(&mut self, y: Value, x: Value) -> Value {
         self.call("mxr_atan2_f32", &[y, x])
+    }
+    fn pow(&mut self, x: Value, y: Value) -> Value {
+        self.call("mxr_pow_f32", &[x, y])
+    }
+    fn rgbtohsv(&mut self, c: [Value; 3]) -> [Value; 3] {
+        self.call_out("mxr_rgbtohsv_f32", &c)
+    }
+    fn hsvtorgb(&mut self, c: [Value; 3]) -> [Value; 3] {
+        self.call_out("mxr_hsvtorgb_f32", &c)
     }
     fn min(&mut self, a: Value, b: Value) -> Value {
         min_max(&mut self.cx.b, a, b, true)
@@ -1602,6 +1624,11 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
                 crate::sem::compositing::eval(o, op, n, a)
             });
         }
+        if crate::sem::adjust::OPS.contains(&op) && ty.lanes().is_some() {
+            return self.sem_eval(ty, args, name, |o, n, a| {
+                crate::sem::adjust::eval(o, op, n, a)
+            });
+        }
         if crate::sem::procedural::OPS.contains(&op) && ty.lanes().is_some() {
             return self.sem_eval(ty, args, name, |o, n, a| {
                 crate::sem::procedural::eval(o, op, n, a)
@@ -1843,84 +1870,6 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
                 };
                 Ok(Lanes::F(out.to_vec()))
             }
-            // saturate (adjust.rs): l = luminance(rgb, lumacoeffs) = c0 w0 + (c1 w1 + c2 w2);
-            // rgb lanes l (1 - amount) + c amount, alpha c3 + amount (c3 - c3).
-            Op::Saturate if args.len() == 3 && matches!(ty.lanes(), Some(3) | Some(4)) => {
-                let c = self.floats_of(args[0], name)?;
-                let amount = self.floats_of(args[1], name)?;
-                let w = self.floats_of(args[2], name)?;
-                let c: Vec<Value> = (0..ty.lanes().unwrap_or(3))
-                    .map(|k| self.lane(&c, k))
-                    .collect();
-                let w: Vec<Value> = (0..3).map(|k| self.lane(&w, k)).collect();
-                let a = self.lane(&amount, 0);
-                let b = &mut self.b;
-                let (p0, p1, p2) = (
-                    b.ins().fmul(c[0], w[0]),
-                    b.ins().fmul(c[1], w[1]),
-                    b.ins().fmul(c[2], w[2]),
-                );
-                let p12 = b.ins().fadd(p1, p2);
-                let l = b.ins().fadd(p0, p12);
-                let one = b.ins().f32const(1.0);
-                let out = c
-                    .iter()
-                    .enumerate()
-                    .map(|(k, &ck)| {
-                        if k < 3 {
-                            let om = b.ins().fsub(one, a);
-                            let x = b.ins().fmul(l, om);
-                            let y = b.ins().fmul(ck, a);
-                            b.ins().fadd(x, y)
-                        } else {
-                            let d = b.ins().fsub(ck, ck);
-                            let m = b.ins().fmul(a, d);
-                            b.ins().fadd(ck, m)
-                        }
-                    })
-                    .collect();
-                Ok(Lanes::F(out))
-            }
-            // contrast: (in - pivot) * amount + pivot.
-            Op::Contrast if ty.lanes().is_some() => {
-                self.map3(ty, args, name, |b, x, amount, pivot| {
-                    let d = b.ins().fsub(x, pivot);
-                    let m = b.ins().fmul(d, amount);
-                    b.ins().fadd(m, pivot)
-                })
-            }
-            // remap: outlow + safe_div((in - inlow) * (outhigh - outlow), inhigh - inlow).
-            Op::Remap if ty.lanes().is_some() && args.len() == 5 => {
-                self.map_lanes::<5>(ty, args, name, |b, [x, il, ih, ol, oh]| {
-                    let d = b.ins().fsub(x, il);
-                    let s = b.ins().fsub(oh, ol);
-                    let n = b.ins().fmul(d, s);
-                    let w = b.ins().fsub(ih, il);
-                    let q = safe_div(b, n, w);
-                    b.ins().fadd(ol, q)
-                })
-            }
-            Op::Smoothstep if ty.lanes().is_some() => self.map3(ty, args, name, |b, x, lo, hi| {
-                let zero = b.ins().f32const(0.0);
-                let one = b.ins().f32const(1.0);
-                let two = b.ins().f32const(2.0);
-                let three = b.ins().f32const(3.0);
-                let num = b.ins().fsub(x, lo);
-                let den = b.ins().fsub(hi, lo);
-                let q = b.ins().fdiv(num, den);
-                let gt1 = b.ins().fcmp(FloatCC::GreaterThan, q, one);
-                let t1 = b.ins().select(gt1, one, q);
-                let gt0 = b.ins().fcmp(FloatCC::GreaterThan, q, zero);
-                let t = b.ins().select(gt0, t1, zero);
-                let t2 = b.ins().fmul(two, t);
-                let c = b.ins().fsub(three, t2);
-                let tc = b.ins().fmul(t, c);
-                let r = b.ins().fmul(t, tc);
-                let le = b.ins().fcmp(FloatCC::LessThanOrEqual, x, lo);
-                let r = b.ins().select(le, zero, r);
-                let ge = b.ins().fcmp(FloatCC::GreaterThanOrEqual, x, hi);
-                b.ins().select(ge, one, r)
-            }),
             // power with OIIO safe_pow guards: y == 0 gives 1, then x == 0 or a negative x
             // with a non-integer y gives 0, else the runtime's pow.
             Op::Power if ty.lanes().is_some() => {

@@ -9,10 +9,12 @@
 //! same value because the functions have no side effects and no operation traps (a division
 //! by zero on the side not taken is an IEEE value, dropped by the select).
 //!
-//! Families written here: [`compositing`], [`procedural`] (ramps, splits, shapes). The
+//! Families written here: [`adjust`], [`compositing`], [`procedural`] (ramps, splits,
+//! shapes). The
 //! other families are still the interpreter's
 //! own code (`interp::ops`), which the JIT lowers natively or calls as a host kernel.
 
+pub mod adjust;
 pub mod compositing;
 pub mod procedural;
 
@@ -47,6 +49,12 @@ pub trait Ops {
     fn floor(&mut self, a: Self::F) -> Self::F;
     /// `atan2(y, x)` (the runtime's libm function, `Real::atan2`).
     fn atan2(&mut self, y: Self::F, x: Self::F) -> Self::F;
+    /// `x^y` (the runtime's libm function, `Real::powf`).
+    fn pow(&mut self, x: Self::F, y: Self::F) -> Self::F;
+    /// The runtime's `color::rgbtohsv`.
+    fn rgbtohsv(&mut self, c: [Self::F; 3]) -> [Self::F; 3];
+    /// The runtime's `color::hsvtorgb`.
+    fn hsvtorgb(&mut self, c: [Self::F; 3]) -> [Self::F; 3];
     /// GLSL `min` as llvmpipe computes it (IEEE minNum: the non-NaN operand).
     fn min(&mut self, a: Self::F, b: Self::F) -> Self::F;
     /// GLSL `max` as llvmpipe computes it (IEEE maxNum: the non-NaN operand).
@@ -186,6 +194,15 @@ impl<R: Real> Ops for Scalar<R> {
     }
     fn atan2(&mut self, y: R, x: R) -> R {
         y.atan2(x)
+    }
+    fn pow(&mut self, x: R, y: R) -> R {
+        x.powf(y)
+    }
+    fn rgbtohsv(&mut self, c: [R; 3]) -> [R; 3] {
+        mxjit_runtime::color::rgbtohsv(c)
+    }
+    fn hsvtorgb(&mut self, c: [R; 3]) -> [R; 3] {
+        mxjit_runtime::color::hsvtorgb(c)
     }
     fn min(&mut self, a: R, b: R) -> R {
         glsl_min(a, b)
@@ -339,4 +356,41 @@ pub fn safe_atan2<O: Ops>(o: &mut O, y: O::F, x: O::F) -> O::F {
     let x0 = o.eq(x, zero);
     let both = o.and(y0, x0);
     o.select(both, zero, a)
+}
+
+/// GLSL `sign`: -1, 0 or 1; NaN (and -0) give +0, as the reference computes it.
+pub fn sign<O: Ops>(o: &mut O, x: O::F) -> O::F {
+    let (zero, one, minus1) = (o.c(0.0), o.c(1.0), o.c(-1.0));
+    let neg = o.lt(x, zero);
+    let r = o.select(neg, minus1, zero);
+    let pos = o.gt(x, zero);
+    o.select(pos, one, r)
+}
+
+/// `pow` with OIIO's `safe_pow` guards: `y == 0` gives 1, then `x == 0` gives 0, then
+/// `x < 0` with a non-integer `y` gives 0; otherwise IEEE `pow`.
+pub fn safe_pow<O: Ops>(o: &mut O, x: O::F, y: O::F) -> O::F {
+    let (zero, one) = (o.c(0.0), o.c(1.0));
+    let p = o.pow(x, y);
+    let xneg = o.lt(x, zero);
+    let fy = o.floor(y);
+    let yint = o.eq(fy, y);
+    let ynonint = o.not(yint);
+    let bad = o.and(xneg, ynonint);
+    let r = o.select(bad, zero, p);
+    let x0 = o.eq(x, zero);
+    let r = o.select(x0, zero, r);
+    let y0 = o.eq(y, zero);
+    o.select(y0, one, r)
+}
+
+/// GLSL `mix(x, y, a)` in Mesa's strict lowering, `x * (1 - a) + y * a`, which llvmpipe
+/// uses when several lanes share both `x` and `a` (checked bit for bit against the
+/// reference).
+pub fn mix_strict<O: Ops>(o: &mut O, x: O::F, y: O::F, a: O::F) -> O::F {
+    let one = o.c(1.0);
+    let k = o.sub(one, a);
+    let xk = o.mul(x, k);
+    let ya = o.mul(y, a);
+    o.add(xk, ya)
 }

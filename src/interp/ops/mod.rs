@@ -100,12 +100,6 @@ pub(super) fn sem_eval<'g, R: Real>(
     }
 }
 
-/// GLSL `mix(x, y, a)` as llvmpipe evaluates it: `x + a * (y - x)` (checked bit for bit
-/// against the reference; the strict form some nodegraphs need is in adjust.rs).
-pub(super) fn mix<R: Real>(x: R, y: R, a: R) -> R {
-    x + a * (y - x)
-}
-
 /// The larger of `m` and `|x|` (NaN `x` ignored).
 pub(super) fn max_abs<R: Real>(m: R, x: R) -> R {
     if x.abs() > m {
