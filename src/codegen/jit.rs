@@ -329,6 +329,9 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
     fn ic(&mut self, x: i32) -> Value {
         self.cx.b.ins().iconst(types::I32, x as i64)
     }
+    fn known_int(&self, a: Value) -> Option<i32> {
+        known_i32(&self.cx.b, a)
+    }
     fn add(&mut self, a: Value, b: Value) -> Value {
         self.cx.b.ins().fadd(a, b)
     }
@@ -396,6 +399,15 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
     }
     fn ige(&mut self, a: Value, b: Value) -> Value {
         self.cx.b.ins().icmp(IntCC::SignedGreaterThanOrEqual, a, b)
+    }
+    fn to_float(&mut self, a: Value) -> Value {
+        self.cx.b.ins().fcvt_from_sint(types::F32, a)
+    }
+    fn to_int(&mut self, a: Value) -> Value {
+        self.cx.b.ins().fcvt_to_sint_sat(types::I32, a)
+    }
+    fn iselect(&mut self, c: Value, a: Value, b: Value) -> Value {
+        self.cx.b.ins().select(c, a, b)
     }
     fn and(&mut self, a: Value, b: Value) -> Value {
         self.cx.b.ins().band(a, b)
@@ -1161,10 +1173,6 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
             ty: ty.clone(),
             output,
             args: layout,
-            tys: args
-                .iter()
-                .map(|a| self.graph.nodes[a.0 as usize].ty.clone())
-                .collect(),
             arg_words: off,
             result: Kind::of_result(ty),
             tex,
@@ -1397,16 +1405,15 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
         ty: &Type,
         args: &[Handle],
         name: &str,
+        output: u32,
         f: impl for<'x> FnOnce(
             &mut ClifSem<'x, 'a, 'b>,
             usize,
             &crate::sem::Args<'_, ClifSem<'x, 'a, 'b>>,
-        ) -> Option<Vec<Value>>,
+        ) -> Option<crate::sem::Val<ClifSem<'x, 'a, 'b>>>,
     ) -> Result<Lanes, CodegenError> {
-        use crate::sem::Arg;
-        let n = ty
-            .lanes()
-            .ok_or_else(|| err(format!("{name}: output type {ty} is not compiled yet")))?;
+        use crate::sem::{Arg, Val};
+        let n = ty.lanes().unwrap_or(1);
         let vals: Vec<Lanes> = args.iter().map(|a| self.arg(*a).clone()).collect();
         let mut o = ClifSem {
             cx: self,
@@ -1425,12 +1432,23 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
                 }
             });
         }
-        let out = f(&mut o, n, &crate::sem::Args { args: &sem_args });
+        let out = f(
+            &mut o,
+            n,
+            &crate::sem::Args {
+                args: &sem_args,
+                output,
+            },
+        );
         if let Some(e) = o.error {
             return Err(e);
         }
-        out.map(Lanes::F)
-            .ok_or_else(|| err(format!("{name}: no value")))
+        match out {
+            Some(Val::F(l)) => Ok(Lanes::F(l)),
+            Some(Val::I(i)) => Ok(Lanes::I(i)),
+            Some(Val::B(b)) => Ok(Lanes::B(b)),
+            None => Err(err(format!("{name}: no value"))),
+        }
     }
 
     fn map1(
@@ -1620,18 +1638,30 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
             )));
         }
         if crate::sem::compositing::OPS.contains(&op) && ty.lanes().is_some() {
-            return self.sem_eval(ty, args, name, |o, n, a| {
-                crate::sem::compositing::eval(o, op, n, a)
+            return self.sem_eval(ty, args, name, output, |o, n, a| {
+                crate::sem::compositing::eval(o, op, n, a).map(crate::sem::Val::F)
+            });
+        }
+        if crate::sem::channel::OPS.contains(&op)
+            && !(op == Op::Convert && *ty == Type::SurfaceShader)
+        {
+            return self.sem_eval(ty, args, name, output, |o, _, a| {
+                crate::sem::channel::eval(o, op, ty, a)
+            });
+        }
+        if crate::sem::math::OPS.contains(&op) && ty.lanes().is_some() {
+            return self.sem_eval(ty, args, name, output, |o, n, a| {
+                crate::sem::math::eval(o, op, n, a).map(crate::sem::Val::F)
             });
         }
         if crate::sem::adjust::OPS.contains(&op) && ty.lanes().is_some() {
-            return self.sem_eval(ty, args, name, |o, n, a| {
-                crate::sem::adjust::eval(o, op, n, a)
+            return self.sem_eval(ty, args, name, output, |o, n, a| {
+                crate::sem::adjust::eval(o, op, n, a).map(crate::sem::Val::F)
             });
         }
         if crate::sem::procedural::OPS.contains(&op) && ty.lanes().is_some() {
-            return self.sem_eval(ty, args, name, |o, n, a| {
-                crate::sem::procedural::eval(o, op, n, a)
+            return self.sem_eval(ty, args, name, output, |o, n, a| {
+                crate::sem::procedural::eval(o, op, n, a).map(crate::sem::Val::F)
             });
         }
         match op {
@@ -1665,12 +1695,6 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
             Op::Invert if ty.lanes().is_some() => {
                 self.map2(ty, args, name, |b, x, amount| b.ins().fsub(amount, x))
             }
-            Op::Separate2 | Op::Separate3 | Op::Separate4 => match self.arg(args[0]) {
-                Lanes::F(l) if (output as usize) < l.len() => {
-                    Ok(Lanes::F(vec![l[output as usize]]))
-                }
-                _ => Err(err(format!("{name}: separate of a non-float"))),
-            },
             // docs/semantics.md: sqrt of a negative gives 0.
             Op::Sqrt if ty.lanes().is_some() => self.map1(ty, args, name, |b, x| {
                 let zero = b.ins().f32const(0.0);
@@ -1926,31 +1950,6 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
                     min_max(b, m, hi, true)
                 }
             }),
-            // Float-to-float conversions: a scalar broadcasts; otherwise leading channels are
-            // kept and missing ones are 0, except the fourth, which is 1.
-            Op::Convert
-                if ty.lanes().is_some() && !matches!(ty, Type::Matrix33 | Type::Matrix44) =>
-            {
-                let Lanes::F(src) = self.arg(args[0]).clone() else {
-                    return Err(err(format!(
-                        "{name}: convert of a non-float is not compiled yet"
-                    )));
-                };
-                let n = ty.lanes().unwrap_or(1);
-                let mut out = Vec::with_capacity(n);
-                for k in 0..n {
-                    out.push(if src.len() <= 1 {
-                        src[0]
-                    } else if k < src.len() {
-                        src[k]
-                    } else if k == 3 {
-                        self.f32const(1.0)
-                    } else {
-                        self.f32const(0.0)
-                    });
-                }
-                Ok(Lanes::F(out))
-            }
             Op::DotProduct => {
                 let (a, c) = (self.vector(args[0], name)?, self.vector(args[1], name)?);
                 Ok(Lanes::F(vec![self.dot(&a, &c)]))
@@ -2175,34 +2174,6 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
                     variant
                 };
                 self.node_entry(&format!("mxr_{cat}_{variant}_f32"), args, &recipe, n)
-            }
-            // Extract with a constant index (it is uniform); out of range gives 0.
-            Op::Extract if ty.lanes() == Some(1) => {
-                let idx = match &self.graph.nodes[args[1].0 as usize].expr {
-                    Expr::Const(MxValue::Integer(i)) => *i,
-                    _ => {
-                        return Err(err(format!(
-                            "{name}: extract with a run-time index is not compiled yet"
-                        )))
-                    }
-                };
-                match self.arg(args[0]).clone() {
-                    Lanes::F(l) => Ok(Lanes::F(vec![match usize::try_from(idx) {
-                        Ok(i) if i < l.len() => l[i],
-                        _ => self.f32const(0.0),
-                    }])),
-                    _ => Err(err(format!("{name}: extract of a non-float"))),
-                }
-            }
-            Op::Combine2 | Op::Combine3 | Op::Combine4 => {
-                let mut out = vec![];
-                for a in args {
-                    match self.arg(*a) {
-                        Lanes::F(l) => out.extend_from_slice(l),
-                        _ => return Err(err(format!("{name}: combine of a non-float"))),
-                    }
-                }
-                Ok(Lanes::F(out))
             }
             _ => Err(err(format!(
                 "{name}: {} ({ty}) is not compiled yet",

@@ -72,7 +72,6 @@ pub(super) struct KernelNode {
     pub(super) output: u32,
     /// Argument layouts, each at a word offset of the argument buffer.
     pub(super) args: Vec<(Kind, usize)>,
-    pub(super) tys: Vec<Type>,
     /// Words of the argument buffer the layouts cover.
     pub(super) arg_words: usize,
     /// The result's layout (`Kind::of_result(ty)`).
@@ -146,21 +145,13 @@ pub(super) unsafe extern "C" fn kernel_f32(
     let words = unsafe { std::slice::from_raw_parts(args, node.arg_words) };
     let n = node.args.len().min(MAX_ARGS);
     let mut vals = [const { MaybeUninit::<V<'_, f32>>::uninit() }; MAX_ARGS];
-    let mut tys = [const { MaybeUninit::<&Type>::uninit() }; MAX_ARGS];
     for (i, (kind, off)) in node.args.iter().take(n).enumerate() {
         vals[i].write(read(kind, &words[*off..]));
-        tys[i].write(&node.tys[i]);
     }
     // SAFETY: the first `n` elements were written above; `MaybeUninit<T>` has `T`'s layout.
-    let (vals, tys) = unsafe {
-        (
-            std::slice::from_raw_parts(vals.as_ptr() as *const V<'_, f32>, n),
-            std::slice::from_raw_parts(tys.as_ptr() as *const &Type, n),
-        )
-    };
+    let vals = unsafe { std::slice::from_raw_parts(vals.as_ptr() as *const V<'_, f32>, n) };
     let cx = Cx {
         args: vals,
-        tys,
         ty: &node.ty,
         output: node.output,
         ctx,

@@ -21,7 +21,6 @@ pub struct Interp<'g, R: Real> {
     slots: Vec<V<'g, R>>,
     params: Vec<V<'g, R>>,
     args: Vec<V<'g, R>>,
-    tys: Vec<&'g Type>,
     textures: crate::texture::Bindings,
 }
 
@@ -83,7 +82,6 @@ impl<'g, R: Real> Interp<'g, R> {
             slots,
             params,
             args: Vec::with_capacity(32),
-            tys: Vec::with_capacity(32),
             textures,
         })
     }
@@ -122,14 +120,11 @@ impl<'g, R: Real> Interp<'g, R> {
                 } => {
                     // Reused buffers: no allocation per node once they have grown.
                     self.args.clear();
-                    self.tys.clear();
                     for h in args {
                         self.args.push(self.slots[h.0 as usize]);
-                        self.tys.push(&g.nodes[h.0 as usize].ty);
                     }
                     let cx = ops::Cx {
                         args: &self.args,
-                        tys: &self.tys,
                         ty: &n.ty,
                         output: *output,
                         ctx,

@@ -116,7 +116,6 @@ fn evaluate(op: Op, output: u32, ty: &Type, args: &[Handle], g: &Graph) -> Optio
         return None;
     }
     let mut vals: Vec<V<'_, f32>> = Vec::with_capacity(args.len());
-    let mut tys: Vec<&Type> = Vec::with_capacity(args.len());
     for a in args {
         let v = konst(g, *a)?;
         if matches!(
@@ -126,12 +125,10 @@ fn evaluate(op: Op, output: u32, ty: &Type, args: &[Handle], g: &Graph) -> Optio
             return None;
         }
         vals.push(V::from_value(v));
-        tys.push(&g.node(*a).ty);
     }
     let ctx = mxjit_runtime::ShadingContext::default();
     let cx = ops::Cx {
         args: &vals,
-        tys: &tys,
         ty,
         output,
         ctx: &ctx,

@@ -9,13 +9,15 @@
 //! same value because the functions have no side effects and no operation traps (a division
 //! by zero on the side not taken is an IEEE value, dropped by the select).
 //!
-//! Families written here: [`adjust`], [`compositing`], [`procedural`] (ramps, splits,
-//! shapes). The
+//! Families written here: [`adjust`], [`channel`] (but the surface shader converts),
+//! [`compositing`], [`procedural`] (ramps, splits, shapes) and four nodes of [`math`]. The
 //! other families are still the interpreter's
 //! own code (`interp::ops`), which the JIT lowers natively or calls as a host kernel.
 
 pub mod adjust;
+pub mod channel;
 pub mod compositing;
+pub mod math;
 pub mod procedural;
 
 use mxjit_runtime::real::{glsl_max, glsl_min};
@@ -33,6 +35,10 @@ pub trait Ops {
     fn c(&mut self, x: f64) -> Self::F;
     /// An integer constant.
     fn ic(&mut self, x: i32) -> Self::I;
+    /// The value of `a` when it is known now (always in the interpreter; a constant in
+    /// codegen): lets a function pick a lane at compile time instead of selecting among
+    /// all, with the same result.
+    fn known_int(&self, a: Self::I) -> Option<i32>;
     /// a + b.
     fn add(&mut self, a: Self::F, b: Self::F) -> Self::F;
     /// a - b.
@@ -77,6 +83,12 @@ pub trait Ops {
     fn ilt(&mut self, a: Self::I, b: Self::I) -> Self::B;
     /// Integer a >= b (signed).
     fn ige(&mut self, a: Self::I, b: Self::I) -> Self::B;
+    /// The integer as a float (rounded to nearest).
+    fn to_float(&mut self, a: Self::I) -> Self::F;
+    /// The float as an integer: towards zero, saturating, NaN giving 0 (Rust's `as`).
+    fn to_int(&mut self, a: Self::F) -> Self::I;
+    /// `c ? a : b` of integers.
+    fn iselect(&mut self, c: Self::B, a: Self::I, b: Self::I) -> Self::I;
     /// Both.
     fn and(&mut self, a: Self::B, b: Self::B) -> Self::B;
     /// Not.
@@ -120,6 +132,18 @@ impl<'a, O: Ops> Arg<'a, O> {
 pub struct Args<'a, O: Ops> {
     /// The arguments.
     pub args: &'a [Arg<'a, O>],
+    /// Which output of a multi-output node is wanted.
+    pub output: u32,
+}
+
+/// A node's value: float lanes, an integer or a boolean.
+pub enum Val<O: Ops> {
+    /// Float lanes.
+    F(Vec<O::F>),
+    /// An integer.
+    I(O::I),
+    /// A boolean.
+    B(O::B),
 }
 
 impl<'a, O: Ops> Args<'a, O> {
@@ -142,6 +166,18 @@ impl<'a, O: Ops> Args<'a, O> {
             Arg::I(v) => Some(*v),
             _ => None,
         }
+    }
+    /// Argument `i` as a float (an integer converted, a boolean as 1 or 0, lane 0 of
+    /// lanes), as MaterialX's conversions read a scalar.
+    pub fn scalar(&self, o: &mut O, i: usize) -> Option<O::F> {
+        Some(match self.args.get(i)? {
+            Arg::F(l) => *l.first()?,
+            Arg::I(v) => o.to_float(*v),
+            Arg::B(b) => {
+                let (one, zero) = (o.c(1.0), o.c(0.0));
+                o.select(*b, one, zero)
+            }
+        })
     }
     /// Boolean argument `i`.
     pub fn bool(&self, i: usize) -> Option<O::B> {
@@ -170,6 +206,9 @@ impl<R: Real> Ops for Scalar<R> {
     }
     fn ic(&mut self, x: i32) -> i32 {
         x
+    }
+    fn known_int(&self, a: i32) -> Option<i32> {
+        Some(a)
     }
     fn add(&mut self, a: R, b: R) -> R {
         a + b
@@ -236,6 +275,19 @@ impl<R: Real> Ops for Scalar<R> {
     }
     fn ige(&mut self, a: i32, b: i32) -> bool {
         a >= b
+    }
+    fn to_float(&mut self, a: i32) -> R {
+        R::from_i32(a)
+    }
+    fn to_int(&mut self, a: R) -> i32 {
+        a.to_i32_sat()
+    }
+    fn iselect(&mut self, c: bool, a: i32, b: i32) -> i32 {
+        if c {
+            a
+        } else {
+            b
+        }
     }
     fn and(&mut self, a: bool, b: bool) -> bool {
         a && b
@@ -393,4 +445,13 @@ pub fn mix_strict<O: Ops>(o: &mut O, x: O::F, y: O::F, a: O::F) -> O::F {
     let xk = o.mul(x, k);
     let ya = o.mul(y, a);
     o.add(xk, ya)
+}
+
+/// GLSL `mod(a, b) = a - b * floor(a / b)` with the division of [`safe_div`]: `mod(a, 0) = a`
+/// (OSL's `mod`; the math family's `modulo`).
+pub fn fmod_safe<O: Ops>(o: &mut O, a: O::F, b: O::F) -> O::F {
+    let q = safe_div(o, a, b);
+    let f = o.floor(q);
+    let p = o.mul(b, f);
+    o.sub(a, p)
 }

@@ -11,5 +11,7 @@ pub(super) const OPS: &[Op] = crate::sem::adjust::OPS;
 
 /// Evaluates one of [`OPS`].
 pub(super) fn eval<'g, R: Real>(op: Op, cx: &Cx<'_, 'g, R>) -> V<'g, R> {
-    super::sem_eval(cx, |o, n, args| crate::sem::adjust::eval(o, op, n, args))
+    super::sem_eval(cx, |o, n, args| {
+        crate::sem::adjust::eval(o, op, n, args).map(crate::sem::Val::F)
+    })
 }

@@ -19,7 +19,7 @@ pub(super) fn eval<'g, R: Real>(op: Op, cx: &Cx<'_, 'g, R>) -> V<'g, R> {
         return mix_shader(cx);
     }
     super::sem_eval(cx, |o, n, args| {
-        crate::sem::compositing::eval(o, op, n, args)
+        crate::sem::compositing::eval(o, op, n, args).map(crate::sem::Val::F)
     })
 }
 

@@ -49,6 +49,11 @@ pub(super) const OPS: &[Op] = &[
 
 /// Evaluates one of [`OPS`].
 pub(super) fn eval<'g, R: Real>(op: Op, cx: &Cx<'_, 'g, R>) -> V<'g, R> {
+    if crate::sem::math::OPS.contains(&op) {
+        return super::sem_eval(cx, |o, n, args| {
+            crate::sem::math::eval(o, op, n, args).map(crate::sem::Val::F)
+        });
+    }
     let int2 = |f: fn(i32, i32) -> i32| match (cx.a(0), cx.a(1)) {
         (V::I(a), V::I(b)) => V::I(f(*a, *b)),
         _ => V::Null,
@@ -80,7 +85,6 @@ pub(super) fn eval<'g, R: Real>(op: Op, cx: &Cx<'_, 'g, R>) -> V<'g, R> {
         Op::Round => rounding(cx, glsl_round),
         Op::Power => cx.map2(safe_pow),
         // NG_safepower: sign(in1) * power(absval(in1), in2).
-        Op::SafePower => cx.map2(|a, b| sign(a) * safe_pow(a.abs(), b)),
         Op::Sin => cx.map1(R::sin),
         Op::Cos => cx.map1(R::cos),
         Op::Tan => cx.map1(R::tan),
@@ -97,11 +101,8 @@ pub(super) fn eval<'g, R: Real>(op: Op, cx: &Cx<'_, 'g, R>) -> V<'g, R> {
         Op::Ln => cx.map1(safe_ln),
         Op::Exp => cx.map1(R::exp),
         Op::Clamp => cx.map3(glsl_clamp),
-        Op::TriangleWave => cx.map1(trianglewave),
         Op::Min => cx.map2(glsl_min),
         Op::Max => cx.map2(glsl_max),
-        Op::MinComponent => V::scalar(fold_components(cx.a(0).lanes(), glsl_min)),
-        Op::MaxComponent => V::scalar(fold_components(cx.a(0).lanes(), glsl_max)),
         Op::Dot => *cx.a(0),
         _ => V::Null,
     }
@@ -174,24 +175,6 @@ fn safe_ln<R: Real>(x: R) -> R {
         R::lit(f32::MIN_POSITIVE as f64).ln()
     } else {
         x.ln()
-    }
-}
-
-/// NG_trianglewave_float: `0.5 - |mod(|x|, 1) - 0.5|`.
-fn trianglewave<R: Real>(x: R) -> R {
-    let m = modulo(x.abs(), R::ONE);
-    R::HALF - (m - R::HALF).abs()
-}
-
-/// NG_mincomponent/NG_maxcomponent: `f(x, y)` for 2 lanes, `f(f(x, y), z)` for 3,
-/// `f(f(x, y), f(z, w))` for 4.
-fn fold_components<R: Real>(l: &[R], f: fn(R, R) -> R) -> R {
-    match *l {
-        [x] => x,
-        [x, y] => f(x, y),
-        [x, y, z] => f(f(x, y), z),
-        [x, y, z, w] => f(f(x, y), f(z, w)),
-        _ => R::ZERO,
     }
 }
 

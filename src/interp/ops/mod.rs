@@ -25,8 +25,6 @@ use crate::types::Type;
 pub(crate) struct Cx<'a, 'g, R: Real> {
     /// Arguments in nodedef input order.
     pub args: &'a [V<'g, R>],
-    /// Their IR types.
-    pub tys: &'a [&'a Type],
     /// The output type.
     pub ty: &'a Type,
     /// Which output of a multi-output node.
@@ -74,14 +72,14 @@ impl<'a, 'g, R: Real> Cx<'a, 'g, R> {
 
 /// Evaluates a family written in [`crate::sem`]: `f` gets the
 /// [`Scalar`](crate::sem::Scalar) instructions, the output's lane count and the arguments
-/// (float lanes, integers, booleans), and gives the output lanes (`None`: no value).
+/// (float lanes, integers, booleans), and gives the output (`None`: no value).
 pub(super) fn sem_eval<'g, R: Real>(
     cx: &Cx<'_, 'g, R>,
     f: impl FnOnce(
         &mut crate::sem::Scalar<R>,
         usize,
         &crate::sem::Args<'_, crate::sem::Scalar<R>>,
-    ) -> Option<Vec<R>>,
+    ) -> Option<crate::sem::Val<crate::sem::Scalar<R>>>,
 ) -> V<'g, R> {
     use crate::sem::Arg;
     let args: Vec<Arg<'_, crate::sem::Scalar<R>>> = cx
@@ -93,9 +91,14 @@ pub(super) fn sem_eval<'g, R: Real>(
             _ => Arg::F(a.lanes()),
         })
         .collect();
-    let args = crate::sem::Args { args: &args };
+    let args = crate::sem::Args {
+        args: &args,
+        output: cx.output,
+    };
     match f(&mut crate::sem::Scalar::default(), cx.n(), &args) {
-        Some(l) => V::f(&l),
+        Some(crate::sem::Val::F(l)) => V::f(&l),
+        Some(crate::sem::Val::I(i)) => V::I(i),
+        Some(crate::sem::Val::B(b)) => V::B(b),
         None => V::Null,
     }
 }

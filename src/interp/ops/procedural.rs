@@ -65,7 +65,7 @@ pub(super) const OPS: &[Op] = &[
 pub(super) fn eval<'g, R: Real>(op: Op, cx: &Cx<'_, 'g, R>) -> V<'g, R> {
     if crate::sem::procedural::OPS.contains(&op) {
         return super::sem_eval(cx, |o, n, args| {
-            crate::sem::procedural::eval(o, op, n, args)
+            crate::sem::procedural::eval(o, op, n, args).map(crate::sem::Val::F)
         });
     }
     let a = Args(cx);
@@ -290,10 +290,8 @@ mod tests {
     use super::*;
 
     fn run(op: Op, args: &[V<'static, f32>], ty: &Type, ctx: &ShadingContext) -> V<'static, f32> {
-        let tys: Vec<&Type> = args.iter().map(|_| &Type::Float).collect();
         let cx = Cx {
             args,
-            tys: &tys,
             ty,
             output: 0,
             ctx,
