@@ -29,18 +29,19 @@ enum Lanes {
     Null,
 }
 
-/// One argument of a runtime node entry: lane `i` of float argument `k`, or integer
-/// argument `k`.
+/// One argument of a runtime node entry: lane `i` of float argument `k`, integer argument
+/// `k`, or boolean argument `k` (passed as an i32 0 or 1).
 #[derive(Clone, Copy, Debug)]
 enum Arg {
     F(usize, usize),
     I(usize),
+    B(usize),
 }
 
 impl Arg {
     fn index(&self) -> usize {
         match self {
-            Arg::F(k, _) | Arg::I(k) => *k,
+            Arg::F(k, _) | Arg::I(k) | Arg::B(k) => *k,
         }
     }
 }
@@ -1498,6 +1499,7 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
                     self.lane(&Lanes::F(l), *i)
                 }
                 (Arg::I(_), Lanes::I(v)) => v,
+                (Arg::B(_), Lanes::B(v)) => self.b.ins().uextend(types::I32, v),
                 _ => return Err(err(format!("{sym}: unexpected argument kinds"))),
             });
         }
@@ -2174,6 +2176,48 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
                     variant
                 };
                 self.node_entry(&format!("mxr_{cat}_{variant}_f32"), args, &recipe, n)
+            }
+            // randomfloat, randomcolor and unifiednoise call the runtime's node entries too
+            // (the functions the interpreter calls), with the input's kind choosing the
+            // float or integer entry.
+            Op::RandomFloat | Op::RandomColor => {
+                let input = match self.arg(args[0]) {
+                    Lanes::I(_) => ("integer", Arg::I(0)),
+                    _ => ("float", Arg::F(0, 0)),
+                };
+                let (cat, rest, n) = if op == Op::RandomFloat {
+                    (
+                        "randomfloat",
+                        vec![Arg::F(1, 0), Arg::F(2, 0), Arg::I(3)],
+                        1,
+                    )
+                } else {
+                    let mut r: Vec<Arg> = (1..=6).map(|k| Arg::F(k, 0)).collect();
+                    r.push(Arg::I(7));
+                    ("randomcolor", r, 3)
+                };
+                let mut recipe = vec![input.1];
+                recipe.extend(rest);
+                self.node_entry(&format!("mxr_{cat}_{}_f32", input.0), args, &recipe, n)
+            }
+            Op::UnifiedNoise2d | Op::UnifiedNoise3d => {
+                let d = if op == Op::UnifiedNoise2d { 2 } else { 3 };
+                let mut recipe = vec![];
+                for k in 0..3 {
+                    recipe.extend((0..d).map(|i| Arg::F(k, i)));
+                }
+                recipe.extend([
+                    Arg::F(3, 0),
+                    Arg::F(4, 0),
+                    Arg::F(5, 0),
+                    Arg::B(6),
+                    Arg::I(7),
+                    Arg::F(8, 0),
+                    Arg::F(9, 0),
+                    Arg::I(10),
+                    Arg::I(11),
+                ]);
+                self.node_entry(&format!("mxr_unifiednoise{d}d_f32"), args, &recipe, 1)
             }
             _ => Err(err(format!(
                 "{name}: {} ({ty}) is not compiled yet",
