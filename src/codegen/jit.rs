@@ -1445,7 +1445,7 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
             return Err(e);
         }
         match out {
-            Some(Val::F(l)) => Ok(Lanes::F(l)),
+            Some(Val::F(l)) => Ok(Lanes::F(l.into_vec())),
             Some(Val::I(i)) => Ok(Lanes::I(i)),
             Some(Val::B(b)) => Ok(Lanes::B(b)),
             None => Err(err(format!("{name}: no value"))),

@@ -8,7 +8,7 @@
 //! (`mxjit_runtime::color`, shared with randomcolor). Degenerate inputs are in
 //! docs/semantics.md.
 
-use super::{clamp, mix, mix_strict, safe_div, safe_pow, saturate, sign, Args, Ops};
+use super::{clamp, mix, mix_strict, safe_div, safe_pow, saturate, sign, Args, Lanes, Ops};
 use crate::ops::Op;
 
 /// The ops of this family.
@@ -30,14 +30,14 @@ const LUMA_DEFAULT: [f64; 3] = [0.2722287, 0.6740818, 0.0536895];
 
 /// Evaluates `op` of [`OPS`], giving `n` output lanes; `None` for an op of another family
 /// or an argument of the wrong kind.
-pub fn eval<O: Ops>(o: &mut O, op: Op, n: usize, a: &Args<'_, O>) -> Option<Vec<O::F>> {
+pub fn eval<O: Ops>(o: &mut O, op: Op, n: usize, a: &Args<'_, O>) -> Option<Lanes<O>> {
     let rgb = |i: usize| a.v::<3>(i);
     // `c` (color3) or `(c, alpha)` (color4), by the output's lane count.
-    let finish = |c: [O::F; 3], alpha: O::F| -> Vec<O::F> {
+    let finish = |c: [O::F; 3], alpha: O::F| -> Lanes<O> {
         if n == 4 {
-            vec![c[0], c[1], c[2], alpha]
+            smallvec::smallvec![c[0], c[1], c[2], alpha]
         } else {
-            c.to_vec()
+            c.into_iter().collect()
         }
     };
     // The alpha of a color4 input (unused for color3).
@@ -45,7 +45,7 @@ pub fn eval<O: Ops>(o: &mut O, op: Op, n: usize, a: &Args<'_, O>) -> Option<Vec<
     Some(match op {
         Op::Contrast => (0..n)
             .map(|k| Some(contrast(o, a.x(0, k)?, a.x(1, k)?, a.x(2, k)?)))
-            .collect::<Option<_>>()?,
+            .collect::<Option<Lanes<O>>>()?,
         Op::Remap => (0..n)
             .map(|k| {
                 let r = Remap {
@@ -56,7 +56,7 @@ pub fn eval<O: Ops>(o: &mut O, op: Op, n: usize, a: &Args<'_, O>) -> Option<Vec<
                 };
                 Some(remap(o, a.x(0, k)?, &r))
             })
-            .collect::<Option<_>>()?,
+            .collect::<Option<Lanes<O>>>()?,
         Op::Range => {
             let doclamp = a.bool(6)?;
             (0..n)
@@ -75,11 +75,11 @@ pub fn eval<O: Ops>(o: &mut O, op: Op, n: usize, a: &Args<'_, O>) -> Option<Vec<
                     let c = clamp(o, r, a.x(4, k)?, a.x(5, k)?);
                     Some(o.select(doclamp, c, r))
                 })
-                .collect::<Option<_>>()?
+                .collect::<Option<Lanes<O>>>()?
         }
         Op::Smoothstep => (0..n)
             .map(|k| Some(mx_smoothstep(o, a.x(0, k)?, a.x(1, k)?, a.x(2, k)?)))
-            .collect::<Option<_>>()?,
+            .collect::<Option<Lanes<O>>>()?,
         Op::Luminance => {
             let l = luminance(o, rgb(0)?, rgb(1)?);
             finish([l, l, l], alpha(0)?)

@@ -7,7 +7,7 @@
 //! surfaceshader variants (`surface_unlit` of the colour) are the interpreter's
 //! (`interp::ops::channel`). Degenerate inputs are in docs/semantics.md.
 
-use super::{Arg, Args, Ops, Val};
+use super::{Arg, Args, Lanes, Ops, Val};
 use crate::ops::Op;
 use crate::types::Type;
 
@@ -64,7 +64,7 @@ pub fn eval<O: Ops>(o: &mut O, op: Op, ty: &Type, a: &Args<'_, O>) -> Option<Val
         }
         Op::Convert => match ty {
             // float(bool), float(int).
-            Type::Float => vec![a.scalar(o, 0)?],
+            Type::Float => smallvec::smallvec![a.scalar(o, 0)?],
             // NG_convert_boolean_integer: ifequal(in, true) ? 1 : 0.
             Type::Integer => {
                 return Some(Val::I(match a.args.first()? {
@@ -97,7 +97,7 @@ pub fn eval<O: Ops>(o: &mut O, op: Op, ty: &Type, a: &Args<'_, O>) -> Option<Val
         Op::Combine2 | Op::Combine3 | Op::Combine4 => {
             // The lanes of the inputs in order (combine2_color4CF, _vector4VF, _vector4VV
             // concatenate a color3/vector3/vector2 with the rest).
-            let mut out = vec![];
+            let mut out = smallvec::smallvec![];
             for i in 0..a.args.len() {
                 out.extend_from_slice(lanes(i)?);
             }
@@ -106,7 +106,7 @@ pub fn eval<O: Ops>(o: &mut O, op: Op, ty: &Type, a: &Args<'_, O>) -> Option<Val
         }
         Op::Separate2 | Op::Separate3 | Op::Separate4 => {
             let v = lanes(0)?;
-            vec![match v.get(a.output as usize) {
+            smallvec::smallvec![match v.get(a.output as usize) {
                 Some(x) => *x,
                 None => o.c(0.0),
             }]
@@ -118,12 +118,12 @@ pub fn eval<O: Ops>(o: &mut O, op: Op, ty: &Type, a: &Args<'_, O>) -> Option<Val
 /// The reference conversion of argument 0 to `n` channels: a scalar (float, integer,
 /// boolean) broadcasts; otherwise leading channels are kept and missing ones are 0, except
 /// the fourth, which is 1.
-fn widen<O: Ops>(o: &mut O, a: &Args<'_, O>, n: usize) -> Option<Vec<O::F>> {
+fn widen<O: Ops>(o: &mut O, a: &Args<'_, O>, n: usize) -> Option<Lanes<O>> {
     let src: &[O::F] = match a.args.first()? {
         Arg::F(l) if l.len() > 1 => l,
         _ => {
             let x = a.scalar(o, 0)?;
-            return Some(vec![x; n]);
+            return Some(smallvec::smallvec![x; n]);
         }
     };
     let (zero, one) = (o.c(0.0), o.c(1.0));

@@ -5,7 +5,7 @@
 //! Formulas are the reference's inline GLSL and `mx_*.glsl` files in their operation order;
 //! overlay is its reference nodegraph. Degenerate inputs are in docs/semantics.md.
 
-use super::{blend, mix, Args, Four, Lane2, Lane3, Ops};
+use super::{blend, mix, Args, Four, Lane2, Lane3, Lanes, Ops};
 use crate::ops::Op;
 
 /// The ops of this family.
@@ -38,18 +38,18 @@ const EPS: f64 = 1e-8f32 as f64;
 /// Evaluates `op` of [`OPS`] on its arguments (float lanes; a one-lane argument
 /// broadcasts), giving `n` output lanes. `None` for an op of another family or an argument
 /// of the wrong kind.
-pub fn eval<O: Ops>(o: &mut O, op: Op, n: usize, a: &Args<'_, O>) -> Option<Vec<O::F>> {
-    let map3 = |o: &mut O, f: Lane3<O>| -> Option<Vec<O::F>> {
+pub fn eval<O: Ops>(o: &mut O, op: Op, n: usize, a: &Args<'_, O>) -> Option<Lanes<O>> {
+    let map3 = |o: &mut O, f: Lane3<O>| -> Option<Lanes<O>> {
         (0..n)
             .map(|i| Some(f(o, a.x(0, i)?, a.x(1, i)?, a.x(2, i)?)))
             .collect()
     };
-    let map2 = |o: &mut O, f: Lane2<O>| -> Option<Vec<O::F>> {
+    let map2 = |o: &mut O, f: Lane2<O>| -> Option<Lanes<O>> {
         (0..n).map(|i| Some(f(o, a.x(0, i)?, a.x(1, i)?))).collect()
     };
     Some(match op {
-        Op::Premult => premult(o, a.v(0)?).to_vec(),
-        Op::Unpremult => unpremult(o, a.v(0)?).to_vec(),
+        Op::Premult => premult(o, a.v(0)?).into_iter().collect(),
+        Op::Unpremult => unpremult(o, a.v(0)?).into_iter().collect(),
         Op::Plus => map3(o, plus)?,
         Op::Minus => map3(o, minus)?,
         Op::Difference => map3(o, difference)?,
@@ -78,7 +78,8 @@ pub fn eval<O: Ops>(o: &mut O, op: Op, n: usize, a: &Args<'_, O>) -> Option<Vec<
                 Op::Over => over(o, fg, bg, m),
                 _ => disjointover(o, fg, bg, m),
             }
-            .to_vec()
+            .into_iter()
+            .collect()
         }
         _ => return None,
     })

@@ -3,7 +3,7 @@
 //! nodes are still the interpreter's code (`interp::ops::math`) with hand-written CLIF in
 //! codegen.
 
-use super::{fmod_safe, safe_pow, sign, Args, Ops};
+use super::{fmod_safe, safe_pow, sign, Args, Lanes, Ops};
 use crate::ops::Op;
 
 /// The ops of this family written here.
@@ -16,7 +16,7 @@ pub const OPS: &[Op] = &[
 
 /// Evaluates `op` of [`OPS`], giving `n` output lanes; `None` for another op or an
 /// argument of the wrong kind.
-pub fn eval<O: Ops>(o: &mut O, op: Op, n: usize, a: &Args<'_, O>) -> Option<Vec<O::F>> {
+pub fn eval<O: Ops>(o: &mut O, op: Op, n: usize, a: &Args<'_, O>) -> Option<Lanes<O>> {
     Some(match op {
         // NG_safepower: sign(in1) * power(absval(in1), in2).
         Op::SafePower => (0..n)
@@ -27,7 +27,7 @@ pub fn eval<O: Ops>(o: &mut O, op: Op, n: usize, a: &Args<'_, O>) -> Option<Vec<
                 let p = safe_pow(o, ax, y);
                 Some(o.mul(s, p))
             })
-            .collect::<Option<_>>()?,
+            .collect::<Option<Lanes<O>>>()?,
         // NG_trianglewave_float: `0.5 - |mod(|x|, 1) - 0.5|`.
         Op::TriangleWave => (0..n)
             .map(|i| {
@@ -38,7 +38,7 @@ pub fn eval<O: Ops>(o: &mut O, op: Op, n: usize, a: &Args<'_, O>) -> Option<Vec<
                 let ad = o.abs(d);
                 Some(o.sub(half, ad))
             })
-            .collect::<Option<_>>()?,
+            .collect::<Option<Lanes<O>>>()?,
         // NG_mincomponent/NG_maxcomponent: `f(x, y)` for 2 lanes, `f(f(x, y), z)` for 3,
         // `f(f(x, y), f(z, w))` for 4.
         Op::MinComponent | Op::MaxComponent => {
@@ -53,7 +53,7 @@ pub fn eval<O: Ops>(o: &mut O, op: Op, n: usize, a: &Args<'_, O>) -> Option<Vec<
                 super::Arg::F(l) => *l,
                 _ => return None,
             };
-            vec![match *lanes {
+            smallvec::smallvec![match *lanes {
                 [x] => x,
                 [x, y] => f(o, x, y),
                 [x, y, z] => {

@@ -136,10 +136,14 @@ pub struct Args<'a, O: Ops> {
     pub output: u32,
 }
 
+/// Float lanes of a value, inline up to four (no allocation for scalars, vectors and
+/// colors).
+pub type Lanes<O> = smallvec::SmallVec<[<O as Ops>::F; 4]>;
+
 /// A node's value: float lanes, an integer or a boolean.
 pub enum Val<O: Ops> {
     /// Float lanes.
-    F(Vec<O::F>),
+    F(Lanes<O>),
     /// An integer.
     I(O::I),
     /// A boolean.
@@ -154,11 +158,15 @@ impl<'a, O: Ops> Args<'a, O> {
     /// Lanes 0..N of float argument `i`.
     pub fn v<const N: usize>(&self, i: usize) -> Option<[O::F; N]> {
         let a = self.args.get(i)?;
-        let mut out = Vec::with_capacity(N);
-        for k in 0..N {
-            out.push(a.lane(k)?);
-        }
-        out.try_into().ok()
+        let first = a.lane(0)?;
+        let mut ok = true;
+        let out = core::array::from_fn(|k| {
+            a.lane(k).unwrap_or_else(|| {
+                ok = false;
+                first
+            })
+        });
+        ok.then_some(out)
     }
     /// Integer argument `i`.
     pub fn int(&self, i: usize) -> Option<O::I> {

@@ -14,7 +14,9 @@
 //! safe-math value is used (docs/semantics.md). The graphs' `ifgreater`/`switch` nodes
 //! are selects of both sides.
 
-use super::{clamp, fmod, mix, safe_atan2, safe_div, safe_sqrt, select_n, smoothstep, Args, Ops};
+use super::{
+    clamp, fmod, mix, safe_atan2, safe_div, safe_sqrt, select_n, smoothstep, Args, Lanes, Ops,
+};
 use crate::ops::Op;
 
 /// The ops of this family.
@@ -40,10 +42,10 @@ pub const OPS: &[Op] = &[
 
 /// Evaluates `op` of [`OPS`], giving `n` output lanes; `None` for an op of another family
 /// or an argument of the wrong kind.
-pub fn eval<O: Ops>(o: &mut O, op: Op, n: usize, a: &Args<'_, O>) -> Option<Vec<O::F>> {
+pub fn eval<O: Ops>(o: &mut O, op: Op, n: usize, a: &Args<'_, O>) -> Option<Lanes<O>> {
     let (zero, one) = (o.c(0.0), o.c(1.0));
     let lanes = |o: &mut O, f: &mut dyn FnMut(&mut O, usize) -> Option<O::F>| {
-        (0..n).map(|i| f(o, i)).collect::<Option<Vec<_>>>()
+        (0..n).map(|i| f(o, i)).collect::<Option<Lanes<O>>>()
     };
     Some(match op {
         Op::RampLr => {
@@ -87,19 +89,23 @@ pub fn eval<O: Ops>(o: &mut O, op: Op, n: usize, a: &Args<'_, O>) -> Option<Vec<
                 interval_num: a.int(7)?,
                 num_intervals: a.int(8)?,
             };
-            ramp_gradient(o, g).to_vec()
+            ramp_gradient(o, g).into_iter().collect()
         }
-        Op::Ramp => ramp(o, a)?.to_vec(),
-        Op::Checkerboard => checkerboard(o, a)?.to_vec(),
-        Op::Line => vec![line(o, a.v(0)?, a.v(1)?, a.x(2, 0)?, a.v(3)?, a.v(4)?)],
-        Op::Circle => vec![circle(o, a.v(0)?, a.v(1)?, a.x(2, 0)?)],
-        Op::Cloverleaf => vec![cloverleaf(o, a.v(0)?, a.v(1)?, a.x(2, 0)?)],
-        Op::Hexagon => vec![hexagon(o, a.v(0)?, a.v(1)?, a.x(2, 0)?)],
-        Op::Grid => vec![grid(o, a)?; 3],
-        Op::Crosshatch => vec![crosshatch(o, a)?; 3],
-        Op::TiledCircles => vec![tiled(o, a, &TILED_CIRCLES, circle_at_origin)?; 3],
-        Op::TiledCloverleafs => vec![tiled(o, a, &TILED_CLOVERLEAFS, cloverleaf_at_origin)?; 3],
-        Op::TiledHexagons => vec![tiled(o, a, &TILED_CIRCLES, hexagon_at_origin)?; 3],
+        Op::Ramp => ramp(o, a)?.into_iter().collect(),
+        Op::Checkerboard => checkerboard(o, a)?.into_iter().collect(),
+        Op::Line => smallvec::smallvec![line(o, a.v(0)?, a.v(1)?, a.x(2, 0)?, a.v(3)?, a.v(4)?)],
+        Op::Circle => smallvec::smallvec![circle(o, a.v(0)?, a.v(1)?, a.x(2, 0)?)],
+        Op::Cloverleaf => smallvec::smallvec![cloverleaf(o, a.v(0)?, a.v(1)?, a.x(2, 0)?)],
+        Op::Hexagon => smallvec::smallvec![hexagon(o, a.v(0)?, a.v(1)?, a.x(2, 0)?)],
+        Op::Grid => smallvec::smallvec![grid(o, a)?; 3],
+        Op::Crosshatch => smallvec::smallvec![crosshatch(o, a)?; 3],
+        Op::TiledCircles => smallvec::smallvec![tiled(o, a, &TILED_CIRCLES, circle_at_origin)?; 3],
+        Op::TiledCloverleafs => {
+            smallvec::smallvec![tiled(o, a, &TILED_CLOVERLEAFS, cloverleaf_at_origin)?; 3]
+        }
+        Op::TiledHexagons => {
+            smallvec::smallvec![tiled(o, a, &TILED_CIRCLES, hexagon_at_origin)?; 3]
+        }
         _ => return None,
     })
 }

@@ -82,7 +82,8 @@ pub(super) fn sem_eval<'g, R: Real>(
     ) -> Option<crate::sem::Val<crate::sem::Scalar<R>>>,
 ) -> V<'g, R> {
     use crate::sem::Arg;
-    let args: Vec<Arg<'_, crate::sem::Scalar<R>>> = cx
+    // On the stack for up to 8 arguments (nothing is initialized beyond those used).
+    let buf: smallvec::SmallVec<[Arg<'_, crate::sem::Scalar<R>>; 8]> = cx
         .args
         .iter()
         .map(|a| match a {
@@ -92,7 +93,7 @@ pub(super) fn sem_eval<'g, R: Real>(
         })
         .collect();
     let args = crate::sem::Args {
-        args: &args,
+        args: &buf,
         output: cx.output,
     };
     match f(&mut crate::sem::Scalar::default(), cx.n(), &args) {
