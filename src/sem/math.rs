@@ -3,7 +3,7 @@
 //! nodes are still the interpreter's code (`interp::ops::math`) with hand-written CLIF in
 //! codegen.
 
-use super::{fmod_safe, safe_pow, sign, Args, Lanes, Ops};
+use super::{fmod, safe_pow, sign, Args, Lanes, Ops};
 use crate::ops::Op;
 
 /// The ops of this family written here.
@@ -33,7 +33,7 @@ pub fn eval<O: Ops>(o: &mut O, op: Op, n: usize, a: &Args<'_, O>) -> Option<Lane
             .map(|i| {
                 let (half, one) = (o.c(0.5), o.c(1.0));
                 let ax = o.abs(a.x(0, i)?);
-                let m = fmod_safe(o, ax, one);
+                let m = fmod(o, ax, one);
                 let d = o.sub(m, half);
                 let ad = o.abs(d);
                 Some(o.sub(half, ad))

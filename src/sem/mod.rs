@@ -11,8 +11,8 @@
 //!
 //! Families written here: [`adjust`], [`channel`] (but the surface shader converts),
 //! [`compositing`], [`procedural`] (ramps, splits, shapes) and four nodes of [`math`]. The
-//! other families are still the interpreter's
-//! own code (`interp::ops`), which the JIT lowers natively or calls as a host kernel.
+//! other families are still the interpreter's own code (`interp::ops`), which the JIT
+//! lowers with hand-written CLIF, as a runtime entry call, or as a host kernel.
 
 pub mod adjust;
 pub mod channel;
@@ -312,11 +312,9 @@ impl<R: Real> Ops for Scalar<R> {
     }
 }
 
-/// A lane-wise function of one, two or three float lanes.
-pub type Lane1<O> = fn(&mut O, <O as Ops>::F) -> <O as Ops>::F;
-/// See [`Lane1`].
+/// A lane-wise function of two or three float lanes.
 pub type Lane2<O> = fn(&mut O, <O as Ops>::F, <O as Ops>::F) -> <O as Ops>::F;
-/// See [`Lane1`].
+/// See [`Lane2`].
 pub type Lane3<O> = fn(&mut O, <O as Ops>::F, <O as Ops>::F, <O as Ops>::F) -> <O as Ops>::F;
 /// Four lanes (a color4).
 pub type Four<O> = [<O as Ops>::F; 4];
@@ -389,7 +387,8 @@ pub fn safe_div<O: Ops>(o: &mut O, a: O::F, b: O::F) -> O::F {
     o.select(z, zero, q)
 }
 
-/// GLSL `mod(x, y) = x - y * floor(x / y)`; `y = 0` gives `x` (OSL).
+/// GLSL `mod(x, y) = x - y * floor(x / y)`; `y = 0` gives `x` (OSL), the same value as
+/// `x - y * floor(safe_div(x, y))`, the math family's `modulo`.
 pub fn fmod<O: Ops>(o: &mut O, x: O::F, y: O::F) -> O::F {
     let zero = o.c(0.0);
     let q = o.div(x, y);
@@ -453,13 +452,4 @@ pub fn mix_strict<O: Ops>(o: &mut O, x: O::F, y: O::F, a: O::F) -> O::F {
     let xk = o.mul(x, k);
     let ya = o.mul(y, a);
     o.add(xk, ya)
-}
-
-/// GLSL `mod(a, b) = a - b * floor(a / b)` with the division of [`safe_div`]: `mod(a, 0) = a`
-/// (OSL's `mod`; the math family's `modulo`).
-pub fn fmod_safe<O: Ops>(o: &mut O, a: O::F, b: O::F) -> O::F {
-    let q = safe_div(o, a, b);
-    let f = o.floor(q);
-    let p = o.mul(b, f);
-    o.sub(a, p)
 }
