@@ -293,6 +293,9 @@ struct ClifSem<'c, 'a, 'b> {
     cx: &'c mut FunctionCx<'a, 'b>,
     /// The first failed runtime import (reported after the lowering).
     error: Option<CodegenError>,
+    /// The op is approximated (fast mode and an approximated op): the transcendental
+    /// functions are `mxjit_runtime::approx`'s, emitted inline.
+    approx: bool,
 }
 
 impl ClifSem<'_, '_, '_> {
@@ -355,10 +358,118 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
         self.cx.b.ins().floor(a)
     }
     fn atan2(&mut self, y: Value, x: Value) -> Value {
+        if self.approx {
+            let wide = self.cx.wide;
+            return ClifOps::run(&mut self.cx.b, wide, [y, x], |o, [y, x]| {
+                mxjit_runtime::approx::atan2(o, y, x)
+            });
+        }
         self.call("mxr_atan2_f32", &[y, x])
     }
     fn pow(&mut self, x: Value, y: Value) -> Value {
+        if self.approx {
+            let wide = self.cx.wide;
+            return ClifOps::run(&mut self.cx.b, wide, [x, y], |o, [x, y]| {
+                mxjit_runtime::approx::pow(o, x, y)
+            });
+        }
         self.call("mxr_pow_f32", &[x, y])
+    }
+    fn pow_pos(&mut self, x: Value, y: Value) -> Value {
+        if self.approx {
+            let wide = self.cx.wide;
+            return ClifOps::run(&mut self.cx.b, wide, [x, y], |o, [x, y]| {
+                mxjit_runtime::approx::pow_abs(o, x, y)
+            });
+        }
+        self.call("mxr_pow_f32", &[x, y])
+    }
+    fn func(&mut self, f: crate::sem::Func, x: Value) -> Value {
+        use crate::sem::Func;
+        use mxjit_runtime::approx;
+        if self.approx {
+            let wide = self.cx.wide;
+            return ClifOps::run(&mut self.cx.b, wide, [x], |o, [x]| match f {
+                Func::Sin => approx::sin(o, x),
+                Func::Cos => approx::cos(o, x),
+                Func::Tan => approx::tan(o, x),
+                Func::Exp => approx::exp(o, x),
+                Func::Ln => approx::ln(o, x),
+                Func::Asin => approx::asin(o, x),
+                Func::Acos => approx::acos(o, x),
+            });
+        }
+        let sym = match f {
+            Func::Sin => "mxr_sin_f32",
+            Func::Cos => "mxr_cos_f32",
+            Func::Tan => "mxr_tan_f32",
+            Func::Exp => "mxr_exp_f32",
+            Func::Ln => "mxr_ln_f32",
+            Func::Asin => "mxr_asin_f32",
+            Func::Acos => "mxr_acos_f32",
+        };
+        self.call(sym, &[x])
+    }
+    fn neg(&mut self, a: Value) -> Value {
+        self.cx.b.ins().fneg(a)
+    }
+    fn ceil(&mut self, a: Value) -> Value {
+        self.cx.b.ins().ceil(a)
+    }
+    fn trunc(&mut self, a: Value) -> Value {
+        self.cx.b.ins().trunc(a)
+    }
+    fn round_even(&mut self, a: Value) -> Value {
+        self.cx.b.ins().nearest(a)
+    }
+    fn known_f(&self, a: Value) -> Option<f64> {
+        known_f32(&self.cx.b, a).map(f64::from)
+    }
+    fn or(&mut self, a: Value, b: Value) -> Value {
+        self.cx.b.ins().bor(a, b)
+    }
+    fn xor(&mut self, a: Value, b: Value) -> Value {
+        self.cx.b.ins().bxor(a, b)
+    }
+    fn bselect(&mut self, c: Value, a: Value, b: Value) -> Value {
+        self.cx.b.ins().select(c, a, b)
+    }
+    fn iadd(&mut self, a: Value, b: Value) -> Value {
+        self.cx.b.ins().iadd(a, b)
+    }
+    fn isub(&mut self, a: Value, b: Value) -> Value {
+        self.cx.b.ins().isub(a, b)
+    }
+    fn ctx_matrix(&mut self, m: crate::sem::CtxMatrix) -> [Value; 16] {
+        let off = match m {
+            crate::sem::CtxMatrix::ObjectToWorld => self.cx.layout.object_to_world,
+            crate::sem::CtxMatrix::WorldToObject => self.cx.layout.world_to_object,
+        };
+        let ctx = self.cx.ctx_ptr;
+        core::array::from_fn(|k| self.cx.load_f32(ctx, off + 4 * k))
+    }
+    fn pow2_scale(&mut self, a: Value) -> Value {
+        // The exponent field e of the finite a >= 0: 2^-(e - 127) clamped to exponents
+        // [-126, 126] has the field 254 - e clamped to [1, 253]; a subnormal (e = 0) gives
+        // 2^126 as floor(log2 a) < -126 does, and 0 gives 1.
+        let b = &mut self.cx.b;
+        let bits = b.ins().bitcast(types::I32, MemFlagsData::new(), a);
+        let e = b.ins().ushr_imm_u(bits, 23);
+        let e = b.ins().band_imm_u(e, 0xff);
+        let k = b.ins().iconst(types::I32, 254);
+        let f = b.ins().isub(k, e);
+        let (lo, hi) = (
+            b.ins().iconst(types::I32, 1),
+            b.ins().iconst(types::I32, 253),
+        );
+        let f = b.ins().smax(f, lo);
+        let f = b.ins().smin(f, hi);
+        let f = b.ins().ishl_imm_u(f, 23);
+        let s = b.ins().bitcast(types::F32, MemFlagsData::new(), f);
+        let zero = b.ins().f32const(0.0);
+        let one = b.ins().f32const(1.0);
+        let z = b.ins().fcmp(FloatCC::Equal, a, zero);
+        b.ins().select(z, one, s)
     }
     fn rgbtohsv(&mut self, c: [Value; 3]) -> [Value; 3] {
         self.call_out("mxr_rgbtohsv_f32", &c)
@@ -433,12 +544,6 @@ fn wide_ops(isa: &dyn cranelift_codegen::isa::TargetIsa) -> bool {
             .any(|f| f.name == name && f.as_bool().unwrap_or(false))
     };
     on("has_sse41") && on("has_fma")
-}
-
-/// power's OIIO safe_pow guards around `p`, the power of `a` and `e`: e == 0 gives 1, then
-/// a == 0 or a negative a with a non-integer e gives 0.
-fn power_guards(b: &mut FunctionBuilder, a: Value, e: Value, p: Value) -> Value {
-    power_guards_with(b, a, e, p, |b, x| b.ins().f32const(x), scalar_select)
 }
 
 /// [`power_guards`] with constants from `konst` and the select `sel` (scalar or lane-wise).
@@ -631,21 +736,6 @@ fn known_i32(b: &FunctionBuilder, v: Value) -> Option<i32> {
 /// True when `v` is a constant that is not NaN.
 fn known_number(b: &FunctionBuilder, v: Value) -> bool {
     known_f32(b, v).is_some_and(|x| !x.is_nan())
-}
-
-/// `x / y` with a zero divisor giving 0; no guard for a constant divisor.
-fn safe_div(b: &mut FunctionBuilder, x: Value, y: Value) -> Value {
-    match known_f32(b, y) {
-        // (0.0 also matches -0.0.)
-        Some(0.0) => b.ins().f32const(0.0),
-        Some(_) => b.ins().fdiv(x, y),
-        None => {
-            let q = b.ins().fdiv(x, y);
-            let zero = b.ins().f32const(0.0);
-            let is_zero = b.ins().fcmp(FloatCC::Equal, y, zero);
-            b.ins().select(is_zero, zero, q)
-        }
-    }
 }
 
 /// minNum/maxNum, the non-NaN operand as llvmpipe gives it: `y` when
@@ -1374,30 +1464,6 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
         }
     }
 
-    /// Lane-wise float op of `K` arguments over the output's lanes; one-lane arguments
-    /// broadcast (FA variants).
-    fn map_lanes<const K: usize>(
-        &mut self,
-        ty: &Type,
-        args: &[Handle],
-        name: &str,
-        f: impl Fn(&mut FunctionBuilder<'_>, [Value; K]) -> Value,
-    ) -> Result<Lanes, CodegenError> {
-        let n = ty
-            .lanes()
-            .ok_or_else(|| err(format!("{name}: output type {ty} is not compiled yet")))?;
-        let mut ins = Vec::with_capacity(K);
-        for a in &args[..K] {
-            ins.push(self.floats_of(*a, name)?);
-        }
-        let mut out = Vec::with_capacity(n);
-        for i in 0..n {
-            let lanes: [Value; K] = std::array::from_fn(|k| self.lane(&ins[k], i));
-            out.push(f(&mut self.b, lanes));
-        }
-        Ok(Lanes::F(out))
-    }
-
     /// A family written in [`crate::sem`]: `f` gets the [`ClifSem`] instructions, the
     /// output's lane count and the arguments (float lanes, integers, booleans), as the
     /// interpreter's `sem_eval` gives them to [`crate::sem::Scalar`].
@@ -1407,6 +1473,7 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
         args: &[Handle],
         name: &str,
         output: u32,
+        approx: bool,
         f: impl for<'x> FnOnce(
             &mut ClifSem<'x, 'a, 'b>,
             usize,
@@ -1419,6 +1486,7 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
         let mut o = ClifSem {
             cx: self,
             error: None,
+            approx,
         };
         let mut sem_args = Vec::with_capacity(vals.len());
         for v in &vals {
@@ -1426,9 +1494,10 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
                 Lanes::F(l) => Arg::F(&l[..]),
                 Lanes::I(i) => Arg::I(*i),
                 Lanes::B(b) => Arg::B(*b),
+                Lanes::Str(s) => Arg::S(s),
                 _ => {
                     return Err(err(format!(
-                        "{name}: an argument of no float, integer or boolean type"
+                        "{name}: an argument of no float, integer, boolean or string type"
                     )))
                 }
             });
@@ -1450,36 +1519,6 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
             Some(Val::B(b)) => Ok(Lanes::B(b)),
             None => Err(err(format!("{name}: no value"))),
         }
-    }
-
-    fn map1(
-        &mut self,
-        ty: &Type,
-        args: &[Handle],
-        name: &str,
-        f: impl Fn(&mut FunctionBuilder<'_>, Value) -> Value,
-    ) -> Result<Lanes, CodegenError> {
-        self.map_lanes::<1>(ty, args, name, |b, [x]| f(b, x))
-    }
-
-    fn map2(
-        &mut self,
-        ty: &Type,
-        args: &[Handle],
-        name: &str,
-        f: impl Fn(&mut FunctionBuilder<'_>, Value, Value) -> Value,
-    ) -> Result<Lanes, CodegenError> {
-        self.map_lanes::<2>(ty, args, name, |b, [x, y]| f(b, x, y))
-    }
-
-    fn map3(
-        &mut self,
-        ty: &Type,
-        args: &[Handle],
-        name: &str,
-        f: impl Fn(&mut FunctionBuilder<'_>, Value, Value, Value) -> Value,
-    ) -> Result<Lanes, CodegenError> {
-        self.map_lanes::<3>(ty, args, name, |b, [x, y, z]| f(b, x, y, z))
     }
 
     /// Calls the runtime node entry `sym` with the arguments `recipe` picks from `args`; a
@@ -1518,99 +1557,6 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
         }
     }
 
-    /// `cond ? x : y` for values of type `ty`: lane-wise for float-based values (one-lane
-    /// values broadcast), shaders lane-wise, integers and booleans as one value.
-    fn select(
-        &mut self,
-        cond: Value,
-        x: &Lanes,
-        y: &Lanes,
-        ty: &Type,
-    ) -> Result<Lanes, CodegenError> {
-        Ok(match (x, y) {
-            (Lanes::I(p), Lanes::I(q)) => Lanes::I(self.b.ins().select(cond, *p, *q)),
-            (Lanes::B(p), Lanes::B(q)) => Lanes::B(self.b.ins().select(cond, *p, *q)),
-            (Lanes::Shader(p), Lanes::Shader(q)) => Lanes::Shader(
-                p.iter()
-                    .zip(q)
-                    .map(|(a, c)| self.b.ins().select(cond, *a, *c))
-                    .collect(),
-            ),
-            (Lanes::F(_), Lanes::F(_)) => {
-                let n = ty
-                    .lanes()
-                    .ok_or_else(|| err("select of a non-float type"))?;
-                let mut out = Vec::with_capacity(n);
-                for i in 0..n {
-                    let (p, q) = (self.lane(x, i), self.lane(y, i));
-                    out.push(self.b.ins().select(cond, p, q));
-                }
-                Lanes::F(out)
-            }
-            _ => return Err(err("select of mismatched values")),
-        })
-    }
-
-    /// `dot(a, b)` in the reference's order: from the last lane down.
-    fn dot(&mut self, a: &[Value], c: &[Value]) -> Value {
-        let n = a.len().min(c.len());
-        if n == 0 {
-            return self.f32const(0.0);
-        }
-        let mut s = self.b.ins().fmul(a[n - 1], c[n - 1]);
-        for i in (0..n - 1).rev() {
-            let p = self.b.ins().fmul(a[i], c[i]);
-            s = self.b.ins().fadd(s, p);
-        }
-        s
-    }
-
-    /// The interpreter's `rescale` (linalg.rs) of lanes `a` with squared length `d`:
-    /// (whether it applies, the scaled lanes, their squared length, the unscale factor),
-    /// computed branch-free.
-    fn rescale(&mut self, a: &[Value], d: Value) -> (Value, Vec<Value>, Value, Value) {
-        let tiny = self.f32const(f32::MIN_POSITIVE);
-        let inf = self.f32const(f32::INFINITY);
-        let small = self.b.ins().fcmp(FloatCC::LessThan, d, tiny);
-        let mut big = self.b.ins().fcmp(FloatCC::Equal, d, inf);
-        for x in a {
-            let ax = self.b.ins().fabs(*x);
-            let finite = self.b.ins().fcmp(FloatCC::LessThan, ax, inf);
-            big = self.b.ins().band(big, finite);
-        }
-        let need = self.b.ins().bor(small, big);
-        let (up, down) = (
-            self.f32const(2f32.powi(125)),
-            self.f32const(2f32.powi(-126)),
-        );
-        let (un_up, un_down) = (
-            self.f32const(2f32.powi(-125)),
-            self.f32const(2f32.powi(126)),
-        );
-        let s = self.b.ins().select(small, up, down);
-        let u = self.b.ins().select(small, un_up, un_down);
-        let w: Vec<Value> = a.iter().map(|x| self.b.ins().fmul(*x, s)).collect();
-        let dw = self.dot(&w, &w);
-        (need, w, dw, u)
-    }
-
-    /// GLSL `length` with the interpreter's rescale (linalg.rs `length`).
-    fn length(&mut self, a: &[Value]) -> Value {
-        let d = self.dot(a, a);
-        let (need, _, dw, u) = self.rescale(a, d);
-        let plain = self.b.ins().sqrt(d);
-        let r = self.b.ins().sqrt(dw);
-        let scaled = self.b.ins().fmul(r, u);
-        self.b.ins().select(need, scaled, plain)
-    }
-
-    fn vector(&self, h: Handle, name: &str) -> Result<Vec<Value>, CodegenError> {
-        match self.arg(h) {
-            Lanes::F(l) => Ok(l.clone()),
-            _ => Err(err(format!("{name}: a non-float vector"))),
-        }
-    }
-
     /// The native lowering of `op`, or `None` when it has none (the kernel runs it).
     fn op(
         &mut self,
@@ -1632,492 +1578,18 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
         output: u32,
         name: &str,
     ) -> Result<Lanes, CodegenError> {
-        if matches!(ty, Type::Matrix33 | Type::Matrix44) && matches!(op, Op::Multiply | Op::Divide)
-        {
-            return Err(err(format!(
-                "{name}: matrix {} is not compiled yet",
-                op.name()
-            )));
+        use crate::sem;
+        if matches!(op, Op::Constant | Op::Dot) {
+            return Ok(self.arg(args[0]).clone());
         }
-        if crate::sem::compositing::OPS.contains(&op) && ty.lanes().is_some() {
-            return self.sem_eval(ty, args, name, output, |o, n, a| {
-                crate::sem::compositing::eval(o, op, n, a).map(crate::sem::Val::F)
-            });
-        }
-        if crate::sem::channel::OPS.contains(&op)
-            && !(op == Op::Convert && *ty == Type::SurfaceShader)
-        {
-            return self.sem_eval(ty, args, name, output, |o, _, a| {
-                crate::sem::channel::eval(o, op, ty, a)
-            });
-        }
-        if crate::sem::math::OPS.contains(&op) && ty.lanes().is_some() {
-            return self.sem_eval(ty, args, name, output, |o, n, a| {
-                crate::sem::math::eval(o, op, n, a).map(crate::sem::Val::F)
-            });
-        }
-        if crate::sem::adjust::OPS.contains(&op) && ty.lanes().is_some() {
-            return self.sem_eval(ty, args, name, output, |o, n, a| {
-                crate::sem::adjust::eval(o, op, n, a).map(crate::sem::Val::F)
-            });
-        }
-        if crate::sem::procedural::OPS.contains(&op) && ty.lanes().is_some() {
-            return self.sem_eval(ty, args, name, output, |o, n, a| {
-                crate::sem::procedural::eval(o, op, n, a).map(crate::sem::Val::F)
+        let approx = self.fast && sem::math::APPROXIMATED.contains(&op) && ty.lanes().is_some();
+        let shader_convert = op == Op::Convert && *ty == Type::SurfaceShader;
+        if sem::family(op).is_some() && !shader_convert {
+            return self.sem_eval(ty, args, name, output, approx, |o, _, a| {
+                sem::eval(o, op, ty, a)
             });
         }
         match op {
-            Op::Constant | Op::Dot => Ok(self.arg(args[0]).clone()),
-            Op::Add if ty.lanes().is_some() => {
-                self.map2(ty, args, name, |b, x, y| b.ins().fadd(x, y))
-            }
-            Op::Subtract if ty.lanes().is_some() => {
-                self.map2(ty, args, name, |b, x, y| b.ins().fsub(x, y))
-            }
-            Op::Multiply if ty.lanes().is_some() => {
-                self.map2(ty, args, name, |b, x, y| b.ins().fmul(x, y))
-            }
-            // docs/semantics.md: a zero divisor lane gives 0 (never IEEE inf/NaN).
-            Op::Divide if ty.lanes().is_some() => self.map2(ty, args, name, safe_div),
-            // min/max: the non-NaN operand (IEEE minNum/maxNum), as the interpreter.
-            Op::Min if ty.lanes().is_some() => {
-                self.map2(ty, args, name, |b, x, y| min_max(b, x, y, true))
-            }
-            Op::Max if ty.lanes().is_some() => {
-                self.map2(ty, args, name, |b, x, y| min_max(b, x, y, false))
-            }
-            Op::AbsVal if ty.lanes().is_some() => self.map1(ty, args, name, |b, x| b.ins().fabs(x)),
-            Op::Floor if ty.lanes().is_some() => self.map1(ty, args, name, |b, x| b.ins().floor(x)),
-            Op::Ceil if ty.lanes().is_some() => self.map1(ty, args, name, |b, x| b.ins().ceil(x)),
-            Op::Fract if ty.lanes().is_some() => self.map1(ty, args, name, |b, x| {
-                let f = b.ins().floor(x);
-                b.ins().fsub(x, f)
-            }),
-            // `amount - in` (argument order: in, amount).
-            Op::Invert if ty.lanes().is_some() => {
-                self.map2(ty, args, name, |b, x, amount| b.ins().fsub(amount, x))
-            }
-            // docs/semantics.md: sqrt of a negative gives 0.
-            Op::Sqrt if ty.lanes().is_some() => self.map1(ty, args, name, |b, x| {
-                let zero = b.ins().f32const(0.0);
-                let neg = b.ins().fcmp(FloatCC::LessThan, x, zero);
-                let r = b.ins().sqrt(x);
-                b.ins().select(neg, zero, r)
-            }),
-            // sign: 1, -1, or 0 (also for NaN and -0).
-            Op::Sign if ty.lanes().is_some() => self.map1(ty, args, name, |b, x| {
-                let zero = b.ins().f32const(0.0);
-                let one = b.ins().f32const(1.0);
-                let minus = b.ins().f32const(-1.0);
-                let gt = b.ins().fcmp(FloatCC::GreaterThan, x, zero);
-                let lt = b.ins().fcmp(FloatCC::LessThan, x, zero);
-                let neg = b.ins().select(lt, minus, zero);
-                b.ins().select(gt, one, neg)
-            }),
-            // (value1 OP value2) ? in1 : in2, or the boolean itself for the boolean-output
-            // variants; floats compare IEEE (NaN false), integers signed, booleans as 0 < 1.
-            Op::IfGreater | Op::IfGreaterEq | Op::IfEqual => {
-                let (a, c) = (self.arg(args[0]).clone(), self.arg(args[1]).clone());
-                let take = match (&a, &c) {
-                    (Lanes::I(x), Lanes::I(y)) | (Lanes::B(x), Lanes::B(y)) => {
-                        let signed = matches!(a, Lanes::I(_));
-                        let cc = match (op, signed) {
-                            (Op::IfGreater, true) => IntCC::SignedGreaterThan,
-                            (Op::IfGreater, false) => IntCC::UnsignedGreaterThan,
-                            (Op::IfGreaterEq, true) => IntCC::SignedGreaterThanOrEqual,
-                            (Op::IfGreaterEq, false) => IntCC::UnsignedGreaterThanOrEqual,
-                            _ => IntCC::Equal,
-                        };
-                        self.b.ins().icmp(cc, *x, *y)
-                    }
-                    (Lanes::F(x), Lanes::F(y)) => {
-                        let cc = match op {
-                            Op::IfGreater => FloatCC::GreaterThan,
-                            Op::IfGreaterEq => FloatCC::GreaterThanOrEqual,
-                            _ => FloatCC::Equal,
-                        };
-                        self.b.ins().fcmp(cc, x[0], y[0])
-                    }
-                    _ => return Err(err(format!("{name}: mixed selector kinds"))),
-                };
-                if args.len() < 4 {
-                    return Ok(Lanes::B(take));
-                }
-                let (x, y) = (self.arg(args[2]).clone(), self.arg(args[3]).clone());
-                self.select(take, &x, &y, ty)
-            }
-            // NG_switch: the ifgreater chain `k > which` for k = 1..10 from the outside in;
-            // `which >= 10` or NaN gives zero (float-lane outputs; others run as kernels).
-            Op::Switch if ty.lanes().is_some() && args.len() == 11 => {
-                let n = ty.lanes().unwrap_or(1);
-                let zero = self.f32const(0.0);
-                let mut acc = Lanes::F(vec![zero; n]);
-                let which = self.arg(args[10]).clone();
-                for k in (1..=10i32).rev() {
-                    let take = match &which {
-                        Lanes::I(w) => self.b.ins().icmp_imm_s(IntCC::SignedLessThan, *w, k as i64),
-                        Lanes::F(w) => {
-                            let kf = self.f32const(k as f32);
-                            self.b.ins().fcmp(FloatCC::GreaterThan, kf, w[0])
-                        }
-                        _ => return Err(err(format!("{name}: switch selector kind"))),
-                    };
-                    let x = self.arg(args[k as usize - 1]).clone();
-                    acc = self.select(take, &x, &acc, ty)?;
-                }
-                Ok(acc)
-            }
-            Op::And | Op::Or | Op::Xor | Op::Not => {
-                let bools: Vec<Value> = args
-                    .iter()
-                    .map(|a| match self.arg(*a) {
-                        Lanes::B(v) => Ok(*v),
-                        _ => Err(err(format!("{name}: a non-boolean operand"))),
-                    })
-                    .collect::<Result<_, _>>()?;
-                Ok(Lanes::B(match op {
-                    Op::And => self.b.ins().band(bools[0], bools[1]),
-                    Op::Or => self.b.ins().bor(bools[0], bools[1]),
-                    Op::Xor => self.b.ins().bxor(bools[0], bools[1]),
-                    _ => self.b.ins().bxor_imm_u(bools[0], 1),
-                }))
-            }
-            // Integer add and subtract wrap.
-            Op::Add | Op::Subtract if *ty == Type::Integer => {
-                match (self.arg(args[0]).clone(), self.arg(args[1]).clone()) {
-                    (Lanes::I(x), Lanes::I(y)) => Ok(Lanes::I(if op == Op::Add {
-                        self.b.ins().iadd(x, y)
-                    } else {
-                        self.b.ins().isub(x, y)
-                    })),
-                    _ => Err(err(format!("{name}: integer operands"))),
-                }
-            }
-            // floor/ceil/round to an integer: Rust `as` (saturating, NaN gives 0), which is
-            // Cranelift's saturating conversion.
-            Op::Floor | Op::Ceil | Op::Round if *ty == Type::Integer => {
-                let x = match self.arg(args[0]) {
-                    Lanes::F(l) => l[0],
-                    _ => return Err(err(format!("{name}: a non-float operand"))),
-                };
-                let r = match op {
-                    Op::Floor => self.b.ins().floor(x),
-                    Op::Ceil => self.b.ins().ceil(x),
-                    _ => self.b.ins().nearest(x),
-                };
-                Ok(Lanes::I(self.b.ins().fcvt_to_sint_sat(types::I32, r)))
-            }
-            // smoothstep as docs/semantics.md gives it: 1 at or past `high`, 0 at or below
-            // `low`, else t*(t*(3 - 2t)) of the clamped ratio (argument order: in, low, high).
-            // place2d (linalg.rs): p = texcoord - pivot; operationorder 0 (or less):
-            // rotate(p / scale) - offset + pivot; 1: rotate(p - offset) / scale + pivot;
-            // other orders 0. The rotation is mx_rotate_vector2's with the runtime's sin and
-            // cos of the angle in radians.
-            Op::Place2d if args.len() == 6 && ty.lanes() == Some(2) => {
-                let v2 = |fx: &mut Self, h: Handle| -> Result<[Value; 2], CodegenError> {
-                    let l = fx.floats_of(h, name)?;
-                    Ok([fx.lane(&l, 0), fx.lane(&l, 1)])
-                };
-                let (t, pivot, scale, offset) = (
-                    v2(self, args[0])?,
-                    v2(self, args[1])?,
-                    v2(self, args[2])?,
-                    v2(self, args[4])?,
-                );
-                let rot = self.floats_of(args[3], name)?;
-                let rot = self.lane(&rot, 0);
-                let which = match self.arg(args[5]) {
-                    Lanes::I(v) => *v,
-                    _ => return Err(err(format!("{name}: operationorder is not an integer"))),
-                };
-                let known = known_i32(&self.b, which);
-                // The interpreter's reduce_degrees, then radians.
-                let turn = self.f32const(360.0);
-                let turns = self.b.ins().fdiv(rot, turn);
-                let turns = self.b.ins().trunc(turns);
-                let whole = self.b.ins().fmul(turns, turn);
-                let rot = self.b.ins().fsub(rot, whole);
-                let k = self.f32const((std::f64::consts::PI / 180.0) as f32);
-                let rad = self.b.ins().fmul(rot, k);
-                let sa = self.lib_call("mxr_sin_f32", &[rad])?[0];
-                let ca = self.lib_call("mxr_cos_f32", &[rad])?[0];
-                let b = &mut self.b;
-                let sub = |b: &mut FunctionBuilder, x: [Value; 2], y: [Value; 2]| {
-                    [b.ins().fsub(x[0], y[0]), b.ins().fsub(x[1], y[1])]
-                };
-                let add = |b: &mut FunctionBuilder, x: [Value; 2], y: [Value; 2]| {
-                    [b.ins().fadd(x[0], y[0]), b.ins().fadd(x[1], y[1])]
-                };
-                let div = |b: &mut FunctionBuilder, x: [Value; 2], y: [Value; 2]| {
-                    [safe_div(b, x[0], y[0]), safe_div(b, x[1], y[1])]
-                };
-                // The interpreter's rotate2d: a reduced angle of exactly 0 keeps `v`.
-                let zero_angle = {
-                    let z = b.ins().f32const(0.0);
-                    b.ins().fcmp(FloatCC::Equal, rad, z)
-                };
-                let rotate = |b: &mut FunctionBuilder, v: [Value; 2]| {
-                    let (c0, s1) = (b.ins().fmul(ca, v[0]), b.ins().fmul(sa, v[1]));
-                    let nsa = b.ins().fneg(sa);
-                    let (s0, c1) = (b.ins().fmul(nsa, v[0]), b.ins().fmul(ca, v[1]));
-                    let (r0, r1) = (b.ins().fadd(c0, s1), b.ins().fadd(s0, c1));
-                    [
-                        b.ins().select(zero_angle, v[0], r0),
-                        b.ins().select(zero_angle, v[1], r1),
-                    ]
-                };
-                let p = sub(b, t, pivot);
-                let first = |b: &mut FunctionBuilder| {
-                    let q = div(b, p, scale);
-                    let q = rotate(b, q);
-                    let q = sub(b, q, offset);
-                    add(b, q, pivot)
-                };
-                let second = |b: &mut FunctionBuilder| {
-                    let q = sub(b, p, offset);
-                    let q = rotate(b, q);
-                    let q = div(b, q, scale);
-                    add(b, q, pivot)
-                };
-                let out = match known {
-                    Some(w) if w <= 0 => first(b),
-                    Some(1) => second(b),
-                    Some(_) => [b.ins().f32const(0.0), b.ins().f32const(0.0)],
-                    None => {
-                        let (f, g) = (first(b), second(b));
-                        let zero = b.ins().f32const(0.0);
-                        let le0 = b.ins().icmp_imm_s(IntCC::SignedLessThanOrEqual, which, 0);
-                        let is1 = b.ins().icmp_imm_s(IntCC::Equal, which, 1);
-                        [0, 1].map(|i| {
-                            let r = b.ins().select(is1, g[i], zero);
-                            b.ins().select(le0, f[i], r)
-                        })
-                    }
-                };
-                Ok(Lanes::F(out.to_vec()))
-            }
-            // power with OIIO safe_pow guards: y == 0 gives 1, then x == 0 or a negative x
-            // with a non-integer y gives 0, else the runtime's pow.
-            Op::Power if ty.lanes().is_some() => {
-                let (x, y) = (
-                    self.floats_of(args[0], name)?,
-                    self.floats_of(args[1], name)?,
-                );
-                let n = ty.lanes().unwrap_or(1);
-                let mut out = Vec::with_capacity(n);
-                let wide = self.wide;
-                for i in 0..n {
-                    let (a, e) = (self.lane(&x, i), self.lane(&y, i));
-                    if self.fast && nonint_exponent(&self.b, e) {
-                        // A constant non-integer exponent: the guards reduce to a <= 0
-                        // giving 0 and the sign of negative bases never applies.
-                        let p = ClifOps::run(&mut self.b, wide, [a, e], |o, [a, e]| {
-                            mxjit_runtime::approx::pow_abs(o, a, e)
-                        });
-                        let zero = self.f32const(0.0);
-                        let le = self.b.ins().fcmp(FloatCC::LessThanOrEqual, a, zero);
-                        out.push(self.b.ins().select(le, zero, p));
-                        continue;
-                    }
-                    let p = if self.fast {
-                        ClifOps::run(&mut self.b, wide, [a, e], |o, [a, e]| {
-                            mxjit_runtime::approx::pow(o, a, e)
-                        })
-                    } else {
-                        self.lib_call("mxr_pow_f32", &[a, e])?[0]
-                    };
-                    out.push(power_guards(&mut self.b, a, e, p));
-                }
-                Ok(Lanes::F(out))
-            }
-            // round: half to even (GLSL roundEven as llvmpipe evaluates round).
-            Op::Round if ty.lanes().is_some() => {
-                self.map1(ty, args, name, |b, x| b.ins().nearest(x))
-            }
-            // GLSL mod with safe division: a - b * floor(b == 0 ? 0 : a / b).
-            Op::Modulo if ty.lanes().is_some() => self.map2(ty, args, name, |b, x, y| {
-                let q = safe_div(b, x, y);
-                let f = b.ins().floor(q);
-                let p = b.ins().fmul(y, f);
-                b.ins().fsub(x, p)
-            }),
-            // clamp = min(max(x, low), high) with the NaN rule of min/max (NaN gives low).
-            // (m is NaN only when both x and low are: never for a constant low.)
-            Op::Clamp if ty.lanes().is_some() => self.map3(ty, args, name, |b, x, lo, hi| {
-                let m = min_max(b, x, lo, false);
-                if known_number(b, lo) {
-                    let hi_lt = b.ins().fcmp(FloatCC::LessThan, hi, m);
-                    b.ins().select(hi_lt, hi, m)
-                } else {
-                    min_max(b, m, hi, true)
-                }
-            }),
-            Op::DotProduct => {
-                let (a, c) = (self.vector(args[0], name)?, self.vector(args[1], name)?);
-                Ok(Lanes::F(vec![self.dot(&a, &c)]))
-            }
-            Op::Magnitude => {
-                let a = self.vector(args[0], name)?;
-                Ok(Lanes::F(vec![self.length(&a)]))
-            }
-            // NG_distance: magnitude(in1 - in2).
-            Op::Distance => {
-                let (a, c) = (self.vector(args[0], name)?, self.vector(args[1], name)?);
-                let d: Vec<Value> = a
-                    .iter()
-                    .zip(&c)
-                    .map(|(x, y)| self.b.ins().fsub(*x, *y))
-                    .collect();
-                Ok(Lanes::F(vec![self.length(&d)]))
-            }
-            // v * (1 / sqrt(dot(v, v))); the zero vector gives 0; the vector scaled by a
-            // power of two first when its squares underflow or overflow (linalg.rs
-            // `normalize`).
-            Op::Normalize => {
-                let a = self.vector(args[0], name)?;
-                let d = self.dot(&a, &a);
-                let (need, w, dw, _) = self.rescale(&a, d);
-                let a: Vec<Value> = a
-                    .iter()
-                    .zip(&w)
-                    .map(|(x, y)| self.b.ins().select(need, *y, *x))
-                    .collect();
-                let d = self.b.ins().select(need, dw, d);
-                let zero = self.f32const(0.0);
-                let one = self.f32const(1.0);
-                let is_zero = self.b.ins().fcmp(FloatCC::Equal, d, zero);
-                let r = self.b.ins().sqrt(d);
-                let inv = self.b.ins().fdiv(one, r);
-                let mut out = Vec::with_capacity(a.len());
-                for x in &a {
-                    let m = self.b.ins().fmul(*x, inv);
-                    out.push(self.b.ins().select(is_zero, zero, m));
-                }
-                Ok(Lanes::F(out))
-            }
-            Op::CrossProduct => {
-                let (a, c) = (self.vector(args[0], name)?, self.vector(args[1], name)?);
-                if a.len() < 3 || c.len() < 3 {
-                    return Err(err(format!("{name}: crossproduct of short vectors")));
-                }
-                let mut out = Vec::with_capacity(3);
-                for (i, j) in [(1, 2), (2, 0), (0, 1)] {
-                    let p = self.b.ins().fmul(a[i], c[j]);
-                    let q = self.b.ins().fmul(a[j], c[i]);
-                    out.push(self.b.ins().fsub(p, q));
-                }
-                Ok(Lanes::F(out))
-            }
-            // OptLevel::Fast: inline approximations (mxjit_runtime::approx), behind the same
-            // guards as the precise lowerings and the interpreter.
-            Op::Sin | Op::Cos | Op::Tan | Op::Exp | Op::Ln | Op::Asin | Op::Acos
-                if self.fast && ty.lanes().is_some() =>
-            {
-                use mxjit_runtime::approx;
-                let wide = self.wide;
-                self.map1(ty, args, name, move |b, x| match op {
-                    Op::Sin => ClifOps::run(b, wide, [x], |o, [x]| approx::sin(o, x)),
-                    Op::Cos => ClifOps::run(b, wide, [x], |o, [x]| approx::cos(o, x)),
-                    Op::Tan => ClifOps::run(b, wide, [x], |o, [x]| approx::tan(o, x)),
-                    Op::Exp => ClifOps::run(b, wide, [x], |o, [x]| approx::exp(o, x)),
-                    Op::Ln => {
-                        // safe_ln: x <= 0 gives ln of the smallest normal float.
-                        let l = ClifOps::run(b, wide, [x], |o, [x]| approx::ln(o, x));
-                        let zero = b.ins().f32const(0.0);
-                        let le = b.ins().fcmp(FloatCC::LessThanOrEqual, x, zero);
-                        let floor = b.ins().f32const((f32::MIN_POSITIVE as f64).ln() as f32);
-                        b.ins().select(le, floor, l)
-                    }
-                    _ => {
-                        // GLSL clamp to [-1, 1] first, as the precise lowering.
-                        let (lo, hi) = (b.ins().f32const(-1.0), b.ins().f32const(1.0));
-                        let m = min_max(b, x, lo, false);
-                        let c = min_max(b, m, hi, true);
-                        if op == Op::Asin {
-                            ClifOps::run(b, wide, [c], |o, [c]| approx::asin(o, c))
-                        } else {
-                            ClifOps::run(b, wide, [c], |o, [c]| approx::acos(o, c))
-                        }
-                    }
-                })
-            }
-            Op::Atan2 if self.fast && ty.lanes().is_some() => {
-                let wide = self.wide;
-                self.map2(ty, args, name, move |b, y, x| {
-                    let a = ClifOps::run(b, wide, [y, x], |o, [y, x]| {
-                        mxjit_runtime::approx::atan2(o, y, x)
-                    });
-                    // atan2(0, 0) is 0 (the interpreter's guard).
-                    let zero = b.ins().f32const(0.0);
-                    let y0 = b.ins().fcmp(FloatCC::Equal, y, zero);
-                    let x0 = b.ins().fcmp(FloatCC::Equal, x, zero);
-                    let both = b.ins().band(y0, x0);
-                    b.ins().select(both, zero, a)
-                })
-            }
-            Op::Sin | Op::Cos | Op::Tan | Op::Exp if ty.lanes().is_some() => {
-                let sym = match op {
-                    Op::Sin => "mxr_sin_f32",
-                    Op::Cos => "mxr_cos_f32",
-                    Op::Tan => "mxr_tan_f32",
-                    _ => "mxr_exp_f32",
-                };
-                let a = self.floats_of(args[0], name)?;
-                let n = ty.lanes().unwrap_or(1);
-                let mut out = Vec::with_capacity(n);
-                for i in 0..n {
-                    let x = self.lane(&a, i);
-                    out.push(self.lib_call(sym, &[x])?[0]);
-                }
-                Ok(Lanes::F(out))
-            }
-            // Precise asin, acos, ln and atan2: the interpreter's guards around the same libm
-            // functions it calls (math.rs), so that the bits agree.
-            Op::Asin | Op::Acos | Op::Ln if ty.lanes().is_some() => {
-                let a = self.floats_of(args[0], name)?;
-                let n = ty.lanes().unwrap_or(1);
-                let mut out = Vec::with_capacity(n);
-                for i in 0..n {
-                    let x = self.lane(&a, i);
-                    out.push(if op == Op::Ln {
-                        // safe_ln: x <= 0 gives ln of the smallest normal float.
-                        let l = self.lib_call("mxr_ln_f32", &[x])?[0];
-                        let zero = self.b.ins().f32const(0.0);
-                        let le = self.b.ins().fcmp(FloatCC::LessThanOrEqual, x, zero);
-                        let floor = self.b.ins().f32const(f32::MIN_POSITIVE.ln());
-                        self.b.ins().select(le, floor, l)
-                    } else {
-                        // GLSL clamp to [-1, 1] first.
-                        let (lo, hi) = (self.b.ins().f32const(-1.0), self.b.ins().f32const(1.0));
-                        let m = min_max(&mut self.b, x, lo, false);
-                        let c = min_max(&mut self.b, m, hi, true);
-                        let sym = if op == Op::Asin {
-                            "mxr_asin_f32"
-                        } else {
-                            "mxr_acos_f32"
-                        };
-                        self.lib_call(sym, &[c])?[0]
-                    });
-                }
-                Ok(Lanes::F(out))
-            }
-            Op::Atan2 if ty.lanes().is_some() => {
-                let y = self.floats_of(args[0], name)?;
-                let x = self.floats_of(args[1], name)?;
-                let n = ty.lanes().unwrap_or(1);
-                let mut out = Vec::with_capacity(n);
-                for i in 0..n {
-                    let (yi, xi) = (self.lane(&y, i), self.lane(&x, i));
-                    let a = self.lib_call("mxr_atan2_f32", &[yi, xi])?[0];
-                    // atan2(0, 0) is 0 (the interpreter's guard).
-                    let zero = self.b.ins().f32const(0.0);
-                    let y0 = self.b.ins().fcmp(FloatCC::Equal, yi, zero);
-                    let x0 = self.b.ins().fcmp(FloatCC::Equal, xi, zero);
-                    let both = self.b.ins().band(y0, x0);
-                    out.push(self.b.ins().select(both, zero, a));
-                }
-                Ok(Lanes::F(out))
-            }
             // The noise nodes call the runtime's node entries, the functions the interpreter
             // calls (one source of semantics), with the arguments in the entry's order.
             Op::Noise2d

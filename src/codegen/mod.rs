@@ -94,6 +94,8 @@ pub(crate) struct ContextLayout {
     time: usize,
     footprint: usize,
     position_derivs: usize,
+    object_to_world: usize,
+    world_to_object: usize,
 }
 
 impl ContextLayout {
@@ -113,6 +115,8 @@ impl ContextLayout {
             time: offset_of!(ShadingContext, time),
             footprint: offset_of!(ShadingContext, footprint),
             position_derivs: offset_of!(ShadingContext, position_derivs),
+            object_to_world: offset_of!(ShadingContext, object_to_world),
+            world_to_object: offset_of!(ShadingContext, world_to_object),
         }
     }
 }

@@ -74,6 +74,7 @@ pub fn eval<O: Ops>(o: &mut O, op: Op, ty: &Type, a: &Args<'_, O>) -> Option<Val
                     }
                     Arg::I(i) => *i,
                     Arg::F(l) => o.to_int(*l.first()?),
+                    Arg::S(_) => return None,
                 }))
             }
             // NG_convert_integer_boolean: not(ifequal(in, 0)).
@@ -90,6 +91,7 @@ pub fn eval<O: Ops>(o: &mut O, op: Op, ty: &Type, a: &Args<'_, O>) -> Option<Val
                         let z = o.eq(*l.first()?, zero);
                         o.not(z)
                     }
+                    Arg::S(_) => return None,
                 }))
             }
             ty => widen(o, a, ty.lanes()?)?,

@@ -17,10 +17,67 @@
 pub mod adjust;
 pub mod channel;
 pub mod compositing;
+pub mod conditional;
+pub mod linalg;
 pub mod math;
 pub mod procedural;
 
 use mxjit_runtime::real::{glsl_max, glsl_min};
+
+use crate::ops::Op;
+use crate::types::Type;
+
+/// The node families written here.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Family {
+    /// [`math`]
+    Math,
+    /// [`linalg`]
+    Linalg,
+    /// [`conditional`]
+    Conditional,
+    /// [`channel`]
+    Channel,
+    /// [`compositing`]
+    Compositing,
+    /// [`adjust`]
+    Adjust,
+    /// [`procedural`]
+    Procedural,
+}
+
+/// The families and their ops.
+pub const FAMILIES: [(Family, &[Op]); 7] = [
+    (Family::Math, math::OPS),
+    (Family::Linalg, linalg::OPS),
+    (Family::Conditional, conditional::OPS),
+    (Family::Channel, channel::OPS),
+    (Family::Compositing, compositing::OPS),
+    (Family::Adjust, adjust::OPS),
+    (Family::Procedural, procedural::OPS),
+];
+
+/// The family written here that `op` belongs to.
+pub fn family(op: Op) -> Option<Family> {
+    FAMILIES
+        .iter()
+        .find(|(_, ops)| ops.contains(&op))
+        .map(|(f, _)| *f)
+}
+
+/// Evaluates `op` with output type `ty` through its family; `None` for an op of no
+/// family, or arguments of the wrong kind.
+pub fn eval<O: Ops>(o: &mut O, op: Op, ty: &Type, a: &Args<'_, O>) -> Option<Val<O>> {
+    match family(op)? {
+        Family::Math => math::eval(o, op, ty, a),
+        Family::Linalg => linalg::eval(o, op, ty, a),
+        Family::Conditional => conditional::eval(o, op, ty, a),
+        Family::Channel => channel::eval(o, op, ty, a),
+        Family::Compositing => compositing::eval(o, op, ty.lanes()?, a).map(Val::F),
+        Family::Adjust => adjust::eval(o, op, ty.lanes()?, a).map(Val::F),
+        Family::Procedural => procedural::eval(o, op, ty.lanes()?, a).map(Val::F),
+    }
+}
 use mxjit_runtime::Real;
 
 /// The instructions node semantics use.
@@ -95,6 +152,67 @@ pub trait Ops {
     fn not(&mut self, a: Self::B) -> Self::B;
     /// c ? a : b.
     fn select(&mut self, c: Self::B, a: Self::F, b: Self::F) -> Self::F;
+    /// -a (flips the sign bit: -(+0) is -0).
+    fn neg(&mut self, a: Self::F) -> Self::F;
+    /// Round up.
+    fn ceil(&mut self, a: Self::F) -> Self::F;
+    /// Round towards zero.
+    fn trunc(&mut self, a: Self::F) -> Self::F;
+    /// Round to nearest, halves to even.
+    fn round_even(&mut self, a: Self::F) -> Self::F;
+    /// The value of `a` when it is known now (always in the interpreter; a constant in
+    /// codegen), for choosing between formulas of equal value.
+    fn known_f(&self, a: Self::F) -> Option<f64>;
+    /// A transcendental function of the runtime (`Real::sin` and the others, libm); an
+    /// op whose registry entry says "approximated" gets the fast mode's inline
+    /// approximation (`mxjit_runtime::approx`) in codegen instead.
+    fn func(&mut self, f: Func, a: Self::F) -> Self::F;
+    /// `x^y` for `x > 0` (other `x` may give any value): the same function as
+    /// [`Ops::pow`], whose approximation skips the sign of negative bases.
+    fn pow_pos(&mut self, x: Self::F, y: Self::F) -> Self::F;
+    /// Either.
+    fn or(&mut self, a: Self::B, b: Self::B) -> Self::B;
+    /// Exactly one.
+    fn xor(&mut self, a: Self::B, b: Self::B) -> Self::B;
+    /// `c ? a : b` of conditions.
+    fn bselect(&mut self, c: Self::B, a: Self::B, b: Self::B) -> Self::B;
+    /// Wrapping integer a + b.
+    fn iadd(&mut self, a: Self::I, b: Self::I) -> Self::I;
+    /// Wrapping integer a - b.
+    fn isub(&mut self, a: Self::I, b: Self::I) -> Self::I;
+    /// A row-major matrix of the shading context.
+    fn ctx_matrix(&mut self, m: CtxMatrix) -> [Self::F; 16];
+    /// For a finite `a > 0`, `2^-e` with `e = floor(log2 a)` clamped to [-126, 126] (a
+    /// power of two that brings `a` into [1, 2) and is a normal f32); 1 for `a = 0`.
+    fn pow2_scale(&mut self, a: Self::F) -> Self::F;
+}
+
+/// The one-argument transcendental functions of [`Ops::func`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Func {
+    /// sine (radians)
+    Sin,
+    /// cosine
+    Cos,
+    /// tangent
+    Tan,
+    /// e^x
+    Exp,
+    /// natural log (NaN below 0, -inf at 0)
+    Ln,
+    /// arc sine (NaN outside [-1, 1])
+    Asin,
+    /// arc cosine
+    Acos,
+}
+
+/// The matrices of the shading context.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CtxMatrix {
+    /// `ShadingContext::object_to_world`.
+    ObjectToWorld,
+    /// `ShadingContext::world_to_object`.
+    WorldToObject,
 }
 
 /// An argument of a node: float lanes (one lane broadcasts), an integer or a boolean.
@@ -105,6 +223,8 @@ pub enum Arg<'a, O: Ops> {
     I(O::I),
     /// A boolean.
     B(O::B),
+    /// A string (a compile-time constant).
+    S(&'a str),
 }
 
 impl<O: Ops> Clone for Arg<'_, O> {
@@ -168,6 +288,18 @@ impl<'a, O: Ops> Args<'a, O> {
         });
         ok.then_some(out)
     }
+    /// Lane `i` of float arguments 0..K.
+    pub fn at<const K: usize>(&self, i: usize) -> Option<[O::F; K]> {
+        let first = self.x(0, i)?;
+        let mut ok = true;
+        let out = core::array::from_fn(|k| {
+            self.x(k, i).unwrap_or_else(|| {
+                ok = false;
+                first
+            })
+        });
+        ok.then_some(out)
+    }
     /// Integer argument `i`.
     pub fn int(&self, i: usize) -> Option<O::I> {
         match self.args.get(i)? {
@@ -185,6 +317,7 @@ impl<'a, O: Ops> Args<'a, O> {
                 let (one, zero) = (o.c(1.0), o.c(0.0));
                 o.select(*b, one, zero)
             }
+            Arg::S(_) => return None,
         })
     }
     /// Boolean argument `i`.
@@ -194,18 +327,46 @@ impl<'a, O: Ops> Args<'a, O> {
             _ => None,
         }
     }
-}
-
-/// [`Ops`] evaluated directly on `R` lanes: the interpreter's instructions.
-pub struct Scalar<R>(std::marker::PhantomData<R>);
-
-impl<R> Default for Scalar<R> {
-    fn default() -> Self {
-        Scalar(std::marker::PhantomData)
+    /// String argument `i`.
+    pub fn str(&self, i: usize) -> Option<&'a str> {
+        match self.args.get(i)? {
+            Arg::S(s) => Some(s),
+            _ => None,
+        }
+    }
+    /// The float lanes of argument `i`.
+    pub fn lanes(&self, i: usize) -> Option<&'a [O::F]> {
+        match self.args.get(i)? {
+            Arg::F(l) => Some(l),
+            _ => None,
+        }
     }
 }
 
-impl<R: Real> Ops for Scalar<R> {
+/// [`Ops`] evaluated directly on `R` lanes: the interpreter's instructions, with the
+/// shading context the context reads see (none: identity matrices).
+pub struct Scalar<'c, R> {
+    ctx: Option<&'c mxjit_runtime::ShadingContext>,
+    _r: std::marker::PhantomData<R>,
+}
+
+impl<'c, R> Scalar<'c, R> {
+    /// The instructions at shading point `ctx`.
+    pub fn new(ctx: Option<&'c mxjit_runtime::ShadingContext>) -> Self {
+        Scalar {
+            ctx,
+            _r: std::marker::PhantomData,
+        }
+    }
+}
+
+impl<R> Default for Scalar<'_, R> {
+    fn default() -> Self {
+        Scalar::new(None)
+    }
+}
+
+impl<R: Real> Ops for Scalar<'_, R> {
     type F = R;
     type I = i32;
     type B = bool;
@@ -310,6 +471,74 @@ impl<R: Real> Ops for Scalar<R> {
             b
         }
     }
+    fn neg(&mut self, a: R) -> R {
+        -a
+    }
+    fn ceil(&mut self, a: R) -> R {
+        a.ceil()
+    }
+    fn trunc(&mut self, a: R) -> R {
+        a.trunc()
+    }
+    fn round_even(&mut self, a: R) -> R {
+        a.round_even()
+    }
+    fn known_f(&self, a: R) -> Option<f64> {
+        Some(a.to_f64())
+    }
+    fn func(&mut self, f: Func, a: R) -> R {
+        match f {
+            Func::Sin => a.sin(),
+            Func::Cos => a.cos(),
+            Func::Tan => a.tan(),
+            Func::Exp => a.exp(),
+            Func::Ln => a.ln(),
+            Func::Asin => a.asin(),
+            Func::Acos => a.acos(),
+        }
+    }
+    fn pow_pos(&mut self, x: R, y: R) -> R {
+        x.powf(y)
+    }
+    fn or(&mut self, a: bool, b: bool) -> bool {
+        a || b
+    }
+    fn xor(&mut self, a: bool, b: bool) -> bool {
+        a != b
+    }
+    fn bselect(&mut self, c: bool, a: bool, b: bool) -> bool {
+        if c {
+            a
+        } else {
+            b
+        }
+    }
+    fn iadd(&mut self, a: i32, b: i32) -> i32 {
+        a.wrapping_add(b)
+    }
+    fn isub(&mut self, a: i32, b: i32) -> i32 {
+        a.wrapping_sub(b)
+    }
+    fn pow2_scale(&mut self, a: R) -> R {
+        let big = a.to_f64();
+        if big > 0.0 {
+            let e = (big.log2().floor() as i32).clamp(-126, 126);
+            R::lit(2f64.powi(-e))
+        } else {
+            R::ONE
+        }
+    }
+    fn ctx_matrix(&mut self, m: CtxMatrix) -> [R; 16] {
+        const IDENTITY: [f32; 16] = [
+            1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+        ];
+        let m = match (self.ctx, m) {
+            (Some(c), CtxMatrix::ObjectToWorld) => &c.object_to_world,
+            (Some(c), CtxMatrix::WorldToObject) => &c.world_to_object,
+            (None, _) => &IDENTITY,
+        };
+        m.map(|x| R::lit(x as f64))
+    }
 }
 
 /// A lane-wise function of two or three float lanes.
@@ -374,27 +603,50 @@ pub fn smoothstep<O: Ops>(o: &mut O, e0: O::F, e1: O::F, x: O::F) -> O::F {
 
 /// GLSL `clamp(x, lo, hi) = min(max(x, lo), hi)` with the min/max of [`Ops`]: NaN gives
 /// `lo`, `lo > hi` gives `hi`, as llvmpipe does.
+///
+/// With `lo` a number known now, `m = max(x, lo)` is not NaN and `min(m, hi)` is
+/// `hi < m ? hi : m`, one compare fewer.
 pub fn clamp<O: Ops>(o: &mut O, x: O::F, lo: O::F, hi: O::F) -> O::F {
     let m = o.max(x, lo);
-    o.min(m, hi)
+    if o.known_f(lo).is_some_and(|v| !v.is_nan()) {
+        let c = o.lt(hi, m);
+        o.select(c, hi, m)
+    } else {
+        o.min(m, hi)
+    }
 }
 
 /// Division with the OSL rule `a / 0 = 0` (GLSL leaves it undefined).
+/// A divisor known now needs no guard.
 pub fn safe_div<O: Ops>(o: &mut O, a: O::F, b: O::F) -> O::F {
-    let zero = o.c(0.0);
-    let q = o.div(a, b);
-    let z = o.eq(b, zero);
-    o.select(z, zero, q)
+    match o.known_f(b) {
+        Some(0.0) => o.c(0.0),
+        Some(_) => o.div(a, b),
+        None => {
+            let zero = o.c(0.0);
+            let q = o.div(a, b);
+            let z = o.eq(b, zero);
+            o.select(z, zero, q)
+        }
+    }
 }
 
 /// GLSL `mod(x, y) = x - y * floor(x / y)`; `y = 0` gives `x` (OSL), the same value as
 /// `x - y * floor(safe_div(x, y))`, the math family's `modulo`.
+/// A divisor known now needs no guard.
 pub fn fmod<O: Ops>(o: &mut O, x: O::F, y: O::F) -> O::F {
-    let zero = o.c(0.0);
+    let known = o.known_f(y);
+    if known == Some(0.0) {
+        return x;
+    }
     let q = o.div(x, y);
     let f = o.floor(q);
     let p = o.mul(y, f);
     let r = o.sub(x, p);
+    if known.is_some() {
+        return r;
+    }
+    let zero = o.c(0.0);
     let z = o.eq(y, zero);
     o.select(z, x, r)
 }
@@ -428,7 +680,18 @@ pub fn sign<O: Ops>(o: &mut O, x: O::F) -> O::F {
 
 /// `pow` with OIIO's `safe_pow` guards: `y == 0` gives 1, then `x == 0` gives 0, then
 /// `x < 0` with a non-integer `y` gives 0; otherwise IEEE `pow`.
+///
+/// With `y` a finite non-integer known now the guards reduce to `x <= 0` giving 0 (NaN
+/// `x` passes to `pow`), and the power is [`Ops::pow_pos`].
 pub fn safe_pow<O: Ops>(o: &mut O, x: O::F, y: O::F) -> O::F {
+    if o.known_f(y)
+        .is_some_and(|e| e.is_finite() && e.floor() != e)
+    {
+        let zero = o.c(0.0);
+        let p = o.pow_pos(x, y);
+        let le = o.le(x, zero);
+        return o.select(le, zero, p);
+    }
     let (zero, one) = (o.c(0.0), o.c(1.0));
     let p = o.pow(x, y);
     let xneg = o.lt(x, zero);

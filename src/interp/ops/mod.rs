@@ -45,50 +45,28 @@ impl<'a, 'g, R: Real> Cx<'a, 'g, R> {
     pub fn n(&self) -> usize {
         self.ty.lanes().unwrap_or(1)
     }
-
-    /// Output lanes `f(lane)`.
-    pub fn map(&self, f: impl FnMut(usize) -> R) -> V<'g, R> {
-        V::from_fn(self.n(), f)
-    }
-
-    /// Lane-wise `f(a0[i])` over the output's lanes.
-    pub fn map1(&self, f: impl Fn(R) -> R) -> V<'g, R> {
-        let a = self.args[0];
-        self.map(|i| f(a.lane(i)))
-    }
-
-    /// Lane-wise `f(a0[i], a1[i])`; a one-lane argument broadcasts.
-    pub fn map2(&self, f: impl Fn(R, R) -> R) -> V<'g, R> {
-        let (a, b) = (self.args[0], self.args[1]);
-        self.map(|i| f(a.lane(i), b.lane(i)))
-    }
-
-    /// Lane-wise `f(a0[i], a1[i], a2[i])`; one-lane arguments broadcast.
-    pub fn map3(&self, f: impl Fn(R, R, R) -> R) -> V<'g, R> {
-        let (a, b, c) = (self.args[0], self.args[1], self.args[2]);
-        self.map(|i| f(a.lane(i), b.lane(i), c.lane(i)))
-    }
 }
 
 /// Evaluates a family written in [`crate::sem`]: `f` gets the
 /// [`Scalar`](crate::sem::Scalar) instructions, the output's lane count and the arguments
 /// (float lanes, integers, booleans), and gives the output (`None`: no value).
-pub(super) fn sem_eval<'g, R: Real>(
-    cx: &Cx<'_, 'g, R>,
+pub(super) fn sem_eval<'a, 'g, R: Real>(
+    cx: &Cx<'a, 'g, R>,
     f: impl FnOnce(
-        &mut crate::sem::Scalar<R>,
+        &mut crate::sem::Scalar<'a, R>,
         usize,
-        &crate::sem::Args<'_, crate::sem::Scalar<R>>,
-    ) -> Option<crate::sem::Val<crate::sem::Scalar<R>>>,
+        &crate::sem::Args<'_, crate::sem::Scalar<'a, R>>,
+    ) -> Option<crate::sem::Val<crate::sem::Scalar<'a, R>>>,
 ) -> V<'g, R> {
     use crate::sem::Arg;
     // On the stack for up to 8 arguments (nothing is initialized beyond those used).
-    let buf: smallvec::SmallVec<[Arg<'_, crate::sem::Scalar<R>>; 8]> = cx
+    let buf: smallvec::SmallVec<[Arg<'_, crate::sem::Scalar<'a, R>>; 8]> = cx
         .args
         .iter()
         .map(|a| match a {
             V::I(i) => Arg::I(*i),
             V::B(b) => Arg::B(*b),
+            V::S(s) => Arg::S(s),
             _ => Arg::F(a.lanes()),
         })
         .collect();
@@ -96,7 +74,7 @@ pub(super) fn sem_eval<'g, R: Real>(
         args: &buf,
         output: cx.output,
     };
-    match f(&mut crate::sem::Scalar::default(), cx.n(), &args) {
+    match f(&mut crate::sem::Scalar::new(Some(cx.ctx)), cx.n(), &args) {
         Some(crate::sem::Val::F(l)) => V::f(&l),
         Some(crate::sem::Val::I(i)) => V::I(i),
         Some(crate::sem::Val::B(b)) => V::B(b),
@@ -113,9 +91,17 @@ pub(super) fn max_abs<R: Real>(m: R, x: R) -> R {
     }
 }
 
+/// The ops whose value is their first argument, of any type (`dot`).
+const PASS: &[Op] = &[Op::Dot];
+
+fn pass<'g, R: Real>(_: Op, cx: &Cx<'_, 'g, R>) -> V<'g, R> {
+    cx.args.first().copied().unwrap_or(V::Null)
+}
+
 /// True when the interpreter implements `op`.
 pub(crate) fn supported(op: Op) -> bool {
-    math::OPS.contains(&op)
+    PASS.contains(&op)
+        || math::OPS.contains(&op)
         || linalg::OPS.contains(&op)
         || adjust::OPS.contains(&op)
         || compositing::OPS.contains(&op)
@@ -132,7 +118,8 @@ pub(crate) type EvalFn<R> = for<'a, 'b, 'g> fn(Op, &'b Cx<'a, 'g, R>) -> V<'g, R
 /// The evaluator of the family that implements `op` (what [`eval`] dispatches to), for
 /// callers that evaluate the same op many times.
 pub(crate) fn family<R: Real>(op: Op) -> Option<EvalFn<R>> {
-    let fams: [(&[Op], EvalFn<R>); 9] = [
+    let fams: [(&[Op], EvalFn<R>); 10] = [
+        (PASS, pass),
         (math::OPS, math::eval),
         (linalg::OPS, linalg::eval),
         (adjust::OPS, adjust::eval),
@@ -150,7 +137,9 @@ pub(crate) fn family<R: Real>(op: Op) -> Option<EvalFn<R>> {
 
 /// Evaluates `op`.
 pub(crate) fn eval<'g, R: Real>(op: Op, cx: &Cx<'_, 'g, R>) -> V<'g, R> {
-    if math::OPS.contains(&op) {
+    if PASS.contains(&op) {
+        pass(op, cx)
+    } else if math::OPS.contains(&op) {
         math::eval(op, cx)
     } else if linalg::OPS.contains(&op) {
         linalg::eval(op, cx)
