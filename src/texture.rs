@@ -9,7 +9,7 @@
 use std::sync::Arc;
 
 pub use mxjit_runtime::texture::{
-    Binding, Frames, Limits, Sampler, Stats, StoreOptions, TextureStore,
+    Binding, Frames, Limits, NodeTextures, Sampler, Stats, StoreOptions, TextureStore,
 };
 
 use mxjit_runtime::texture::{Address, Filter};
@@ -18,17 +18,6 @@ use crate::diag::{Diagnostic, Result};
 use crate::ir::{Expr, Graph};
 use crate::ops::Op;
 use crate::types::Value;
-
-/// The bound files of one texture node, and its string inputs parsed once.
-#[derive(Debug)]
-pub struct NodeTextures {
-    /// One binding per file input, in nodedef order.
-    pub files: Vec<Binding>,
-    /// Address modes and filter (`image`'s inputs; the defaults for the hex-tiled nodes).
-    pub sampler: Sampler,
-    /// `framerange` and `frameendaction` (`image`).
-    pub frames: Frames,
-}
 
 /// The bound files of a graph's texture nodes, by node index (a slot per node, so the
 /// interpreter's per-node lookup is an index, not a hash).

@@ -20,12 +20,18 @@
 //! are safe `extern "C"` functions. Every entry just calls the safe generic
 //! Rust function of the same meaning.
 
+use crate::cm::convert_indexed;
 use crate::color::{hsvtorgb, rgbtohsv};
+use crate::context::ShadingContext;
 use crate::fast::Fast;
 use crate::flake::{flake2d, flake3d, Flake};
 use crate::hash::{hash1, hash2, hash3, hash4, hash5};
 use crate::nodes::*;
 use crate::noise::*;
+use crate::texture::node::{
+    hextiled_image, hextiled_normal, image, NodeTextures, HEXTILED_IMAGE_ARGS,
+    HEXTILED_NORMAL_ARGS, IMAGE_ARGS,
+};
 
 /// The machine-level type of one parameter or result of an entry.
 ///
@@ -85,8 +91,12 @@ abi_ty! {
     *mut f32 => Ptr,
     *mut f64 => Ptr,
     *mut i32 => Ptr,
+    *mut u32 => Ptr,
     *const f32 => Ptr,
     *const f64 => Ptr,
+    *const u8 => Ptr,
+    *const NodeTextures => Ptr,
+    *const ShadingContext => Ptr,
 }
 
 /// Looks up a symbol-table row by name.
@@ -475,6 +485,38 @@ entries! {
             unsafe { store(out, rgbtohsv([r, g, b])) }
         }
 
+        // --- textures and colour spaces -------------------------------------------------
+        /// The `image` node ([`image`]): `tex` is the node's bound files (null: none),
+        /// `frame` the context's frame, `args` its [`IMAGE_ARGS`] floats; writes 4 values.
+        unsafe fn mxr_image(
+            tex: *const NodeTextures, frame: R, frameoffset: i32, args: *const R, out: *mut R
+        ) {
+            // SAFETY: the caller passes live bindings (or null) and IMAGE_ARGS floats.
+            let (tex, a) = unsafe { (tex.as_ref(), &*(args as *const [R; IMAGE_ARGS])) };
+            let frame = crate::Real::to_f64(frame) as f32;
+            unsafe { store(out, image(tex, frame, frameoffset, a)) }
+        }
+        /// The `hextiledimage` node ([`hextiled_image`]): `args` its
+        /// [`HEXTILED_IMAGE_ARGS`] floats; writes 4 values.
+        unsafe fn mxr_hextiledimage(tex: *const NodeTextures, args: *const R, out: *mut R) {
+            // SAFETY: as mxr_image.
+            let (tex, a) = unsafe { (tex.as_ref(), &*(args as *const [R; HEXTILED_IMAGE_ARGS])) };
+            unsafe { store(out, hextiled_image(tex, a)) }
+        }
+        /// The `hextilednormalmap` node ([`hextiled_normal`]): `args` its
+        /// [`HEXTILED_NORMAL_ARGS`] floats; writes 3 values.
+        unsafe fn mxr_hextilednormalmap(
+            tex: *const NodeTextures, flip_g: i32, args: *const R, out: *mut R
+        ) {
+            // SAFETY: as mxr_image.
+            let (tex, a) = unsafe { (tex.as_ref(), &*(args as *const [R; HEXTILED_NORMAL_ARGS])) };
+            unsafe { store(out, hextiled_normal(tex, flip_g != 0, a)) }
+        }
+        /// The inserted colour-space transform ([`convert_indexed`]); writes 3 values.
+        unsafe fn mxr_cm_convert(from: i32, to: i32, r: R, g: R, b: R, out: *mut R) {
+            unsafe { store(out, convert_indexed(from, to, [r, g, b])) }
+        }
+
         // --- random --------------------------------------------------------------------
         /// The `randomfloat` node with a float input ([`randomfloat_float`]).
         safe fn mxr_randomfloat_float(input: R, min: R, max: R, seed: i32) -> R {
@@ -573,6 +615,23 @@ entries! {
         safe fn mxr_ln(x: R) -> R { crate::Real::ln(x) }
     }
     fixed {
+        /// `geompropvalue` ([`ShadingContext::geomprop_words`]): property `name` (`len`
+        /// UTF-8 bytes) of `ctx` as `kind` with `lanes`; writes 4 words and returns 1 when
+        /// the context has it, else 0 (and zeros).
+        unsafe fn mxr_geomprop(
+            ctx: *const ShadingContext, name: *const u8, len: i64, kind: i32, lanes: i32,
+            out: *mut u32
+        ) -> i32 {
+            // SAFETY: the caller passes a live context and a string of `len` bytes.
+            let (ctx, name) = unsafe {
+                (&*ctx, std::slice::from_raw_parts(name, len.max(0) as usize))
+            };
+            let w = std::str::from_utf8(name)
+                .ok()
+                .and_then(|n| ctx.geomprop_words(n, kind, lanes.max(0) as usize));
+            unsafe { store(out, w.unwrap_or([0; 4])) };
+            w.is_some() as i32
+        }
         /// [`hash1`] (result bits as `u32`).
         safe fn mxr_hash1(x: i32) -> u32 { hash1(x) }
         /// [`hash2`].

@@ -312,6 +312,17 @@ pub fn from_lin_rec709<T: Real>(cs: ColorSpace, rgb: [T; 3]) -> [T; 3] {
     }
 }
 
+/// The color-space transform the builder inserts after color textures: `from` and `to`
+/// index [`ColorSpace::ALL`] (negative indices are 0); an index past it leaves `rgb` as it
+/// is.
+pub fn convert_indexed<T: Real>(from: i32, to: i32, rgb: [T; 3]) -> [T; 3] {
+    let space = |i: i32| ColorSpace::ALL.get(i.max(0) as usize).copied();
+    match (space(from), space(to)) {
+        (Some(f), Some(t)) => convert(f, t, rgb),
+        _ => rgb,
+    }
+}
+
 /// Converts `rgb` from `from` to `to`: `rgb` itself, bit for bit, when the spaces are equal;
 /// otherwise `from_lin_rec709(to, to_lin_rec709(from, rgb))`.
 pub fn convert<T: Real>(from: ColorSpace, to: ColorSpace, rgb: [T; 3]) -> [T; 3] {

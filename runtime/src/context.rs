@@ -237,4 +237,23 @@ impl ShadingContext {
             .find(|p| p.name == name)
             .map(|p| &p.value)
     }
+
+    /// What `geompropvalue` reads of property `name`, when the host set it with the
+    /// wanted kind: `kind` 0 is `lanes` floats (1 to 4; their bits), 1 an integer (its
+    /// bits), 2 a boolean (0 or 1). String properties are never read (a shading context
+    /// does not outlive the call that reads it): the node's default applies.
+    pub fn geomprop_words(&self, name: &str, kind: i32, lanes: usize) -> Option<[u32; 4]> {
+        let mut w = [0u32; 4];
+        match (kind, self.geomprop(name)?) {
+            (0, GeomPropValue::Floats(l)) if l.len() == lanes && lanes <= 4 => {
+                for (o, x) in w.iter_mut().zip(l) {
+                    *o = x.to_bits();
+                }
+            }
+            (1, GeomPropValue::Integer(i)) => w[0] = *i as u32,
+            (2, GeomPropValue::Boolean(b)) => w[0] = *b as u32,
+            _ => return None,
+        }
+        Some(w)
+    }
 }

@@ -10,12 +10,108 @@ use cranelift_frontend::{FunctionBuilder, FunctionBuilderContext};
 use cranelift_jit::{JITBuilder, JITModule};
 use cranelift_module::{Linkage, Module};
 
-use super::kernel::{self, KernelNode, Kind};
 use super::{CodegenError, ContextLayout, OptLevel, OutputSlot};
 use crate::ir::{Expr, Geom, Graph, Handle, Space};
 use crate::ops::Op;
 use crate::texture::Bindings;
 use crate::types::{Type, Value as MxValue};
+
+/// How one value is laid out in words (parameters, results): a float-based value is its
+/// lanes as f32 bits; an integer its i32 bits; a boolean 0 or 1; a shader its color then
+/// transparency (six f32 words); strings and no value take no words (strings are
+/// compile-time data).
+#[derive(Clone, Debug, PartialEq)]
+pub(super) enum Kind {
+    /// `n` f32 lanes.
+    F(u8),
+    /// An i32.
+    I,
+    /// A boolean (0 or 1).
+    B,
+    /// A compile-time string.
+    S(String),
+    /// A surface shader (color, transparency).
+    Shader,
+    /// No value.
+    Null,
+}
+
+impl Kind {
+    /// Words the value takes.
+    pub(super) fn words(&self) -> usize {
+        match self {
+            Kind::F(n) => *n as usize,
+            Kind::I | Kind::B => 1,
+            Kind::Shader => 6,
+            Kind::S(_) | Kind::Null => 0,
+        }
+    }
+
+    /// The layout of a value of type `ty`.
+    pub(super) fn of_result(ty: &Type) -> Kind {
+        match ty {
+            Type::Integer => Kind::I,
+            Type::Boolean => Kind::B,
+            t if t.is_shader() => Kind::Shader,
+            t => match t.lanes() {
+                Some(n) => Kind::F(n as u8),
+                None => Kind::Null,
+            },
+        }
+    }
+}
+
+/// One entry of the table of host data the generated code reads through its fourth
+/// argument (`sites`): a texture node's bound files or a geometric property's name. The
+/// code loads `ptr` and `len` at the entry's offset, so it never holds a host address
+/// (code generation stays deterministic).
+#[repr(C)]
+#[derive(Debug)]
+pub(super) struct Site {
+    ptr: *const u8,
+    len: usize,
+}
+
+/// What a [`Site`] points into, owned with the code.
+#[derive(Debug)]
+pub(super) enum SiteData {
+    /// A geometric property's name.
+    Name(Box<str>),
+    /// A texture node's bound files.
+    Texture(std::sync::Arc<crate::texture::NodeTextures>),
+}
+
+/// The sites of one function and the data they point into.
+#[derive(Debug, Default)]
+pub(super) struct Sites {
+    pub(super) table: Vec<Site>,
+    data: Vec<SiteData>,
+}
+
+// SAFETY: a site points into immutable data owned by the same `Sites` (a boxed string or an
+// `Arc`'s allocation), which moves with it and is never written.
+unsafe impl Send for Sites {}
+// SAFETY: as above; the pointees are `Sync` (`str`, `NodeTextures`).
+unsafe impl Sync for Sites {}
+
+impl Sites {
+    /// Adds a site; its index.
+    fn push(&mut self, d: SiteData) -> usize {
+        let site = match &d {
+            SiteData::Name(s) => Site {
+                ptr: s.as_ptr(),
+                len: s.len(),
+            },
+            SiteData::Texture(t) => Site {
+                ptr: std::sync::Arc::as_ptr(t) as *const u8,
+                len: 0,
+            },
+        };
+        self.table.push(site);
+        self.data.push(d);
+        self.table.len() - 1
+    }
+}
 
 /// How an IR value lives in CLIF: one SSA value per lane (f32 lanes, an i32, a boolean as
 /// i8 0/1, a shader's color and transparency as six f32), or a compile-time string.
@@ -56,15 +152,17 @@ struct FunctionCx<'a, 'b> {
     vals: Vec<Lanes>,
     ctx_ptr: Value,
     params_ptr: Value,
-    kernels_ptr: Value,
+    sites_ptr: Value,
     /// Word offset of each run-time parameter in the parameter buffer.
     param_offsets: &'a [usize],
     layout: &'a ContextLayout,
-    /// Host-kernel call sites (their addresses are baked into the code).
-    kernels: &'a mut Vec<KernelNode>,
-    /// The graph's bound texture files, handed to texture nodes' kernels.
+    /// The host data the code reads ([`Site`]).
+    sites: &'a mut Sites,
+    /// The graph's bound texture files.
     textures: &'a Bindings,
-    /// The argument and result word buffers of kernel calls.
+    /// The bound files of the node being lowered (texture nodes only).
+    node_tex: Option<std::sync::Arc<crate::texture::NodeTextures>>,
+    /// The frame buffers of runtime calls: packed float arguments, and results.
     arg_slot: StackSlot,
     out_slot: StackSlot,
     /// Inline approximations of transcendental functions ([`OptLevel::Fast`]).
@@ -448,6 +546,93 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
         let ctx = self.cx.ctx_ptr;
         core::array::from_fn(|k| self.cx.load_f32(ctx, off + 4 * k))
     }
+    fn texture(&mut self, t: crate::sem::Tex, floats: &[Value], int: Value) -> [Value; 4] {
+        use crate::sem::Tex;
+        let cx = &mut *self.cx;
+        let ptr = cx.module.target_config().pointer_type();
+        let tex = match cx.node_tex.clone() {
+            Some(t) => {
+                let k = cx.sites.push(SiteData::Texture(t));
+                let at = (k * std::mem::size_of::<Site>()) as i32;
+                cx.b.ins()
+                    .load(ptr, MemFlagsData::trusted(), cx.sites_ptr, at)
+            }
+            None => cx.b.ins().iconst(ptr, 0),
+        };
+        let args = cx.b.ins().stack_addr(ptr, cx.arg_slot, 0);
+        for (k, x) in floats.iter().enumerate() {
+            cx.b.ins()
+                .store(MemFlagsData::trusted(), *x, args, (4 * k) as i32);
+        }
+        let out = cx.b.ins().stack_addr(ptr, cx.out_slot, 0);
+        let r = match t {
+            Tex::Image => {
+                let frame = cx.load_f32(cx.ctx_ptr, cx.layout.frame);
+                cx.lib_call("mxr_image_f32", &[tex, frame, int, args, out])
+            }
+            Tex::HexTiledImage => cx.lib_call("mxr_hextiledimage_f32", &[tex, args, out]),
+            Tex::HexTiledNormalMap => {
+                cx.lib_call("mxr_hextilednormalmap_f32", &[tex, int, args, out])
+            }
+        };
+        if let Err(e) = r {
+            self.error.get_or_insert(e);
+        }
+        let n = if t == Tex::HexTiledNormalMap { 3 } else { 4 };
+        let zero = self.cx.b.ins().f32const(0.0);
+        core::array::from_fn(|k| {
+            if k < n {
+                self.cx.load_f32(out, 4 * k)
+            } else {
+                zero
+            }
+        })
+    }
+    fn cm_convert(&mut self, from: Value, to: Value, rgb: [Value; 3]) -> [Value; 3] {
+        self.call_out("mxr_cm_convert_f32", &[from, to, rgb[0], rgb[1], rgb[2]])
+    }
+    fn ctx_read(&mut self, f: crate::sem::CtxField) -> crate::sem::Lanes<Self> {
+        use crate::sem::CtxField as C;
+        let l = self.cx.layout;
+        let pick = |w: bool, obj: usize, world: usize| if w { world } else { obj };
+        let (off, n) = match f {
+            C::Position(w) => (pick(w, l.position_object, l.position_world), 3),
+            C::Normal(w) => (pick(w, l.normal_object, l.normal_world), 3),
+            C::Tangent(w) => (pick(w, l.tangent_object, l.tangent_world), 3),
+            C::Bitangent(w) => (pick(w, l.bitangent_object, l.bitangent_world), 3),
+            C::Texcoord(i) => (
+                l.texcoord + i.min(mxjit_runtime::context::MAX_TEXCOORDS - 1) * 12,
+                3,
+            ),
+            C::GeomColor(i) => (
+                l.geomcolor + i.min(mxjit_runtime::context::MAX_GEOMCOLORS - 1) * 16,
+                4,
+            ),
+            C::Frame => (l.frame, 1),
+            C::Time => (l.time, 1),
+        };
+        let ctx = self.cx.ctx_ptr;
+        (0..n).map(|k| self.cx.load_f32(ctx, off + 4 * k)).collect()
+    }
+    fn geomprop(&mut self, name: &str, ty: &Type) -> Option<(Value, crate::sem::Val<Self>)> {
+        use crate::sem::Val;
+        match self.cx.geomprop(name, ty) {
+            Ok(Some((found, v))) => Some((
+                found,
+                match v {
+                    Lanes::I(i) => Val::I(i),
+                    Lanes::B(b) => Val::B(b),
+                    Lanes::F(l) => Val::F(l.into_iter().collect()),
+                    _ => return None,
+                },
+            )),
+            Ok(None) => None,
+            Err(e) => {
+                self.error.get_or_insert(e);
+                None
+            }
+        }
+    }
     fn pow2_scale(&mut self, a: Value) -> Value {
         // The exponent field e of the finite a >= 0: 2^-(e - 127) clamped to exponents
         // [-126, 126] has the field 254 - e clamped to [1, 253]; a subnormal (e = 0) gives
@@ -682,8 +867,8 @@ impl ApproxPlan {
 pub(super) struct Code {
     module: Option<JITModule>,
     pub(super) entry: *const u8,
-    /// Kernel call sites; the code receives a pointer to them.
-    pub(super) kernels: Vec<KernelNode>,
+    /// The host data the code reads; it receives a pointer to the table.
+    pub(super) sites: Sites,
 }
 
 impl Drop for Code {
@@ -775,13 +960,15 @@ fn err(msg: impl Into<String>) -> CodegenError {
     }
 }
 
-/// The word layout of a value of type `ty` (see kernel.rs).
+/// The word layout of a value of type `ty`.
 fn kind_of(ty: &Type) -> Kind {
     Kind::of_result(ty)
 }
 
-/// The name under which the host kernel (kernel.rs) is registered with the JIT.
-const KERNEL_SYMBOL: &str = "mxjit_kernel_f32";
+/// Words of the frame's buffer for packed float arguments (the largest texture entry's).
+const ARG_WORDS: usize = mxjit_runtime::texture::node::HEXTILED_NORMAL_ARGS;
+/// Words of the frame's result buffer (the largest runtime entry's result).
+const OUT_WORDS: usize = 16;
 
 /// The target ISA for `opt`, with the verifier on in debug builds.
 fn isa(
@@ -813,29 +1000,26 @@ fn isa(
         .map_err(|e| err(e.to_string()))
 }
 
-/// A module with every runtime symbol and the host kernel registered.
+/// A module with every runtime symbol registered.
 fn new_module(opt: OptLevel) -> Result<JITModule, CodegenError> {
     let mut jb = JITBuilder::with_isa(isa(opt)?, cranelift_module::default_libcall_names());
     for s in mxjit_runtime::SYMBOLS {
         jb.symbol(s.name, s.addr);
     }
-    let k: kernel::KernelFn = kernel::kernel_f32;
-    jb.symbol(KERNEL_SYMBOL, k as *const u8);
     Ok(JITModule::new(jb))
 }
 
-/// A lowered function: its CLIF, its kernel call sites and the names of the functions it
-/// imports.
+/// A lowered function: its CLIF, its sites and the names of the functions it imports.
 struct Lowered {
     ctx: cranelift_codegen::Context,
-    kernels: Vec<KernelNode>,
+    sites: Sites,
     imports: Vec<(cranelift_codegen::ir::FuncRef, &'static str)>,
 }
 
 /// Lowers `graph` into the CLIF of `extern "C" fn(ctx: *const ShadingContext, params: *const
-/// u32, out: *mut u32, kernels: *const KernelNode)` that writes every output's words at its
-/// slot; `param_offsets` gives each parameter's first word. Returns the function and its
-/// kernel call sites (indexed by the code through `kernels`).
+/// u32, out: *mut u32, sites: *const Site)` that writes every output's words at its slot;
+/// `param_offsets` gives each parameter's first word. Returns the function and its sites
+/// (indexed by the code through `sites`).
 fn lower(
     module: &mut JITModule,
     graph: &Graph,
@@ -845,33 +1029,13 @@ fn lower(
     textures: &Bindings,
     fast: bool,
 ) -> Result<Lowered, CodegenError> {
-    // The kernel buffers: room for the largest call site.
-    let (mut arg_words, mut out_words) = (1usize, 6usize);
-    for n in &graph.nodes {
-        if let Expr::Op { args, .. } = &n.expr {
-            if args.len() > kernel::MAX_ARGS {
-                return Err(err(format!(
-                    "{}: {} arguments (at most {} are supported)",
-                    n.name,
-                    args.len(),
-                    kernel::MAX_ARGS
-                )));
-            }
-            let w: usize = args
-                .iter()
-                .map(|a| kind_of(&graph.nodes[a.0 as usize].ty).words())
-                .sum();
-            arg_words = arg_words.max(w);
-            out_words = out_words.max(kind_of(&n.ty).words());
-        }
-    }
     let ptr = module.target_config().pointer_type();
     let mut ctx = module.make_context();
     for _ in 0..4 {
         ctx.func.signature.params.push(AbiParam::new(ptr));
     }
     let mut fbc = FunctionBuilderContext::new();
-    let mut kernels = vec![];
+    let mut sites = Sites::default();
     let mut b = FunctionBuilder::new(&mut ctx.func, &mut fbc);
     let block = b.create_block();
     b.append_block_params_for_function_params(block);
@@ -885,8 +1049,8 @@ fn lower(
             2,
         ))
     };
-    let arg_slot = slot(&mut b, arg_words);
-    let out_slot = slot(&mut b, out_words);
+    let arg_slot = slot(&mut b, ARG_WORDS);
+    let out_slot = slot(&mut b, OUT_WORDS);
     let frontend = module.isa().frontend_config();
     let wide = wide_ops(module.isa());
     let mut fx = FunctionCx {
@@ -897,10 +1061,11 @@ fn lower(
         vals: Vec::with_capacity(graph.nodes.len()),
         ctx_ptr: p[0],
         params_ptr: p[1],
-        kernels_ptr: p[3],
+        sites_ptr: p[3],
         param_offsets,
         layout,
-        kernels: &mut kernels,
+        sites: &mut sites,
+        node_tex: None,
         textures,
         arg_slot,
         out_slot,
@@ -965,7 +1130,7 @@ fn lower(
     fx.b.finalize(frontend);
     Ok(Lowered {
         ctx,
-        kernels,
+        sites,
         imports,
     })
 }
@@ -980,9 +1145,7 @@ pub(super) fn compile(
     textures: &Bindings,
 ) -> Result<Code, CodegenError> {
     let mut module = new_module(opt)?;
-    let Lowered {
-        mut ctx, kernels, ..
-    } = lower(
+    let Lowered { mut ctx, sites, .. } = lower(
         &mut module,
         graph,
         slots,
@@ -1005,7 +1168,7 @@ pub(super) fn compile(
     Ok(Code {
         module: Some(module),
         entry,
-        kernels,
+        sites,
     })
 }
 
@@ -1018,7 +1181,7 @@ pub(super) fn clif_text(
     layout: &ContextLayout,
 ) -> Result<String, CodegenError> {
     let mut module = new_module(OptLevel::None)?;
-    // Bindings only reach the kernels' data, never the code: none are needed for the text.
+    // Bindings only reach the sites' data, never the code: none are needed for the text.
     let l = lower(
         &mut module,
         graph,
@@ -1183,21 +1346,6 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
         }
     }
 
-    /// Stores `v` in the kernel word layout at word `off` of `base`.
-    fn store_words(&mut self, v: &Lanes, base: Value, off: usize) {
-        let ws: Vec<Value> = match v {
-            Lanes::F(l) | Lanes::Shader(l) => l.clone(),
-            Lanes::I(i) => vec![*i],
-            Lanes::B(b) => vec![self.b.ins().uextend(types::I32, *b)],
-            Lanes::Str(_) | Lanes::Null => vec![],
-        };
-        for (k, w) in ws.into_iter().enumerate() {
-            self.b
-                .ins()
-                .store(MemFlagsData::trusted(), w, base, ((off + k) * 4) as i32);
-        }
-    }
-
     /// Loads a value of layout `kind` from word `off` of `base + 0`.
     fn load_words(&mut self, kind: &Kind, base: Value, off: usize) -> Lanes {
         let f = |fx: &mut Self, k: usize| fx.load_f32(base, (off + k) * 4);
@@ -1220,65 +1368,6 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
             Kind::S(s) => Lanes::Str(s.clone()),
             Kind::Null => Lanes::Null,
         }
-    }
-
-    /// The kernel layout of an argument value.
-    fn kind_of_lanes(v: &Lanes) -> Kind {
-        match v {
-            Lanes::F(l) => Kind::F(l.len() as u8),
-            Lanes::I(_) => Kind::I,
-            Lanes::B(_) => Kind::B,
-            Lanes::Str(s) => Kind::S(s.clone()),
-            Lanes::Shader(_) => Kind::Shader,
-            Lanes::Null => Kind::Null,
-        }
-    }
-
-    /// Runs `op` through the interpreter's f32 op code (kernel.rs): the arguments go to the
-    /// frame's word buffer, the result comes back from the result buffer.
-    fn kernel_call(
-        &mut self,
-        op: Op,
-        ty: &Type,
-        args: &[Handle],
-        output: u32,
-        tex: Option<std::sync::Arc<crate::texture::NodeTextures>>,
-    ) -> Result<Lanes, CodegenError> {
-        let ptr = self.module.target_config().pointer_type();
-        let args_addr = self.b.ins().stack_addr(ptr, self.arg_slot, 0);
-        let mut layout = Vec::with_capacity(args.len());
-        let mut off = 0;
-        for a in args {
-            let v = self.arg(*a).clone();
-            let kind = Self::kind_of_lanes(&v);
-            self.store_words(&v, args_addr, off);
-            let w = kind.words();
-            layout.push((kind, off));
-            off += w;
-        }
-        let eval = crate::interp::ops::family::<f32>(op)
-            .ok_or_else(|| err(format!("{} has no interpreter implementation", op.name())))?;
-        let node = KernelNode {
-            op,
-            eval,
-            ty: ty.clone(),
-            output,
-            args: layout,
-            arg_words: off,
-            result: Kind::of_result(ty),
-            tex,
-        };
-        let result = node.result.clone();
-        let at = self.kernels.len() * std::mem::size_of::<KernelNode>();
-        let node_addr = self.b.ins().iadd_imm_u(self.kernels_ptr, at as i64);
-        self.kernels.push(node);
-        let callee = self.import(KERNEL_SYMBOL, &[ptr; 4], &[])?;
-        let out_addr = self.b.ins().stack_addr(ptr, self.out_slot, 0);
-        let ctx = self.ctx_ptr;
-        self.b
-            .ins()
-            .call(callee, &[node_addr, ctx, args_addr, out_addr]);
-        Ok(self.load_words(&result, out_addr, 0))
     }
 
     /// Lane `i` of a float value; one-lane values broadcast (FA variants).
@@ -1309,18 +1398,12 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
             Expr::Geom(g) => Ok(self.geom(g, &ty)),
             Expr::Op {
                 op, args, output, ..
-            } => match self.op(*op, &ty, args, *output, &node.name)? {
-                Some(v) => Ok(v),
-                None if crate::interp::ops::supported(*op) => {
-                    let tex = self.textures.get(h.0 as usize).cloned();
-                    self.kernel_call(*op, &ty, args, *output, tex)
-                }
-                None => Err(err(format!(
-                    "{}: {} is not implemented yet",
-                    node.name,
-                    op.name()
-                ))),
-            },
+            } => {
+                self.node_tex = self.textures.get(h.0 as usize).cloned();
+                let v = self.native(*op, &ty, args, *output, &node.name);
+                self.node_tex = None;
+                v
+            }
             // The host evaluates an opaque shader's inputs; the shader itself has no value.
             Expr::Opaque { .. } => Ok(Lanes::Null),
         }
@@ -1455,6 +1538,44 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
         )
     }
 
+    /// `geompropvalue`'s read of property `name` as a value of type `ty` through the
+    /// runtime's `mxr_geomprop` entry: (found, the value; zeros when not found).
+    fn geomprop(&mut self, name: &str, ty: &Type) -> Result<Option<(Value, Lanes)>, CodegenError> {
+        let (kind, lanes) = match ty {
+            Type::Integer => (1, 1),
+            Type::Boolean => (2, 1),
+            t => match t.lanes().filter(|&n| n <= 4) {
+                Some(n) => (0, n),
+                None => return Ok(None),
+            },
+        };
+        let ptr = self.module.target_config().pointer_type();
+        let k = self.sites.push(SiteData::Name(name.into()));
+        let at = (k * std::mem::size_of::<Site>()) as i32;
+        let sp = self.sites_ptr;
+        let name_ptr = self.b.ins().load(ptr, MemFlagsData::trusted(), sp, at);
+        let len = self
+            .b
+            .ins()
+            .load(types::I64, MemFlagsData::trusted(), sp, at + 8);
+        let kind_v = self.b.ins().iconst(types::I32, kind);
+        let lanes_v = self.b.ins().iconst(types::I32, lanes as i64);
+        let out = self.b.ins().stack_addr(ptr, self.out_slot, 0);
+        let ctx = self.ctx_ptr;
+        let found = self.lib_call("mxr_geomprop", &[ctx, name_ptr, len, kind_v, lanes_v, out])?[0];
+        let found = self.b.ins().icmp_imm_u(IntCC::NotEqual, found, 0);
+        let word = |fx: &mut Self| fx.b.ins().load(types::I32, MemFlagsData::trusted(), out, 0);
+        let v = match kind {
+            1 => Lanes::I(word(self)),
+            2 => {
+                let w = word(self);
+                Lanes::B(self.b.ins().icmp_imm_u(IntCC::NotEqual, w, 0))
+            }
+            _ => Lanes::F((0..lanes).map(|k| self.load_f32(out, 4 * k)).collect()),
+        };
+        Ok(Some((found, v)))
+    }
+
     fn floats_of(&self, h: Handle, name: &str) -> Result<Lanes, CodegenError> {
         match self.arg(h) {
             v @ Lanes::F(_) => Ok(v.clone()),
@@ -1495,11 +1616,8 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
                 Lanes::I(i) => Arg::I(*i),
                 Lanes::B(b) => Arg::B(*b),
                 Lanes::Str(s) => Arg::S(s),
-                _ => {
-                    return Err(err(format!(
-                        "{name}: an argument of no float, integer, boolean or string type"
-                    )))
-                }
+                Lanes::Shader(l) => Arg::F(&l[..]),
+                Lanes::Null => Arg::Null,
             });
         }
         let out = f(
@@ -1514,9 +1632,15 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
             return Err(e);
         }
         match out {
+            Some(Val::F(l)) if ty.is_shader() && l.len() == 6 => Ok(Lanes::Shader(l.into_vec())),
             Some(Val::F(l)) => Ok(Lanes::F(l.into_vec())),
             Some(Val::I(i)) => Ok(Lanes::I(i)),
             Some(Val::B(b)) => Ok(Lanes::B(b)),
+            Some(Val::Null) => Ok(Lanes::Null),
+            Some(Val::Arg(i)) => vals
+                .get(i)
+                .cloned()
+                .ok_or_else(|| err(format!("{name}: no argument {i}"))),
             None => Err(err(format!("{name}: no value"))),
         }
     }
@@ -1557,19 +1681,8 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
         }
     }
 
-    /// The native lowering of `op`, or `None` when it has none (the kernel runs it).
-    fn op(
-        &mut self,
-        op: Op,
-        ty: &Type,
-        args: &[Handle],
-        output: u32,
-        name: &str,
-    ) -> Result<Option<Lanes>, CodegenError> {
-        Ok(self.native(op, ty, args, output, name).ok())
-    }
-
-    /// CLIF for the ops with a native lowering; an error means "no native lowering".
+    /// The CLIF of `op`: its `sem` family's function through [`ClifSem`], or a call of the
+    /// runtime's node entry. An op with neither is an error (never a silent fallback).
     fn native(
         &mut self,
         op: Op,
@@ -1579,12 +1692,8 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
         name: &str,
     ) -> Result<Lanes, CodegenError> {
         use crate::sem;
-        if matches!(op, Op::Constant | Op::Dot) {
-            return Ok(self.arg(args[0]).clone());
-        }
         let approx = self.fast && sem::math::APPROXIMATED.contains(&op) && ty.lanes().is_some();
-        let shader_convert = op == Op::Convert && *ty == Type::SurfaceShader;
-        if sem::family(op).is_some() && !shader_convert {
+        if sem::family(op).is_some() {
             return self.sem_eval(ty, args, name, output, approx, |o, _, a| {
                 sem::eval(o, op, ty, a)
             });
@@ -1671,6 +1780,35 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
                 let mut recipe = vec![input.1];
                 recipe.extend(rest);
                 self.node_entry(&format!("mxr_{cat}_{}_f32", input.0), args, &recipe, n)
+            }
+            // flake2d/flake3d call the runtime's node entry (the function the interpreter
+            // calls), which writes id, rand, presence and flakenormal to the frame's result
+            // buffer; the node's output picks one.
+            Op::Flake2d | Op::Flake3d => {
+                let d = if op == Op::Flake2d { 2 } else { 3 };
+                let mut vals = Vec::with_capacity(19);
+                for (k, lanes) in [(0, 1), (1, 1), (2, 1), (3, d), (4, 3), (5, 3), (6, 3)] {
+                    let l = self.floats_of(args[k], name)?;
+                    for i in 0..lanes {
+                        vals.push(self.lane(&l, i));
+                    }
+                }
+                let ptr = self.module.target_config().pointer_type();
+                for off in [0, 4, 8, 12] {
+                    vals.push(self.b.ins().stack_addr(ptr, self.out_slot, off));
+                }
+                self.lib_call(&format!("mxr_flake{d}d_f32"), &vals)?;
+                let base = self.b.ins().stack_addr(ptr, self.out_slot, 0);
+                Ok(match output {
+                    0 => Lanes::I(
+                        self.b
+                            .ins()
+                            .load(types::I32, MemFlagsData::trusted(), base, 0),
+                    ),
+                    1 => Lanes::F(vec![self.load_f32(base, 4)]),
+                    2 => Lanes::F(vec![self.load_f32(base, 8)]),
+                    _ => Lanes::F((0..3).map(|k| self.load_f32(base, 12 + 4 * k)).collect()),
+                })
             }
             Op::UnifiedNoise2d | Op::UnifiedNoise3d => {
                 let d = if op == Op::UnifiedNoise2d { 2 } else { 3 };

@@ -7,7 +7,6 @@
 //! naming the node.
 
 mod jit;
-mod kernel;
 
 use std::mem::offset_of;
 use std::sync::Arc;
@@ -136,8 +135,7 @@ pub struct OutputSlot {
     pub lanes: usize,
 }
 
-type Entry =
-    unsafe extern "C" fn(*const ShadingContext, *const u32, *mut f32, *const kernel::KernelNode);
+type Entry = unsafe extern "C" fn(*const ShadingContext, *const u32, *mut f32, *const jit::Site);
 
 /// A compiled graph: native code that evaluates every output at a shading point. The code
 /// is freed when the last clone drops.
@@ -211,7 +209,7 @@ impl CompiledMaterial {
             });
         }
         let words = param_words(value);
-        let want = kernel::Kind::of_result(ty).words();
+        let want = jit::Kind::of_result(ty).words();
         if words.len() != want {
             return Err(CodegenError {
                 message: format!(
@@ -262,13 +260,6 @@ impl CompiledMaterial {
         }
     }
 
-    /// The nodes of the graph lowered as host-kernel calls (the interpreter's code run from
-    /// the generated function), by node category, one entry per node: what is not native
-    /// yet.
-    pub fn host_kernel_ops(&self) -> Vec<&'static str> {
-        self.code.kernels.iter().map(|k| k.op.name()).collect()
-    }
-
     /// The outputs and where their lanes go.
     pub fn outputs(&self) -> &[OutputSlot] {
         &self.slots
@@ -294,7 +285,7 @@ impl CompiledMaterial {
                 ctx,
                 self.params.as_ptr(),
                 out.as_mut_ptr(),
-                self.code.kernels.as_ptr(),
+                self.code.sites.table.as_ptr(),
             );
         }
     }
@@ -313,7 +304,7 @@ impl Layout {
         let mut slots = vec![];
         let mut offset = 0;
         for o in &graph.outputs {
-            let lanes = kernel::Kind::of_result(&o.ty).words();
+            let lanes = jit::Kind::of_result(&o.ty).words();
             slots.push(OutputSlot {
                 name: o.name.clone(),
                 ty: o.ty.clone(),

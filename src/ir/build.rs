@@ -1350,11 +1350,18 @@ impl<'a> Builder<'a> {
             };
             match &self.graph.node(args[i]).expr {
                 Expr::Const(v) => Ok(Some(v.clone())),
+                // String parameters are fixed when the graph is built.
+                Expr::Param(p) => match &self.graph.params[*p as usize].default {
+                    v @ Value::Str(..) => Ok(Some(v.clone())),
+                    _ => Err(()),
+                },
                 _ => Err(()),
             }
         };
+        // Any space but `world` reads the object-space value (as the evaluators read an
+        // unknown space name).
         let space = || match konst("space") {
-            Ok(Some(Value::Str(_, s))) => Space::parse(&s),
+            Ok(Some(Value::Str(_, s))) => Some(Space::parse(&s).unwrap_or(Space::Object)),
             Ok(None) => Some(Space::Object),
             _ => None,
         };
@@ -1366,9 +1373,11 @@ impl<'a> Builder<'a> {
         let geom = match op {
             Op::Position => space().map(Geom::Position),
             Op::Normal => space().map(Geom::Normal),
-            Op::Tangent => space().zip(index()).map(|(s, i)| Geom::Tangent(s, i)),
-            Op::Bitangent => space().zip(index()).map(|(s, i)| Geom::Bitangent(s, i)),
-            Op::Texcoord if *ty == Type::Vector2 => index().map(Geom::Texcoord),
+            // The context has one tangent frame: the index does not select.
+            Op::Tangent => space().map(|s| Geom::Tangent(s, index().unwrap_or(0))),
+            Op::Bitangent => space().map(|s| Geom::Bitangent(s, index().unwrap_or(0))),
+            Op::Texcoord => index().map(Geom::Texcoord),
+            Op::GeomColor => index().map(Geom::GeomColor),
             Op::Frame => Some(Geom::Frame),
             Op::Time => Some(Geom::Time),
             _ => None,

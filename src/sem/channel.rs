@@ -21,6 +21,8 @@ pub const OPS: &[Op] = &[
     Op::Separate2,
     Op::Separate3,
     Op::Separate4,
+    Op::Dot,
+    Op::Constant,
 ];
 
 /// Evaluates `op` of [`OPS`] with output type `ty`; `None` for another op, a shader
@@ -74,7 +76,7 @@ pub fn eval<O: Ops>(o: &mut O, op: Op, ty: &Type, a: &Args<'_, O>) -> Option<Val
                     }
                     Arg::I(i) => *i,
                     Arg::F(l) => o.to_int(*l.first()?),
-                    Arg::S(_) => return None,
+                    Arg::S(_) | Arg::Null => return None,
                 }))
             }
             // NG_convert_integer_boolean: not(ifequal(in, 0)).
@@ -91,7 +93,7 @@ pub fn eval<O: Ops>(o: &mut O, op: Op, ty: &Type, a: &Args<'_, O>) -> Option<Val
                         let z = o.eq(*l.first()?, zero);
                         o.not(z)
                     }
-                    Arg::S(_) => return None,
+                    Arg::S(_) | Arg::Null => return None,
                 }))
             }
             ty => widen(o, a, ty.lanes()?)?,

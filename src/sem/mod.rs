@@ -18,9 +18,12 @@ pub mod adjust;
 pub mod channel;
 pub mod compositing;
 pub mod conditional;
+pub mod geometric;
 pub mod linalg;
 pub mod math;
 pub mod procedural;
+pub mod shader;
+pub mod texture;
 
 use mxjit_runtime::real::{glsl_max, glsl_min};
 
@@ -44,10 +47,16 @@ pub enum Family {
     Adjust,
     /// [`procedural`]
     Procedural,
+    /// [`shader`]
+    Shader,
+    /// [`geometric`]
+    Geometric,
+    /// [`texture`]
+    Texture,
 }
 
 /// The families and their ops.
-pub const FAMILIES: [(Family, &[Op]); 7] = [
+pub const FAMILIES: [(Family, &[Op]); 10] = [
     (Family::Math, math::OPS),
     (Family::Linalg, linalg::OPS),
     (Family::Conditional, conditional::OPS),
@@ -55,6 +64,9 @@ pub const FAMILIES: [(Family, &[Op]); 7] = [
     (Family::Compositing, compositing::OPS),
     (Family::Adjust, adjust::OPS),
     (Family::Procedural, procedural::OPS),
+    (Family::Shader, shader::OPS),
+    (Family::Geometric, geometric::OPS),
+    (Family::Texture, texture::OPS),
 ];
 
 /// The family written here that `op` belongs to.
@@ -67,7 +79,16 @@ pub fn family(op: Op) -> Option<Family> {
 
 /// Evaluates `op` with output type `ty` through its family; `None` for an op of no
 /// family, or arguments of the wrong kind.
+///
+/// A shader-typed result (`mix` and `convert` of shaders too) is [`shader::eval`]'s.
 pub fn eval<O: Ops>(o: &mut O, op: Op, ty: &Type, a: &Args<'_, O>) -> Option<Val<O>> {
+    // The pass-through nodes, of every type.
+    if matches!(op, Op::Dot | Op::Constant) {
+        return Some(Val::Arg(0));
+    }
+    if ty.is_shader() {
+        return shader::eval(o, op, ty, a);
+    }
     match family(op)? {
         Family::Math => math::eval(o, op, ty, a),
         Family::Linalg => linalg::eval(o, op, ty, a),
@@ -76,12 +97,15 @@ pub fn eval<O: Ops>(o: &mut O, op: Op, ty: &Type, a: &Args<'_, O>) -> Option<Val
         Family::Compositing => compositing::eval(o, op, ty.lanes()?, a).map(Val::F),
         Family::Adjust => adjust::eval(o, op, ty.lanes()?, a).map(Val::F),
         Family::Procedural => procedural::eval(o, op, ty.lanes()?, a).map(Val::F),
+        Family::Shader => shader::eval(o, op, ty, a),
+        Family::Geometric => geometric::eval(o, op, ty, a),
+        Family::Texture => texture::eval(o, op, ty, a),
     }
 }
 use mxjit_runtime::Real;
 
 /// The instructions node semantics use.
-pub trait Ops {
+pub trait Ops: Sized {
     /// A float lane.
     type F: Copy;
     /// A 32-bit integer.
@@ -182,6 +206,19 @@ pub trait Ops {
     fn isub(&mut self, a: Self::I, b: Self::I) -> Self::I;
     /// A row-major matrix of the shading context.
     fn ctx_matrix(&mut self, m: CtxMatrix) -> [Self::F; 16];
+    /// A texture node's lookup through its bound files: `floats` packed as
+    /// `mxjit_runtime::texture::node` gives them for `t`, `int` the image's
+    /// `frameoffset` or the normal map's `flip_g` (0 or 1). Four lanes (a normal map's
+    /// fourth is any value).
+    fn texture(&mut self, t: Tex, floats: &[Self::F], int: Self::I) -> [Self::F; 4];
+    /// The runtime's `cm::convert_indexed` (the inserted color-space transform).
+    fn cm_convert(&mut self, from: Self::I, to: Self::I, rgb: [Self::F; 3]) -> [Self::F; 3];
+    /// A field of the shading context, its lanes.
+    fn ctx_read(&mut self, f: CtxField) -> Lanes<Self>;
+    /// The named geometric property `name` of the shading context as a value of type
+    /// `ty`: (whether it is there with that type, its value; any value of the type when it
+    /// is not). `None` for a type no property can have.
+    fn geomprop(&mut self, name: &str, ty: &Type) -> Option<(Self::B, Val<Self>)>;
     /// For a finite `a > 0`, `2^-e` with `e = floor(log2 a)` clamped to [-126, 126] (a
     /// power of two that brings `a` into [1, 2) and is a normal f32); 1 for `a = 0`.
     fn pow2_scale(&mut self, a: Self::F) -> Self::F;
@@ -206,6 +243,48 @@ pub enum Func {
     Acos,
 }
 
+/// The texture lookups of [`Ops::texture`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Tex {
+    /// `mxjit_runtime::texture::node::image`.
+    Image,
+    /// `mxjit_runtime::texture::node::hextiled_image`.
+    HexTiledImage,
+    /// `mxjit_runtime::texture::node::hextiled_normal`.
+    HexTiledNormalMap,
+}
+
+/// `world` or `object`.
+fn pick<'a>(world: bool, object: &'a [f32; 3], w: &'a [f32; 3]) -> &'a [f32] {
+    if world {
+        w
+    } else {
+        object
+    }
+}
+
+/// The fields of the shading context (a space's variant: `true` for world space).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CtxField {
+    /// Position.
+    Position(bool),
+    /// Shading normal.
+    Normal(bool),
+    /// Tangent.
+    Tangent(bool),
+    /// Bitangent.
+    Bitangent(bool),
+    /// Texture coordinates of a set (three lanes; the set must be below
+    /// `MAX_TEXCOORDS`).
+    Texcoord(usize),
+    /// Geometric color of a set (four lanes; the set must be below `MAX_GEOMCOLORS`).
+    GeomColor(usize),
+    /// The frame number.
+    Frame,
+    /// The time in seconds.
+    Time,
+}
+
 /// The matrices of the shading context.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum CtxMatrix {
@@ -225,6 +304,8 @@ pub enum Arg<'a, O: Ops> {
     B(O::B),
     /// A string (a compile-time constant).
     S(&'a str),
+    /// No value (an unconnected or opaque shader).
+    Null,
 }
 
 impl<O: Ops> Clone for Arg<'_, O> {
@@ -260,7 +341,8 @@ pub struct Args<'a, O: Ops> {
 /// colors).
 pub type Lanes<O> = smallvec::SmallVec<[<O as Ops>::F; 4]>;
 
-/// A node's value: float lanes, an integer or a boolean.
+/// A node's value: float lanes (a surface shader's are its color then transparency), an
+/// integer, a boolean or no value.
 pub enum Val<O: Ops> {
     /// Float lanes.
     F(Lanes<O>),
@@ -268,6 +350,11 @@ pub enum Val<O: Ops> {
     I(O::I),
     /// A boolean.
     B(O::B),
+    /// No value.
+    Null,
+    /// Argument `i` itself, of any type (a pass-through: `dot`, `constant`, a string
+    /// property's default).
+    Arg(usize),
 }
 
 impl<'a, O: Ops> Args<'a, O> {
@@ -317,7 +404,7 @@ impl<'a, O: Ops> Args<'a, O> {
                 let (one, zero) = (o.c(1.0), o.c(0.0));
                 o.select(*b, one, zero)
             }
-            Arg::S(_) => return None,
+            Arg::S(_) | Arg::Null => return None,
         })
     }
     /// Boolean argument `i`.
@@ -343,26 +430,26 @@ impl<'a, O: Ops> Args<'a, O> {
     }
 }
 
-/// [`Ops`] evaluated directly on `R` lanes: the interpreter's instructions, with the
-/// shading context the context reads see (none: identity matrices).
+/// [`Ops`] evaluated directly on `R` lanes: the interpreter's instructions, at the
+/// shading point the context reads see.
 pub struct Scalar<'c, R> {
-    ctx: Option<&'c mxjit_runtime::ShadingContext>,
+    ctx: &'c mxjit_runtime::ShadingContext,
+    tex: Option<&'c mxjit_runtime::texture::NodeTextures>,
     _r: std::marker::PhantomData<R>,
 }
 
 impl<'c, R> Scalar<'c, R> {
-    /// The instructions at shading point `ctx`.
-    pub fn new(ctx: Option<&'c mxjit_runtime::ShadingContext>) -> Self {
+    /// The instructions at shading point `ctx`, for a node with the bound texture files
+    /// `tex` (texture nodes only).
+    pub fn new(
+        ctx: &'c mxjit_runtime::ShadingContext,
+        tex: Option<&'c mxjit_runtime::texture::NodeTextures>,
+    ) -> Self {
         Scalar {
             ctx,
+            tex,
             _r: std::marker::PhantomData,
         }
-    }
-}
-
-impl<R> Default for Scalar<'_, R> {
-    fn default() -> Self {
-        Scalar::new(None)
     }
 }
 
@@ -529,15 +616,69 @@ impl<R: Real> Ops for Scalar<'_, R> {
         }
     }
     fn ctx_matrix(&mut self, m: CtxMatrix) -> [R; 16] {
-        const IDENTITY: [f32; 16] = [
-            1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
-        ];
-        let m = match (self.ctx, m) {
-            (Some(c), CtxMatrix::ObjectToWorld) => &c.object_to_world,
-            (Some(c), CtxMatrix::WorldToObject) => &c.world_to_object,
-            (None, _) => &IDENTITY,
+        let m = match m {
+            CtxMatrix::ObjectToWorld => &self.ctx.object_to_world,
+            CtxMatrix::WorldToObject => &self.ctx.world_to_object,
         };
         m.map(|x| R::lit(x as f64))
+    }
+    fn ctx_read(&mut self, f: CtxField) -> Lanes<Self> {
+        let c = self.ctx;
+        let l: &[f32] = match f {
+            CtxField::Position(w) => pick(w, &c.position_object, &c.position_world),
+            CtxField::Normal(w) => pick(w, &c.normal_object, &c.normal_world),
+            CtxField::Tangent(w) => pick(w, &c.tangent_object, &c.tangent_world),
+            CtxField::Bitangent(w) => pick(w, &c.bitangent_object, &c.bitangent_world),
+            CtxField::Texcoord(i) => &c.texcoord[i.min(c.texcoord.len() - 1)],
+            CtxField::GeomColor(i) => &c.geomcolor[i.min(c.geomcolor.len() - 1)],
+            CtxField::Frame => core::slice::from_ref(&c.frame),
+            CtxField::Time => core::slice::from_ref(&c.time),
+        };
+        l.iter().map(|x| R::lit(*x as f64)).collect()
+    }
+    fn geomprop(&mut self, name: &str, ty: &Type) -> Option<(bool, Val<Self>)> {
+        let (kind, lanes) = match ty {
+            Type::Integer => (1, 1),
+            Type::Boolean => (2, 1),
+            t => (0, t.lanes().filter(|&n| n <= 4)?),
+        };
+        let w = self.ctx.geomprop_words(name, kind, lanes);
+        let found = w.is_some();
+        let w = w.unwrap_or([0; 4]);
+        Some((
+            found,
+            match kind {
+                1 => Val::I(w[0] as i32),
+                2 => Val::B(w[0] != 0),
+                _ => Val::F(
+                    w[..lanes]
+                        .iter()
+                        .map(|x| R::lit(f32::from_bits(*x) as f64))
+                        .collect(),
+                ),
+            },
+        ))
+    }
+    fn texture(&mut self, t: Tex, floats: &[R], int: i32) -> [R; 4] {
+        use mxjit_runtime::texture::node;
+        let pad = |v: [R; 3]| [v[0], v[1], v[2], R::ZERO];
+        match t {
+            Tex::Image => match floats.try_into() {
+                Ok(a) => node::image(self.tex, self.ctx.frame, int, a),
+                Err(_) => [R::ZERO; 4],
+            },
+            Tex::HexTiledImage => match floats.try_into() {
+                Ok(a) => node::hextiled_image(self.tex, a),
+                Err(_) => [R::ZERO; 4],
+            },
+            Tex::HexTiledNormalMap => match floats.try_into() {
+                Ok(a) => pad(node::hextiled_normal(self.tex, int != 0, a)),
+                Err(_) => [R::ZERO; 4],
+            },
+        }
+    }
+    fn cm_convert(&mut self, from: i32, to: i32, rgb: [R; 3]) -> [R; 3] {
+        mxjit_runtime::cm::convert_indexed(from, to, rgb)
     }
 }
 

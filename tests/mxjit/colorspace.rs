@@ -6,7 +6,7 @@
 //! DefaultColorManagementSystem, one constant per row whose value input has
 //! `colorspace=<name>`; scripts/make_cm_golden.py). Every row is rebuilt here as a document
 //! and evaluated by the interpreter (folded: the builder's constant transform) and by the
-//! JIT (unfolded: the transform node runs as a host kernel).
+//! JIT (unfolded: the transform node calls the runtime's `mxr_cm_convert` entry).
 
 use std::sync::Arc;
 

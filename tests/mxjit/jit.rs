@@ -14,8 +14,7 @@ use crate::common::same_bits as same;
 #[test]
 fn compiled_probes_match_the_interpreter_bit_for_bit() {
     let files = crate::common::probe_documents();
-    let (mut compiled, mut mismatches) = (0, vec![]);
-    let mut kernels = std::collections::BTreeMap::<&str, usize>::new();
+    let (mut compiled, mut mismatches, mut failed) = (0, vec![], vec![]);
     for f in &files {
         let doc = Arc::new(mxjit::front::load_file(f, &Default::default()).unwrap());
         let lib = Library::stdlib().for_document(&doc).unwrap();
@@ -24,18 +23,14 @@ fn compiled_probes_match_the_interpreter_bit_for_bit() {
             ..Default::default()
         };
         let g = ir::build(&lib, &doc, &Request::All, &opts).unwrap();
-        let Ok(cm) = CompiledMaterial::compile(&g, OptLevel::Speed) else {
-            continue;
+        let cm = match CompiledMaterial::compile(&g, OptLevel::Speed) {
+            Ok(cm) => cm,
+            Err(e) => {
+                failed.push(format!("{}: {e}", f.display()));
+                continue;
+            }
         };
         compiled += 1;
-        // The probe's node under test: which probes still call a host kernel for it.
-        if let Some(k) = cm.host_kernel_ops().into_iter().find(|k| {
-            f.file_stem()
-                .and_then(|s| s.to_str())
-                .is_some_and(|s| s.starts_with(&format!("ND_{k}_")) || s == format!("ND_{k}"))
-        }) {
-            *kernels.entry(k).or_default() += 1;
-        }
         let mut it = Interp::<f32>::new(&g).unwrap();
         let mut buf = vec![0f32; cm.lanes()];
         for row in 0..16 {
@@ -60,10 +55,14 @@ fn compiled_probes_match_the_interpreter_bit_for_bit() {
         }
     }
     println!(
-        "jit: {compiled} of {} probes compiled, {} mismatching pixels; {} probes' nodes run as host kernels: {kernels:?}",
+        "jit: {compiled} of {} probes compiled, {} mismatching pixels",
         files.len(),
         mismatches.len(),
-        kernels.values().sum::<usize>()
+    );
+    assert!(
+        failed.is_empty(),
+        "{} probes failed to compile: {failed:#?}",
+        failed.len()
     );
     assert!(
         mismatches.is_empty(),

@@ -3,10 +3,12 @@
 
 pub mod decode;
 pub mod hextile;
+pub mod node;
 pub mod sample;
 pub mod store;
 
 pub use decode::Limits;
+pub use node::NodeTextures;
 pub use sample::{Address, Filter, Sampler, Texels, Texture};
 pub use store::{
     image_frame, Binding, EndAction, Frames, PathError, Stats, StoreOptions, TextureStore,

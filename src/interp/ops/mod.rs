@@ -4,15 +4,7 @@
 //! same operation order, f32 arithmetic); elsewhere the result is finite and documented,
 //! following OSL's safe math where it has a rule; nothing traps or panics.
 
-mod adjust;
-mod channel;
-mod compositing;
-mod conditional;
-mod linalg;
-mod math;
 mod procedural;
-mod shader;
-mod texture;
 
 use mxjit_runtime::{Real, ShadingContext};
 
@@ -36,128 +28,90 @@ pub(crate) struct Cx<'a, 'g, R: Real> {
 }
 
 impl<'a, 'g, R: Real> Cx<'a, 'g, R> {
-    /// Argument `i`.
-    pub fn a(&self, i: usize) -> &V<'g, R> {
-        &self.args[i]
-    }
-
     /// Lane count of the output (1 for non-float outputs).
     pub fn n(&self) -> usize {
         self.ty.lanes().unwrap_or(1)
     }
 }
 
-/// Evaluates a family written in [`crate::sem`]: `f` gets the
-/// [`Scalar`](crate::sem::Scalar) instructions, the output's lane count and the arguments
-/// (float lanes, integers, booleans), and gives the output (`None`: no value).
-pub(super) fn sem_eval<'a, 'g, R: Real>(
-    cx: &Cx<'a, 'g, R>,
-    f: impl FnOnce(
-        &mut crate::sem::Scalar<'a, R>,
-        usize,
-        &crate::sem::Args<'_, crate::sem::Scalar<'a, R>>,
-    ) -> Option<crate::sem::Val<crate::sem::Scalar<'a, R>>>,
-) -> V<'g, R> {
+/// Evaluates an op of a family written in [`crate::sem`] ([`crate::sem::eval`]) with the
+/// [`Scalar`](crate::sem::Scalar) instructions at the context's shading point. A shader
+/// value is six lanes (color, transparency) there.
+pub(super) fn sem<'g, R: Real>(op: Op, cx: &Cx<'_, 'g, R>) -> V<'g, R> {
     use crate::sem::Arg;
+    // Shader arguments as six contiguous lanes.
+    let mut shaders: smallvec::SmallVec<[[R; 6]; 2]> = smallvec::SmallVec::new();
+    for a in cx.args {
+        if let V::Shader {
+            color,
+            transparency,
+        } = a
+        {
+            let mut l = [R::ZERO; 6];
+            l[..3].copy_from_slice(color);
+            l[3..].copy_from_slice(transparency);
+            shaders.push(l);
+        }
+    }
+    let mut next = 0;
     // On the stack for up to 8 arguments (nothing is initialized beyond those used).
-    let buf: smallvec::SmallVec<[Arg<'_, crate::sem::Scalar<'a, R>>; 8]> = cx
+    let buf: smallvec::SmallVec<[Arg<'_, crate::sem::Scalar<'_, R>>; 8]> = cx
         .args
         .iter()
         .map(|a| match a {
             V::I(i) => Arg::I(*i),
             V::B(b) => Arg::B(*b),
             V::S(s) => Arg::S(s),
-            _ => Arg::F(a.lanes()),
+            V::Null => Arg::Null,
+            V::Shader { .. } => {
+                next += 1;
+                Arg::F(&shaders[next - 1][..])
+            }
+            V::F { .. } => Arg::F(a.lanes()),
         })
         .collect();
     let args = crate::sem::Args {
         args: &buf,
         output: cx.output,
     };
-    match f(&mut crate::sem::Scalar::new(Some(cx.ctx)), cx.n(), &args) {
+    let mut o = crate::sem::Scalar::new(cx.ctx, cx.tex);
+    match crate::sem::eval(&mut o, op, cx.ty, &args) {
+        Some(crate::sem::Val::F(l)) if cx.ty.is_shader() && l.len() == 6 => V::Shader {
+            color: [l[0], l[1], l[2]],
+            transparency: [l[3], l[4], l[5]],
+        },
         Some(crate::sem::Val::F(l)) => V::f(&l),
         Some(crate::sem::Val::I(i)) => V::I(i),
         Some(crate::sem::Val::B(b)) => V::B(b),
-        None => V::Null,
+        Some(crate::sem::Val::Arg(i)) => cx.args.get(i).copied().unwrap_or(V::Null),
+        Some(crate::sem::Val::Null) | None => V::Null,
     }
-}
-
-/// The larger of `m` and `|x|` (NaN `x` ignored).
-pub(super) fn max_abs<R: Real>(m: R, x: R) -> R {
-    if x.abs() > m {
-        x.abs()
-    } else {
-        m
-    }
-}
-
-/// The ops whose value is their first argument, of any type (`dot`).
-const PASS: &[Op] = &[Op::Dot];
-
-fn pass<'g, R: Real>(_: Op, cx: &Cx<'_, 'g, R>) -> V<'g, R> {
-    cx.args.first().copied().unwrap_or(V::Null)
 }
 
 /// True when the interpreter implements `op`.
 pub(crate) fn supported(op: Op) -> bool {
-    PASS.contains(&op)
-        || math::OPS.contains(&op)
-        || linalg::OPS.contains(&op)
-        || adjust::OPS.contains(&op)
-        || compositing::OPS.contains(&op)
-        || conditional::OPS.contains(&op)
-        || channel::OPS.contains(&op)
-        || procedural::OPS.contains(&op)
-        || shader::OPS.contains(&op)
-        || texture::OPS.contains(&op)
+    family::<f32>(op).is_some()
 }
 
 /// A family's evaluator.
 pub(crate) type EvalFn<R> = for<'a, 'b, 'g> fn(Op, &'b Cx<'a, 'g, R>) -> V<'g, R>;
 
 /// The evaluator of the family that implements `op` (what [`eval`] dispatches to), for
-/// callers that evaluate the same op many times.
+/// callers that evaluate the same op many times: [`sem`] for the families written in
+/// [`crate::sem`], else the interpreter's own.
 pub(crate) fn family<R: Real>(op: Op) -> Option<EvalFn<R>> {
-    let fams: [(&[Op], EvalFn<R>); 10] = [
-        (PASS, pass),
-        (math::OPS, math::eval),
-        (linalg::OPS, linalg::eval),
-        (adjust::OPS, adjust::eval),
-        (compositing::OPS, compositing::eval),
-        (conditional::OPS, conditional::eval),
-        (channel::OPS, channel::eval),
-        (procedural::OPS, procedural::eval),
-        (shader::OPS, shader::eval),
-        (texture::OPS, texture::eval),
-    ];
-    fams.into_iter()
-        .find(|(ops, _)| ops.contains(&op))
-        .map(|(_, f)| f)
+    if crate::sem::family(op).is_some() {
+        return Some(sem);
+    }
+    procedural::OPS
+        .contains(&op)
+        .then_some(procedural::eval as EvalFn<R>)
 }
 
 /// Evaluates `op`.
 pub(crate) fn eval<'g, R: Real>(op: Op, cx: &Cx<'_, 'g, R>) -> V<'g, R> {
-    if PASS.contains(&op) {
-        pass(op, cx)
-    } else if math::OPS.contains(&op) {
-        math::eval(op, cx)
-    } else if linalg::OPS.contains(&op) {
-        linalg::eval(op, cx)
-    } else if adjust::OPS.contains(&op) {
-        adjust::eval(op, cx)
-    } else if compositing::OPS.contains(&op) {
-        compositing::eval(op, cx)
-    } else if conditional::OPS.contains(&op) {
-        conditional::eval(op, cx)
-    } else if channel::OPS.contains(&op) {
-        channel::eval(op, cx)
-    } else if procedural::OPS.contains(&op) {
-        procedural::eval(op, cx)
-    } else if shader::OPS.contains(&op) {
-        shader::eval(op, cx)
-    } else if texture::OPS.contains(&op) {
-        texture::eval(op, cx)
-    } else {
-        V::Null
+    match family::<R>(op) {
+        Some(f) => f(op, cx),
+        None => V::Null,
     }
 }

@@ -1,27 +1,16 @@
-//! The procedural, noise, geometric and application nodes in the interpreter. The ramps,
-//! splits and shapes are [`crate::sem::procedural`] (written once for both engines); noise,
-//! random and flake come from the runtime crate; the geometric and application nodes read
-//! the shading context.
+//! The noise, random and flake nodes in the interpreter: the runtime crate's functions,
+//! which the JIT calls through their `abi.rs` entries (one source of semantics). The
+//! ramps, splits and shapes are [`crate::sem::procedural`]'s.
 
-use mxjit_runtime::context::{GeomPropValue, MAX_GEOMCOLORS, MAX_TEXCOORDS};
 use mxjit_runtime::{flake, nodes, Real};
 
 use super::Cx;
 use crate::interp::value::V;
 use crate::ops::Op;
-use crate::types::Type;
 
-/// The ops this family implements.
+/// The ops this family implements (the ramps, splits and shapes are
+/// [`crate::sem::procedural`]'s).
 pub(super) const OPS: &[Op] = &[
-    // procedural
-    Op::Constant,
-    Op::RampLr,
-    Op::RampTb,
-    Op::Ramp4,
-    Op::Ramp,
-    Op::RampGradient,
-    Op::SplitLr,
-    Op::SplitTb,
     Op::RandomFloat,
     Op::RandomColor,
     // noise
@@ -37,40 +26,12 @@ pub(super) const OPS: &[Op] = &[
     Op::UnifiedNoise3d,
     Op::Flake2d,
     Op::Flake3d,
-    // shape
-    Op::Checkerboard,
-    Op::Line,
-    Op::Circle,
-    Op::Cloverleaf,
-    Op::Hexagon,
-    Op::Grid,
-    Op::Crosshatch,
-    Op::TiledCircles,
-    Op::TiledCloverleafs,
-    Op::TiledHexagons,
-    // geometric (those the IR did not lower to shading-context reads) and application
-    Op::Position,
-    Op::Normal,
-    Op::Tangent,
-    Op::Bitangent,
-    Op::Texcoord,
-    Op::GeomColor,
-    Op::GeomPropValue,
-    Op::GeomPropValueUniform,
-    Op::Frame,
-    Op::Time,
 ];
 
 /// Evaluates one of [`OPS`].
 pub(super) fn eval<'g, R: Real>(op: Op, cx: &Cx<'_, 'g, R>) -> V<'g, R> {
-    if crate::sem::procedural::OPS.contains(&op) {
-        return super::sem_eval(cx, |o, n, args| {
-            crate::sem::procedural::eval(o, op, n, args).map(crate::sem::Val::F)
-        });
-    }
     let a = Args(cx);
     match op {
-        Op::Constant => a.v(0),
         Op::RandomFloat => V::scalar(match a.v(0) {
             V::I(i) => nodes::randomfloat_integer(i, a.x(1, 0), a.x(2, 0), a.int(3)),
             v => nodes::randomfloat_float(v.x(), a.x(1, 0), a.x(2, 0), a.int(3)),
@@ -170,41 +131,6 @@ pub(super) fn eval<'g, R: Real>(op: Op, cx: &Cx<'_, 'g, R>) -> V<'g, R> {
                 _ => V::f(&f.flakenormal),
             }
         }
-        Op::Position => {
-            let c = cx.ctx;
-            vec3(pick(a.str(0), &c.position_object, &c.position_world))
-        }
-        Op::Normal => {
-            let c = cx.ctx;
-            vec3(pick(a.str(0), &c.normal_object, &c.normal_world))
-        }
-        Op::Tangent => {
-            let c = cx.ctx;
-            vec3(pick(a.str(0), &c.tangent_object, &c.tangent_world))
-        }
-        Op::Bitangent => {
-            let c = cx.ctx;
-            vec3(pick(a.str(0), &c.bitangent_object, &c.bitangent_world))
-        }
-        Op::Texcoord => {
-            let t = usize::try_from(a.int(0))
-                .ok()
-                .filter(|&i| i < MAX_TEXCOORDS)
-                .map_or([0.0; 3], |i| cx.ctx.texcoord[i]);
-            V::from_fn(cx.n().min(3), |k| R::lit(t[k] as f64))
-        }
-        Op::GeomColor => {
-            let c = usize::try_from(a.int(0))
-                .ok()
-                .filter(|&i| i < MAX_GEOMCOLORS)
-                .map_or([0.0; 4], |i| cx.ctx.geomcolor[i]);
-            V::from_fn(cx.n().min(4), |k| R::lit(c[k] as f64))
-        }
-        Op::GeomPropValue | Op::GeomPropValueUniform => {
-            geomprop(cx.ty, cx.ctx.geomprop(a.str(0))).unwrap_or_else(|| a.v(1))
-        }
-        Op::Frame => V::scalar(R::lit(cx.ctx.frame as f64)),
-        Op::Time => V::scalar(R::lit(cx.ctx.time as f64)),
         _ => V::Null,
     }
 }
@@ -223,41 +149,11 @@ impl<'g, R: Real> Args<'_, '_, 'g, R> {
     fn int(&self, i: usize) -> i32 {
         self.v(i).int()
     }
-    fn str(&self, i: usize) -> &'g str {
-        self.v(i).str()
-    }
     fn v2(&self, i: usize) -> [R; 2] {
         [0, 1].map(|k| self.x(i, k))
     }
     fn v3(&self, i: usize) -> [R; 3] {
         [0, 1, 2].map(|k| self.x(i, k))
-    }
-}
-
-fn vec3<'g, R: Real>(a: &[f32; 3]) -> V<'g, R> {
-    V::f(&a.map(|x| R::lit(x as f64)))
-}
-
-/// The object- or world-space vector by the `space` string: `world` is world space,
-/// anything else object space (as the reference's geometric nodes).
-fn pick<'a>(space: &str, object: &'a [f32; 3], world: &'a [f32; 3]) -> &'a [f32; 3] {
-    if space == "world" {
-        world
-    } else {
-        object
-    }
-}
-
-/// A named geometric property as a value of type `ty`, when it has that type.
-fn geomprop<'g, R: Real>(ty: &Type, p: Option<&GeomPropValue>) -> Option<V<'g, R>> {
-    match (ty, p?) {
-        (Type::Integer, GeomPropValue::Integer(i)) => Some(V::I(*i)),
-        (Type::Boolean, GeomPropValue::Boolean(b)) => Some(V::B(*b)),
-        (_, GeomPropValue::Floats(l)) if ty.lanes() == Some(l.len()) && l.len() <= 4 => {
-            Some(V::from_fn(l.len(), |k| R::lit(l[k] as f64)))
-        }
-        // String properties cannot outlive the shading context; the default is used.
-        _ => None,
     }
 }
 
@@ -279,16 +175,15 @@ fn unified_params<R: Real, const D: usize>(
     }
 }
 
-// --- ramp ----------------------------------------------------------------------------------
-
-// --- shapes --------------------------------------------------------------------------------
-
 #[cfg(test)]
 mod tests {
     use mxjit_runtime::ShadingContext;
 
     use super::*;
+    use crate::types::Type;
 
+    /// Through the dispatcher ([`super::super::eval`]): the ops the tests name are
+    /// `sem`'s.
     fn run(op: Op, args: &[V<'static, f32>], ty: &Type, ctx: &ShadingContext) -> V<'static, f32> {
         let cx = Cx {
             args,
@@ -297,7 +192,7 @@ mod tests {
             ctx,
             tex: None,
         };
-        eval(op, &cx)
+        super::super::eval(op, &cx)
     }
 
     #[test]
