@@ -68,6 +68,7 @@ pub mod interp;
 pub mod ir;
 pub mod library;
 pub mod ops;
+pub mod registry;
 pub mod resolve;
 pub mod sem;
 pub mod texture;

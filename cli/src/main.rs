@@ -55,7 +55,12 @@ enum Cmd {
         lib: LibArgs,
     },
     /// Print every embedded nodedef: `name<TAB>node<TAB>type<TAB>input:type=default ...`.
-    Library,
+    Library {
+        /// Instead, compile every type variant of every op and print how it lowers
+        /// (`nodedef<TAB>op<TAB>lowering`), then the summary line.
+        #[arg(long)]
+        lowering: bool,
+    },
     /// Bake outputs to images, one per output, laid out as ../shared/oracle writes them
     /// (OUTDIR/<output with / as __>.exr and an index.json), with its convention (row 0 at
     /// the top, a footprint of one pixel). Default: every renderable output.
@@ -439,12 +444,34 @@ fn main() -> ExitCode {
 
 fn run(cli: Cli) -> Result<ExitCode, mxjit::diag::Error> {
     match cli.cmd {
-        Cmd::Library => {
+        Cmd::Library { lowering: false } => {
             for nd in Library::stdlib().nodedefs() {
                 println!("{}", mxjit::library::library_line(nd));
             }
             Ok(ExitCode::SUCCESS)
         }
+        Cmd::Library { lowering: true } => match mxjit::registry::variants() {
+            Ok(v) => {
+                use mxjit::registry::{Lowering, Outcome};
+                for x in &v {
+                    let how = match &x.outcome {
+                        Outcome::Lowered(Lowering::Native(f)) => format!("native ({f:?})"),
+                        Outcome::Lowered(Lowering::Runtime(sym)) => format!("runtime {sym}"),
+                        Outcome::Lowered(Lowering::Expanded) | Outcome::Expanded => {
+                            "expanded by the builder".to_string()
+                        }
+                        Outcome::ContextRead => "context read".to_string(),
+                    };
+                    println!("{}\t{}\t{how}", x.nodedef, x.op.name());
+                }
+                println!("{}", mxjit::registry::summary(&v));
+                Ok(ExitCode::SUCCESS)
+            }
+            Err(e) => {
+                eprintln!("error: {e}");
+                Ok(ExitCode::FAILURE)
+            }
+        },
         Cmd::Bake {
             doc,
             output,

@@ -162,6 +162,10 @@ struct FunctionCx<'a, 'b> {
     textures: &'a Bindings,
     /// The bound files of the node being lowered (texture nodes only).
     node_tex: Option<std::sync::Arc<crate::texture::NodeTextures>>,
+    /// How each op node was lowered, in node order.
+    lowered: Vec<(Op, crate::registry::Lowering)>,
+    /// The runtime node entry the node being lowered called.
+    entry: Option<&'static str>,
     /// The frame buffers of runtime calls: packed float arguments, and results.
     arg_slot: StackSlot,
     out_slot: StackSlot,
@@ -802,20 +806,10 @@ fn approx_post(b: &mut FunctionBuilder, op: Op, raw: &[Value], r: Value) -> Valu
     }
 }
 
-/// The functions fast mode approximates inline ([`mxjit_runtime::approx`]).
+/// The functions fast mode approximates inline ([`mxjit_runtime::approx`]): the registry's
+/// `approximated` ops.
 fn approximated(op: Op) -> bool {
-    matches!(
-        op,
-        Op::Sin
-            | Op::Cos
-            | Op::Tan
-            | Op::Exp
-            | Op::Ln
-            | Op::Asin
-            | Op::Acos
-            | Op::Atan2
-            | Op::Power
-    )
+    op.info().approximated
 }
 
 /// How fast mode on vectors lowers a graph: each node's depth (1 + its deepest argument's;
@@ -869,6 +863,8 @@ pub(super) struct Code {
     pub(super) entry: *const u8,
     /// The host data the code reads; it receives a pointer to the table.
     pub(super) sites: Sites,
+    /// How each op node was lowered, in node order.
+    pub(super) lowered: Vec<(Op, crate::registry::Lowering)>,
 }
 
 impl Drop for Code {
@@ -1013,6 +1009,7 @@ fn new_module(opt: OptLevel) -> Result<JITModule, CodegenError> {
 struct Lowered {
     ctx: cranelift_codegen::Context,
     sites: Sites,
+    lowered: Vec<(Op, crate::registry::Lowering)>,
     imports: Vec<(cranelift_codegen::ir::FuncRef, &'static str)>,
 }
 
@@ -1066,6 +1063,8 @@ fn lower(
         layout,
         sites: &mut sites,
         node_tex: None,
+        lowered: vec![],
+        entry: None,
         textures,
         arg_slot,
         out_slot,
@@ -1128,9 +1127,11 @@ fn lower(
     fx.b.ins().return_(&[]);
     let imports = fx.imports.iter().map(|(n, f)| (*f, *n)).collect();
     fx.b.finalize(frontend);
+    let lowered = std::mem::take(&mut fx.lowered);
     Ok(Lowered {
         ctx,
         sites,
+        lowered,
         imports,
     })
 }
@@ -1145,7 +1146,12 @@ pub(super) fn compile(
     textures: &Bindings,
 ) -> Result<Code, CodegenError> {
     let mut module = new_module(opt)?;
-    let Lowered { mut ctx, sites, .. } = lower(
+    let Lowered {
+        mut ctx,
+        sites,
+        lowered,
+        ..
+    } = lower(
         &mut module,
         graph,
         slots,
@@ -1169,6 +1175,7 @@ pub(super) fn compile(
         module: Some(module),
         entry,
         sites,
+        lowered,
     })
 }
 
@@ -1668,6 +1675,7 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
         }
         let entry = mxjit_runtime::lookup(sym)
             .ok_or_else(|| err(format!("runtime symbol {sym} does not exist")))?;
+        self.entry = Some(entry.name);
         if entry.returns.is_empty() {
             let ptr = self.module.target_config().pointer_type();
             let out = self.b.ins().stack_addr(ptr, self.out_slot, 0);
@@ -1691,13 +1699,42 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
         output: u32,
         name: &str,
     ) -> Result<Lanes, CodegenError> {
+        use crate::registry::Lowering;
         use crate::sem;
-        let approx = self.fast && sem::math::APPROXIMATED.contains(&op) && ty.lanes().is_some();
-        if sem::family(op).is_some() {
-            return self.sem_eval(ty, args, name, output, approx, |o, _, a| {
-                sem::eval(o, op, ty, a)
-            });
-        }
+        let approx = self.fast && approximated(op) && ty.lanes().is_some();
+        let v = match op.info().lowering {
+            Lowering::Native(f) => {
+                let v = self.sem_eval(ty, args, name, output, approx, |o, _, a| {
+                    sem::eval(o, op, ty, a)
+                })?;
+                self.lowered.push((op, Lowering::Native(f)));
+                return Ok(v);
+            }
+            Lowering::Runtime(_) => self.runtime_entry(op, ty, args, output, name)?,
+            Lowering::Expanded => {
+                return Err(err(format!(
+                    "{name}: {} is expanded by the IR builder and cannot be compiled",
+                    op.name()
+                )))
+            }
+        };
+        let sym = self
+            .entry
+            .take()
+            .ok_or_else(|| err(format!("{name}: {} called no runtime entry", op.name())))?;
+        self.lowered.push((op, Lowering::Runtime(sym)));
+        Ok(v)
+    }
+
+    /// The call of a `Runtime` op's node entry (the registry's stem, the variant's suffix).
+    fn runtime_entry(
+        &mut self,
+        op: Op,
+        ty: &Type,
+        args: &[Handle],
+        output: u32,
+        name: &str,
+    ) -> Result<Lanes, CodegenError> {
         match op {
             // The noise nodes call the runtime's node entries, the functions the interpreter
             // calls (one source of semantics), with the arguments in the entry's order.
@@ -1797,7 +1834,9 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
                 for off in [0, 4, 8, 12] {
                     vals.push(self.b.ins().stack_addr(ptr, self.out_slot, off));
                 }
-                self.lib_call(&format!("mxr_flake{d}d_f32"), &vals)?;
+                let sym = format!("mxr_flake{d}d_f32");
+                self.lib_call(&sym, &vals)?;
+                self.entry = mxjit_runtime::lookup(&sym).map(|s| s.name);
                 let base = self.b.ins().stack_addr(ptr, self.out_slot, 0);
                 Ok(match output {
                     0 => Lanes::I(

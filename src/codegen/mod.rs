@@ -260,6 +260,12 @@ impl CompiledMaterial {
         }
     }
 
+    /// How each op node of the graph was lowered, in node order: its `sem` family
+    /// (native CLIF) or the runtime entry it calls (the full symbol).
+    pub fn lowerings(&self) -> &[(crate::ops::Op, crate::registry::Lowering)] {
+        &self.code.lowered
+    }
+
     /// The outputs and where their lanes go.
     pub fn outputs(&self) -> &[OutputSlot] {
         &self.slots

@@ -84,26 +84,10 @@ pub(super) fn fold(
     }
 }
 
-/// Ops whose result depends on the shading point, not only on their arguments.
+/// Ops whose result depends on the shading point, not only on their arguments (the
+/// registry's `reads_context`).
 fn reads_context(op: Op) -> bool {
-    matches!(
-        op,
-        Op::Position
-            | Op::Normal
-            | Op::Tangent
-            | Op::Bitangent
-            | Op::Texcoord
-            | Op::GeomColor
-            | Op::GeomPropValue
-            | Op::GeomPropValueUniform
-            | Op::Frame
-            | Op::Time
-            | Op::SplitLr
-            | Op::SplitTb
-            | Op::TransformPoint
-            | Op::TransformVector
-            | Op::TransformNormal
-    )
+    op.info().reads_context
 }
 
 /// Folds any other op whose arguments are all constants by running the f32 interpreter's

@@ -11,24 +11,10 @@
 use super::{clamp, mix, mix_strict, safe_div, safe_pow, saturate, sign, Args, Lanes, Ops};
 use crate::ops::Op;
 
-/// The ops of this family.
-pub const OPS: &[Op] = &[
-    Op::Contrast,
-    Op::Remap,
-    Op::Range,
-    Op::Smoothstep,
-    Op::Luminance,
-    Op::RgbToHsv,
-    Op::HsvToRgb,
-    Op::HsvAdjust,
-    Op::Saturate,
-    Op::ColorCorrect,
-];
-
 /// The default `lumacoeffs` of `saturate` (ACEScg), used by colorcorrect's inner saturate.
 const LUMA_DEFAULT: [f64; 3] = [0.2722287, 0.6740818, 0.0536895];
 
-/// Evaluates `op` of [`OPS`], giving `n` output lanes; `None` for an op of another family
+/// Evaluates `op`, one of this family's ops (the registry's `Native` entries of the family), giving `n` output lanes; `None` for an op of another family
 /// or an argument of the wrong kind.
 pub fn eval<O: Ops>(o: &mut O, op: Op, n: usize, a: &Args<'_, O>) -> Option<Lanes<O>> {
     let rgb = |i: usize| a.v::<3>(i);

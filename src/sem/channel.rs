@@ -11,21 +11,7 @@ use super::{Arg, Args, Lanes, Ops, Val};
 use crate::ops::Op;
 use crate::types::Type;
 
-/// The ops of this family.
-pub const OPS: &[Op] = &[
-    Op::Extract,
-    Op::Convert,
-    Op::Combine2,
-    Op::Combine3,
-    Op::Combine4,
-    Op::Separate2,
-    Op::Separate3,
-    Op::Separate4,
-    Op::Dot,
-    Op::Constant,
-];
-
-/// Evaluates `op` of [`OPS`] with output type `ty`; `None` for another op, a shader
+/// Evaluates `op`, one of this family's ops (the registry's `Native` entries of the family) with output type `ty`; `None` for another op, a shader
 /// output, or an argument of the wrong kind.
 pub fn eval<O: Ops>(o: &mut O, op: Op, ty: &Type, a: &Args<'_, O>) -> Option<Val<O>> {
     let lanes = |i: usize| match a.args.get(i) {

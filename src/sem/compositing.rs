@@ -8,34 +8,12 @@
 use super::{blend, mix, Args, Four, Lane2, Lane3, Lanes, Ops};
 use crate::ops::Op;
 
-/// The ops of this family.
-pub const OPS: &[Op] = &[
-    Op::Premult,
-    Op::Unpremult,
-    Op::Plus,
-    Op::Minus,
-    Op::Difference,
-    Op::Burn,
-    Op::Dodge,
-    Op::Screen,
-    Op::Overlay,
-    Op::DisjointOver,
-    Op::In,
-    Op::Mask,
-    Op::Matte,
-    Op::Out,
-    Op::Over,
-    Op::Inside,
-    Op::Outside,
-    Op::Mix,
-];
-
 /// `M_FLOAT_EPS` of `lib/mx_math.glsl`, as the reference's f32 literal: the f64
 /// evaluator compares against the same number as the f32 ones, so that an input of
 /// "1e-8" (f32 9.99999994e-9) is guarded in neither precision rather than in f64 only.
 const EPS: f64 = 1e-8f32 as f64;
 
-/// Evaluates `op` of [`OPS`] on its arguments (float lanes; a one-lane argument
+/// Evaluates `op`, one of this family's ops (the registry's `Native` entries of the family) on its arguments (float lanes; a one-lane argument
 /// broadcasts), giving `n` output lanes. `None` for an op of another family or an argument
 /// of the wrong kind.
 pub fn eval<O: Ops>(o: &mut O, op: Op, n: usize, a: &Args<'_, O>) -> Option<Lanes<O>> {

@@ -9,19 +9,7 @@ use super::{Arg, Args, Lanes, Ops, Val};
 use crate::ops::Op;
 use crate::types::Type;
 
-/// The ops of this family.
-pub const OPS: &[Op] = &[
-    Op::IfGreater,
-    Op::IfGreaterEq,
-    Op::IfEqual,
-    Op::Switch,
-    Op::And,
-    Op::Or,
-    Op::Xor,
-    Op::Not,
-];
-
-/// Evaluates `op` of [`OPS`] for output type `ty`; `None` for another op or arguments of
+/// Evaluates `op`, one of this family's ops (the registry's `Native` entries of the family) for output type `ty`; `None` for another op or arguments of
 /// the wrong kind.
 pub fn eval<O: Ops>(o: &mut O, op: Op, ty: &Type, a: &Args<'_, O>) -> Option<Val<O>> {
     match op {

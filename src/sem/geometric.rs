@@ -7,21 +7,7 @@ use crate::ops::Op;
 use crate::types::Type;
 use mxjit_runtime::context::{MAX_GEOMCOLORS, MAX_TEXCOORDS};
 
-/// The ops of this family.
-pub const OPS: &[Op] = &[
-    Op::Position,
-    Op::Normal,
-    Op::Tangent,
-    Op::Bitangent,
-    Op::Texcoord,
-    Op::GeomColor,
-    Op::GeomPropValue,
-    Op::GeomPropValueUniform,
-    Op::Frame,
-    Op::Time,
-];
-
-/// Evaluates `op` of [`OPS`] for output type `ty`; `None` for another op or arguments of
+/// Evaluates `op`, one of this family's ops (the registry's `Native` entries of the family) for output type `ty`; `None` for another op or arguments of
 /// the wrong kind.
 pub fn eval<O: Ops>(o: &mut O, op: Op, ty: &Type, a: &Args<'_, O>) -> Option<Val<O>> {
     // Any space but `world` is object space.

@@ -10,33 +10,7 @@ use super::{safe_div, safe_sqrt, select_n, Args, CtxMatrix, Func, Lanes, Ops, Va
 use crate::ops::Op;
 use crate::types::Type;
 
-/// The ops of this family.
-pub const OPS: &[Op] = &[
-    Op::Normalize,
-    Op::Magnitude,
-    Op::Distance,
-    Op::DotProduct,
-    Op::CrossProduct,
-    Op::TransformPoint,
-    Op::TransformVector,
-    Op::TransformNormal,
-    Op::TransformMatrix,
-    Op::CreateMatrix,
-    Op::Transpose,
-    Op::Determinant,
-    Op::InvertMatrix,
-    Op::Rotate2d,
-    Op::Rotate3d,
-    Op::Reflect,
-    Op::Refract,
-    Op::Place2d,
-    Op::NormalMap,
-];
-
-/// The ops of this family that read the shading context.
-pub const READS_CONTEXT: &[Op] = &[Op::TransformPoint, Op::TransformVector, Op::TransformNormal];
-
-/// Evaluates `op` of [`OPS`] for output type `ty`; `None` for another op or arguments of
+/// Evaluates `op`, one of this family's ops (the registry's `Native` entries of the family) for output type `ty`; `None` for another op or arguments of
 /// the wrong kind.
 pub fn eval<O: Ops>(o: &mut O, op: Op, ty: &Type, a: &Args<'_, O>) -> Option<Val<O>> {
     let l = |i: usize| a.lanes(i);

@@ -10,53 +10,6 @@ use super::{clamp, fmod, safe_div, safe_pow, safe_sqrt, sign, Arg, Args, Func, L
 use crate::ops::Op;
 use crate::types::Type;
 
-/// The ops of this family.
-pub const OPS: &[Op] = &[
-    Op::Add,
-    Op::Subtract,
-    Op::Multiply,
-    Op::Divide,
-    Op::Modulo,
-    Op::Fract,
-    Op::Invert,
-    Op::AbsVal,
-    Op::Sign,
-    Op::Floor,
-    Op::Ceil,
-    Op::Round,
-    Op::Power,
-    Op::SafePower,
-    Op::Sin,
-    Op::Cos,
-    Op::Tan,
-    Op::Asin,
-    Op::Acos,
-    Op::Atan2,
-    Op::Sqrt,
-    Op::Ln,
-    Op::Exp,
-    Op::Clamp,
-    Op::TriangleWave,
-    Op::Min,
-    Op::Max,
-    Op::MinComponent,
-    Op::MaxComponent,
-];
-
-/// The ops of this family that fast mode approximates inline (`Ops::func`, `Ops::atan2`,
-/// `Ops::pow` and `Ops::pow_pos` give `mxjit_runtime::approx`'s functions in codegen).
-pub const APPROXIMATED: &[Op] = &[
-    Op::Sin,
-    Op::Cos,
-    Op::Tan,
-    Op::Exp,
-    Op::Ln,
-    Op::Asin,
-    Op::Acos,
-    Op::Atan2,
-    Op::Power,
-];
-
 /// Lane-wise `f` over `n` output lanes of the first `K` arguments (one-lane arguments
 /// broadcast).
 fn map<O: Ops, const K: usize>(
@@ -89,7 +42,7 @@ fn arc<O: Ops>(o: &mut O, f: Func, x: O::F) -> O::F {
     o.func(f, c)
 }
 
-/// Evaluates `op` of [`OPS`] for output type `ty`; `None` for another op or arguments of
+/// Evaluates `op`, one of this family's ops (the registry's `Native` entries of the family) for output type `ty`; `None` for another op or arguments of
 /// the wrong kind.
 pub fn eval<O: Ops>(o: &mut O, op: Op, ty: &Type, a: &Args<'_, O>) -> Option<Val<O>> {
     let n = ty.lanes().unwrap_or(1);

@@ -55,26 +55,13 @@ pub enum Family {
     Texture,
 }
 
-/// The families and their ops.
-pub const FAMILIES: [(Family, &[Op]); 10] = [
-    (Family::Math, math::OPS),
-    (Family::Linalg, linalg::OPS),
-    (Family::Conditional, conditional::OPS),
-    (Family::Channel, channel::OPS),
-    (Family::Compositing, compositing::OPS),
-    (Family::Adjust, adjust::OPS),
-    (Family::Procedural, procedural::OPS),
-    (Family::Shader, shader::OPS),
-    (Family::Geometric, geometric::OPS),
-    (Family::Texture, texture::OPS),
-];
-
-/// The family written here that `op` belongs to.
+/// The family written here that `op` belongs to (its registry entry,
+/// [`crate::registry`]).
 pub fn family(op: Op) -> Option<Family> {
-    FAMILIES
-        .iter()
-        .find(|(_, ops)| ops.contains(&op))
-        .map(|(f, _)| *f)
+    match op.info().lowering {
+        crate::registry::Lowering::Native(f) => Some(f),
+        _ => None,
+    }
 }
 
 /// Evaluates `op` with output type `ty` through its family; `None` for an op of no

@@ -19,28 +19,7 @@ use super::{
 };
 use crate::ops::Op;
 
-/// The ops of this family.
-pub const OPS: &[Op] = &[
-    Op::RampLr,
-    Op::RampTb,
-    Op::Ramp4,
-    Op::Ramp,
-    Op::RampGradient,
-    Op::SplitLr,
-    Op::SplitTb,
-    Op::Checkerboard,
-    Op::Line,
-    Op::Circle,
-    Op::Cloverleaf,
-    Op::Hexagon,
-    Op::Grid,
-    Op::Crosshatch,
-    Op::TiledCircles,
-    Op::TiledCloverleafs,
-    Op::TiledHexagons,
-];
-
-/// Evaluates `op` of [`OPS`], giving `n` output lanes; `None` for an op of another family
+/// Evaluates `op`, one of this family's ops (the registry's `Native` entries of the family), giving `n` output lanes; `None` for an op of another family
 /// or an argument of the wrong kind.
 pub fn eval<O: Ops>(o: &mut O, op: Op, n: usize, a: &Args<'_, O>) -> Option<Lanes<O>> {
     let (zero, one) = (o.c(0.0), o.c(1.0));

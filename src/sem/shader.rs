@@ -8,10 +8,6 @@ use super::{mix, Arg, Args, Lanes, Ops, Val};
 use crate::ops::Op;
 use crate::types::Type;
 
-/// The ops of this family (`mix` and `convert` of shaders are the compositing and channel
-/// families' ops; [`eval`] evaluates them for a shader output type).
-pub const OPS: &[Op] = &[Op::SurfaceUnlit, Op::SurfaceMaterial, Op::VolumeMaterial];
-
 /// The six lanes of a shader argument; `None` for no value.
 fn shader<'a, O: Ops>(a: &Arg<'a, O>) -> Option<&'a [O::F]> {
     match a {

@@ -11,15 +11,6 @@ use super::{Arg, Args, Lanes, Ops, Tex, Val};
 use crate::ops::Op;
 use crate::types::Type;
 
-/// The ops of this family.
-pub const OPS: &[Op] = &[
-    Op::Image,
-    Op::HexTiledImage,
-    Op::HexTiledNormalMap,
-    Op::HeightToNormal,
-    Op::ColorTransform,
-];
-
 /// Lane `k` of argument `i`: a one-lane argument broadcasts, missing lanes are 0.
 fn lane<O: Ops>(o: &mut O, a: &Args<'_, O>, i: usize, k: usize) -> O::F {
     match a.args.get(i).and_then(|v| v.lane(k)) {
@@ -66,7 +57,7 @@ fn tiling<O: Ops>(o: &mut O, out: &mut Vec<O::F>, a: &Args<'_, O>) {
     }
 }
 
-/// Evaluates `op` of [`OPS`] for output type `ty`; `None` for another op or arguments of
+/// Evaluates `op`, one of this family's ops (the registry's `Native` entries of the family) for output type `ty`; `None` for another op or arguments of
 /// the wrong kind.
 pub fn eval<O: Ops>(o: &mut O, op: Op, ty: &Type, a: &Args<'_, O>) -> Option<Val<O>> {
     let n = ty.lanes()?;

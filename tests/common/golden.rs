@@ -16,21 +16,30 @@ pub fn read_exr(path: &Path) -> Result<(usize, Vec<[f32; 4]>), String> {
     Ok(img.layer_data.channel_data.pixels)
 }
 
-/// tests/probes/tolerances.tsv: node category -> (class, tolerance).
+/// Every op's node category -> (its registry tolerance class, the class's tolerance in
+/// tests/probes/tolerances.tsv).
 pub fn read_tolerances(path: &Path) -> HashMap<String, (String, f64)> {
     let text = std::fs::read_to_string(path).expect("tests/probes/tolerances.tsv");
-    let mut map = HashMap::new();
+    let mut class = HashMap::new();
     for l in text
         .lines()
         .filter(|l| !l.is_empty() && !l.starts_with('#'))
     {
         let f: Vec<&str> = l.split('\t').collect();
         let tol: f64 = f[1].parse().expect("tolerance");
-        for cat in f[2].split(',').filter(|s| !s.is_empty()) {
-            map.insert(cat.to_string(), (f[0].to_string(), tol));
-        }
+        class.insert(f[0].to_string(), tol);
     }
-    map
+    // Every op's class is its registry entry.
+    mxjit::ops::Op::ALL
+        .iter()
+        .map(|op| {
+            let c = op.info().tolerance.name();
+            let tol = *class
+                .get(c)
+                .unwrap_or_else(|| panic!("tolerances.tsv has no class {c}"));
+            (op.name().to_string(), (c.to_string(), tol))
+        })
+        .collect()
 }
 
 /// |got - ref| / max(1, |ref|), with NaN equal only to NaN and infinities only to themselves.

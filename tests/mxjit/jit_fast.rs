@@ -8,7 +8,6 @@ use std::sync::Arc;
 use mxjit::codegen::{self, CompiledMaterial, Isa, OptLevel};
 use mxjit::ir::{self, Request};
 use mxjit::library::Library;
-use mxjit::ops::Op;
 use mxjit::types::{Type, Value};
 use mxjit_runtime::approx::{self, Scalar};
 use mxjit_runtime::ShadingContext;
@@ -258,31 +257,19 @@ fn fast_stays_within_the_documented_errors_of_precise() {
 
 #[test]
 fn every_probe_compiles_fast_and_agrees_where_nothing_is_approximated() {
-    const APPROXIMATED: [Op; 9] = [
-        Op::Sin,
-        Op::Cos,
-        Op::Tan,
-        Op::Exp,
-        Op::Ln,
-        Op::Asin,
-        Op::Acos,
-        Op::Atan2,
-        Op::Power,
-    ];
     let files = crate::common::probe_documents();
     let (mut compiled, mut equal, mut differing) = (0, 0, 0);
     for f in &files {
         let doc = Arc::new(mxjit::front::load_file(f, &Default::default()).unwrap());
         let lib = Library::stdlib().for_document(&doc).unwrap();
         let g = ir::build(&lib, &doc, &Request::All, &Default::default()).unwrap();
-        let Ok(precise) = CompiledMaterial::compile(&g, OptLevel::Speed) else {
-            continue;
-        };
+        let precise = CompiledMaterial::compile(&g, OptLevel::Speed)
+            .unwrap_or_else(|e| panic!("{}: {e}", f.display()));
         let fast = CompiledMaterial::compile(&g, OptLevel::Fast)
             .unwrap_or_else(|e| panic!("{}: {e}", f.display()));
         compiled += 1;
         let approximated = g.nodes.iter().any(|n| match &n.expr {
-            ir::Expr::Op { op, .. } => APPROXIMATED.contains(op),
+            ir::Expr::Op { op, .. } => op.info().approximated,
             _ => false,
         });
         let (mut a, mut b) = (vec![0f32; fast.lanes()], vec![0f32; precise.lanes()]);

@@ -32,6 +32,7 @@ mod oracle_textures;
 mod pbr_interfaces;
 mod probes;
 mod reference;
+mod registry;
 mod scale;
 mod shader_inputs;
 mod snapshots;

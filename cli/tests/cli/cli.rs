@@ -37,6 +37,30 @@ fn library_lists_the_703_stdlib_nodedefs_the_20_cmlib_and_the_5_pbr_shader_inter
 }
 
 #[test]
+fn library_lowering_prints_every_variant_and_the_summary() {
+    let (ok, out, err) = mxjit(&["library", "--lowering"]);
+    assert!(ok, "{err}");
+    let last = out.lines().last().unwrap();
+    let variants = out.lines().count() - 1;
+    assert_eq!(
+        last,
+        mxjit::registry::summary(&mxjit::registry::variants().unwrap())
+    );
+    assert!(last.starts_with(&format!(
+        "{} ops, {variants} type variants: ",
+        mxjit::ops::Op::ALL.len()
+    )));
+    assert!(last.ends_with(", 0 host kernels"), "{last}");
+    assert!(out.lines().any(|l| l == "ND_add_float\tadd\tnative (Math)"));
+    assert!(out
+        .lines()
+        .any(|l| l == "ND_noise2d_float\tnoise2d\truntime mxr_noise2d_float_f32"));
+    assert!(out
+        .lines()
+        .any(|l| l == "ND_image_color3\timage\tnative (Texture)"));
+}
+
+#[test]
 fn check_prints_a_summary_or_diagnostics() {
     let (ok, out, _) = mxjit(&["check", "tests/in/material.mtlx", "tests/in/fold.mtlx"]);
     assert!(ok);

@@ -97,14 +97,13 @@ pub(crate) fn supported(op: Op) -> bool {
 pub(crate) type EvalFn<R> = for<'a, 'b, 'g> fn(Op, &'b Cx<'a, 'g, R>) -> V<'g, R>;
 
 /// The evaluator of the family that implements `op` (what [`eval`] dispatches to), for
-/// callers that evaluate the same op many times: [`sem`] for the families written in
-/// [`crate::sem`], else the interpreter's own.
+/// callers that evaluate the same op many times, as the registry declares it: [`sem`] for
+/// the families written in [`crate::sem`], `procedural` for the runtime's node functions.
 pub(crate) fn family<R: Real>(op: Op) -> Option<EvalFn<R>> {
     if crate::sem::family(op).is_some() {
         return Some(sem);
     }
-    procedural::OPS
-        .contains(&op)
+    matches!(op.info().lowering, crate::registry::Lowering::Runtime(_))
         .then_some(procedural::eval as EvalFn<R>)
 }
 

@@ -8,27 +8,7 @@ use super::Cx;
 use crate::interp::value::V;
 use crate::ops::Op;
 
-/// The ops this family implements (the ramps, splits and shapes are
-/// [`crate::sem::procedural`]'s).
-pub(super) const OPS: &[Op] = &[
-    Op::RandomFloat,
-    Op::RandomColor,
-    // noise
-    Op::Noise2d,
-    Op::Noise3d,
-    Op::Fractal2d,
-    Op::Fractal3d,
-    Op::CellNoise2d,
-    Op::CellNoise3d,
-    Op::WorleyNoise2d,
-    Op::WorleyNoise3d,
-    Op::UnifiedNoise2d,
-    Op::UnifiedNoise3d,
-    Op::Flake2d,
-    Op::Flake3d,
-];
-
-/// Evaluates one of [`OPS`].
+/// Evaluates one of the registry's `Runtime` ops.
 pub(super) fn eval<'g, R: Real>(op: Op, cx: &Cx<'_, 'g, R>) -> V<'g, R> {
     let a = Args(cx);
     match op {
@@ -281,7 +261,7 @@ mod tests {
             V::B(true),
             V::S("world"),
         ];
-        for &op in OPS {
+        for &op in Op::ALL {
             for ty in &tys {
                 for n in [0, 1, 5, 16, 30] {
                     for fill in fills {

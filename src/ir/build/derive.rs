@@ -53,15 +53,11 @@ pub(crate) fn coordinate_arg(op: Op) -> Option<usize> {
     }
 }
 
-/// The arguments of a texture op that name files, and the `layer` argument of each (if
-/// the nodedef has one). (`tiledimage`, `triplanarprojection` and `latlongimage` are
-/// nodegraphs over `image`: see library/stdlib/graphs.rs.)
+/// The arguments of a texture op that name files, and the `layer` argument of each (the
+/// registry's `files`; `tiledimage`, `triplanarprojection` and `latlongimage` are nodegraphs
+/// over `image`: see library/stdlib/graphs.rs).
 pub(crate) fn file_args(op: Op) -> &'static [(usize, Option<usize>)] {
-    match op {
-        Op::Image => &[(0, Some(1))],
-        Op::HexTiledImage | Op::HexTiledNormalMap => &[(0, None)],
-        _ => &[],
-    }
+    op.info().files
 }
 
 fn vec_suffix(ty: &Type) -> &'static str {
