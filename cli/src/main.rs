@@ -134,12 +134,13 @@ enum Cmd {
         /// Documents (default: benches/graphs/*.mtlx under the current folder, with
         /// examples/materials/textures as a texture search path).
         docs: Vec<PathBuf>,
-        /// Modes, comma-separated: interp64, interp32, jit-none, jit, jit-fast, rust (the
-        /// hand-written peers, for the graphs that have one).
+        /// Modes, comma-separated: interp64, interp32, jit-none, jit, jit-fast, jit-batch,
+        /// jit-fast-batch (four points per call in f32x4 vectors), rust (the hand-written
+        /// peers, for the graphs that have one).
         #[arg(
             long,
             value_delimiter = ',',
-            default_value = "interp64,interp32,jit-none,jit,jit-fast,rust"
+            default_value = "interp64,interp32,jit-none,jit,jit-fast,jit-batch,jit-fast-batch,rust"
         )]
         modes: Vec<String>,
         /// Shading points (the pixels of a square bake).
@@ -347,7 +348,7 @@ fn bench(
         match Mode::parse(m.trim()) {
             Some(m) => ms.push(m),
             None => {
-                eprintln!("error: --modes {m}: expected interp64, interp32, jit-none, jit, jit-fast or rust");
+                eprintln!("error: --modes {m}: expected interp64, interp32, jit-none, jit, jit-fast, jit-batch, jit-fast-batch or rust");
                 return Ok(ExitCode::FAILURE);
             }
         }

@@ -17,6 +17,8 @@ fn color(m: Mode) -> RGBColor {
         Mode::JitNone => RGBColor(255, 127, 14),
         Mode::Jit => RGBColor(44, 160, 44),
         Mode::JitFast => RGBColor(214, 39, 40),
+        Mode::JitBatch => RGBColor(23, 190, 207),
+        Mode::JitFastBatch => RGBColor(227, 119, 194),
         Mode::Rust => RGBColor(148, 103, 189),
     }
 }

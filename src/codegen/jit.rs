@@ -173,6 +173,12 @@ struct FunctionCx<'a, 'b> {
     fast: bool,
     /// Emit them on 128-bit vectors ([`ClifOps`]).
     wide: bool,
+    /// The batch function: every value is a vector of four shading points' values (f32x4
+    /// lanes, i32x4 integers, i32x4 masks for booleans); see [`lower`].
+    batch: bool,
+    /// The batch function's four shading contexts (`ctx_ptr` is one of them while a lane is
+    /// lowered alone).
+    ctx_ptrs: Vec<Value>,
 }
 
 /// [`mxjit_runtime::approx::Ops`] as CLIF instructions: the fast-math approximations
@@ -209,6 +215,15 @@ impl<'x, 'b> ClifOps<'x, 'b> {
         } else {
             r
         }
+    }
+
+    /// Runs `f` on f32x4 vectors `args` (every lane computed): the batch function's form.
+    fn run_vec<const N: usize>(
+        b: &'x mut FunctionBuilder<'b>,
+        args: [Value; N],
+        f: impl FnOnce(&mut ClifOps<'x, 'b>, [Value; N]) -> Value,
+    ) -> Value {
+        f(&mut ClifOps { b, wide: true }, args)
     }
 
     /// The approximation of `op` on vectors `args` (the wide form).
@@ -401,6 +416,40 @@ struct ClifSem<'c, 'a, 'b> {
 }
 
 impl ClifSem<'_, '_, '_> {
+    /// In the batch function, runs `f` once per shading point on that point's lanes of
+    /// `args` (vectors) with the scalar instructions and that point's context, and gathers
+    /// its scalar results into vectors; otherwise runs `f` on `args`. Runtime calls and
+    /// context reads go through it, so each point gets exactly the scalar code's bits.
+    fn lanewise(
+        &mut self,
+        args: &[Value],
+        mut f: impl FnMut(&mut Self, &[Value]) -> Vec<Value>,
+    ) -> Vec<Value> {
+        if !self.cx.batch {
+            return f(self, args);
+        }
+        let mut per: Vec<Vec<Value>> = Vec::with_capacity(4);
+        let saved = self.cx.ctx_ptr;
+        self.cx.batch = false;
+        for k in 0..4 {
+            self.cx.ctx_ptr = self.cx.ctx_ptrs[k];
+            let a: Vec<Value> = args
+                .iter()
+                .map(|v| self.cx.b.ins().extractlane(*v, k as u8))
+                .collect();
+            per.push(f(self, &a));
+        }
+        self.cx.batch = true;
+        self.cx.ctx_ptr = saved;
+        let n = per[0].len();
+        (0..n)
+            .map(|i| {
+                let l: [Value; 4] = core::array::from_fn(|k| per[k][i]);
+                self.cx.gather(l)
+            })
+            .collect()
+    }
+
     fn call(&mut self, sym: &str, args: &[Value]) -> Value {
         match self.cx.lib_call(sym, args) {
             Ok(v) => v[0],
@@ -430,10 +479,12 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
     type I = Value;
     type B = Value;
     fn c(&mut self, x: f64) -> Value {
-        self.cx.b.ins().f32const(x as f32)
+        let v = self.cx.b.ins().f32const(x as f32);
+        self.cx.splat_if_batch(v)
     }
     fn ic(&mut self, x: i32) -> Value {
-        self.cx.b.ins().iconst(types::I32, x as i64)
+        let v = self.cx.b.ins().iconst(types::I32, x as i64);
+        self.cx.splat_if_batch(v)
     }
     fn known_int(&self, a: Value) -> Option<i32> {
         known_i32(&self.cx.b, a)
@@ -460,6 +511,14 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
         self.cx.b.ins().floor(a)
     }
     fn atan2(&mut self, y: Value, x: Value) -> Value {
+        if self.approx && self.cx.batch {
+            return ClifOps::run_vec(&mut self.cx.b, [y, x], |o, [y, x]| {
+                mxjit_runtime::approx::atan2(o, y, x)
+            });
+        }
+        if self.cx.batch {
+            return self.lanewise(&[y, x], |o, a| vec![o.atan2(a[0], a[1])])[0];
+        }
         if self.approx {
             let wide = self.cx.wide;
             return ClifOps::run(&mut self.cx.b, wide, [y, x], |o, [y, x]| {
@@ -469,6 +528,14 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
         self.call("mxr_atan2_f32", &[y, x])
     }
     fn pow(&mut self, x: Value, y: Value) -> Value {
+        if self.approx && self.cx.batch {
+            return ClifOps::run_vec(&mut self.cx.b, [x, y], |o, [x, y]| {
+                mxjit_runtime::approx::pow(o, x, y)
+            });
+        }
+        if self.cx.batch {
+            return self.lanewise(&[x, y], |o, a| vec![o.pow(a[0], a[1])])[0];
+        }
         if self.approx {
             let wide = self.cx.wide;
             return ClifOps::run(&mut self.cx.b, wide, [x, y], |o, [x, y]| {
@@ -478,6 +545,14 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
         self.call("mxr_pow_f32", &[x, y])
     }
     fn pow_pos(&mut self, x: Value, y: Value) -> Value {
+        if self.approx && self.cx.batch {
+            return ClifOps::run_vec(&mut self.cx.b, [x, y], |o, [x, y]| {
+                mxjit_runtime::approx::pow_abs(o, x, y)
+            });
+        }
+        if self.cx.batch {
+            return self.lanewise(&[x, y], |o, a| vec![o.pow_pos(a[0], a[1])])[0];
+        }
         if self.approx {
             let wide = self.cx.wide;
             return ClifOps::run(&mut self.cx.b, wide, [x, y], |o, [x, y]| {
@@ -489,6 +564,20 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
     fn func(&mut self, f: crate::sem::Func, x: Value) -> Value {
         use crate::sem::Func;
         use mxjit_runtime::approx;
+        if self.approx && self.cx.batch {
+            return ClifOps::run_vec(&mut self.cx.b, [x], |o, [x]| match f {
+                Func::Sin => approx::sin(o, x),
+                Func::Cos => approx::cos(o, x),
+                Func::Tan => approx::tan(o, x),
+                Func::Exp => approx::exp(o, x),
+                Func::Ln => approx::ln(o, x),
+                Func::Asin => approx::asin(o, x),
+                Func::Acos => approx::acos(o, x),
+            });
+        }
+        if self.cx.batch {
+            return self.lanewise(&[x], |o, a| vec![o.func(f, a[0])])[0];
+        }
         if self.approx {
             let wide = self.cx.wide;
             return ClifOps::run(&mut self.cx.b, wide, [x], |o, [x]| match f {
@@ -534,6 +623,9 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
         self.cx.b.ins().bxor(a, b)
     }
     fn bselect(&mut self, c: Value, a: Value, b: Value) -> Value {
+        if self.cx.batch {
+            return self.cx.b.ins().bitselect(c, a, b);
+        }
         self.cx.b.ins().select(c, a, b)
     }
     fn iadd(&mut self, a: Value, b: Value) -> Value {
@@ -543,6 +635,10 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
         self.cx.b.ins().isub(a, b)
     }
     fn ctx_matrix(&mut self, m: crate::sem::CtxMatrix) -> [Value; 16] {
+        if self.cx.batch {
+            let r = self.lanewise(&[], |o, _| o.ctx_matrix(m).to_vec());
+            return core::array::from_fn(|k| r[k]);
+        }
         let off = match m {
             crate::sem::CtxMatrix::ObjectToWorld => self.cx.layout.object_to_world,
             crate::sem::CtxMatrix::WorldToObject => self.cx.layout.world_to_object,
@@ -552,6 +648,15 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
     }
     fn texture(&mut self, t: crate::sem::Tex, floats: &[Value], int: Value) -> [Value; 4] {
         use crate::sem::Tex;
+        if self.cx.batch {
+            let mut args = floats.to_vec();
+            args.push(int);
+            let r = self.lanewise(&args, |o, a| {
+                let (f, i) = a.split_at(a.len() - 1);
+                o.texture(t, f, i[0]).to_vec()
+            });
+            return core::array::from_fn(|k| r[k]);
+        }
         let cx = &mut *self.cx;
         let ptr = cx.module.target_config().pointer_type();
         let tex = match cx.node_tex.clone() {
@@ -593,10 +698,19 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
         })
     }
     fn cm_convert(&mut self, from: Value, to: Value, rgb: [Value; 3]) -> [Value; 3] {
-        self.call_out("mxr_cm_convert_f32", &[from, to, rgb[0], rgb[1], rgb[2]])
+        let r = self.lanewise(&[from, to, rgb[0], rgb[1], rgb[2]], |o, a| {
+            o.call_out::<3>("mxr_cm_convert_f32", a).to_vec()
+        });
+        [r[0], r[1], r[2]]
     }
     fn ctx_read(&mut self, f: crate::sem::CtxField) -> crate::sem::Lanes<Self> {
         use crate::sem::CtxField as C;
+        if self.cx.batch {
+            return self
+                .lanewise(&[], |o, _| o.ctx_read(f).into_vec())
+                .into_iter()
+                .collect();
+        }
         let l = self.cx.layout;
         let pick = |w: bool, obj: usize, world: usize| if w { world } else { obj };
         let (off, n) = match f {
@@ -620,6 +734,30 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
     }
     fn geomprop(&mut self, name: &str, ty: &Type) -> Option<(Value, crate::sem::Val<Self>)> {
         use crate::sem::Val;
+        if self.cx.batch {
+            // found, then the value's words (a boolean as its condition).
+            let mut kind = None;
+            let r = self.lanewise(&[], |o, _| match o.geomprop(name, ty) {
+                Some((found, Val::F(l))) => {
+                    kind = Some(0);
+                    std::iter::once(found).chain(l).collect()
+                }
+                Some((found, Val::I(i))) => {
+                    kind = Some(1);
+                    vec![found, i]
+                }
+                Some((found, Val::B(b))) => {
+                    kind = Some(2);
+                    vec![found, b]
+                }
+                _ => vec![],
+            });
+            return match kind? {
+                0 => Some((r[0], Val::F(r[1..].iter().copied().collect()))),
+                1 => Some((r[0], Val::I(r[1]))),
+                _ => Some((r[0], Val::B(r[1]))),
+            };
+        }
         match self.cx.geomprop(name, ty) {
             Ok(Some((found, v))) => Some((
                 found,
@@ -638,6 +776,9 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
         }
     }
     fn pow2_scale(&mut self, a: Value) -> Value {
+        if self.cx.batch {
+            return self.lanewise(&[a], |o, x| vec![o.pow2_scale(x[0])])[0];
+        }
         // The exponent field e of the finite a >= 0: 2^-(e - 127) clamped to exponents
         // [-126, 126] has the field 254 - e clamped to [1, 253]; a subnormal (e = 0) gives
         // 2^126 as floor(log2 a) < -126 does, and 0 gives 1.
@@ -661,16 +802,28 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
         b.ins().select(z, one, s)
     }
     fn rgbtohsv(&mut self, c: [Value; 3]) -> [Value; 3] {
-        self.call_out("mxr_rgbtohsv_f32", &c)
+        let r = self.lanewise(&c, |o, a| o.call_out::<3>("mxr_rgbtohsv_f32", a).to_vec());
+        [r[0], r[1], r[2]]
     }
     fn hsvtorgb(&mut self, c: [Value; 3]) -> [Value; 3] {
-        self.call_out("mxr_hsvtorgb_f32", &c)
+        let r = self.lanewise(&c, |o, a| o.call_out::<3>("mxr_hsvtorgb_f32", a).to_vec());
+        [r[0], r[1], r[2]]
     }
     fn min(&mut self, a: Value, b: Value) -> Value {
-        min_max(&mut self.cx.b, a, b, true)
+        let sel = if self.cx.batch {
+            vselect
+        } else {
+            scalar_select
+        };
+        min_max_with(&mut self.cx.b, a, b, true, sel)
     }
     fn max(&mut self, a: Value, b: Value) -> Value {
-        min_max(&mut self.cx.b, a, b, false)
+        let sel = if self.cx.batch {
+            vselect
+        } else {
+            scalar_select
+        };
+        min_max_with(&mut self.cx.b, a, b, false, sel)
     }
     fn lt(&mut self, a: Value, b: Value) -> Value {
         self.cx.b.ins().fcmp(FloatCC::LessThan, a, b)
@@ -689,7 +842,7 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
     }
     fn finite(&mut self, a: Value) -> Value {
         let m = self.cx.b.ins().fabs(a);
-        let inf = self.cx.b.ins().f32const(f32::INFINITY);
+        let inf = self.c(f64::INFINITY);
         self.cx.b.ins().fcmp(FloatCC::LessThan, m, inf)
     }
     fn ieq(&mut self, a: Value, b: Value) -> Value {
@@ -702,22 +855,42 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
         self.cx.b.ins().icmp(IntCC::SignedGreaterThanOrEqual, a, b)
     }
     fn to_float(&mut self, a: Value) -> Value {
-        self.cx.b.ins().fcvt_from_sint(types::F32, a)
+        let ty = if self.cx.batch {
+            types::F32X4
+        } else {
+            types::F32
+        };
+        self.cx.b.ins().fcvt_from_sint(ty, a)
     }
     fn to_int(&mut self, a: Value) -> Value {
-        self.cx.b.ins().fcvt_to_sint_sat(types::I32, a)
+        let ty = if self.cx.batch {
+            types::I32X4
+        } else {
+            types::I32
+        };
+        self.cx.b.ins().fcvt_to_sint_sat(ty, a)
     }
     fn iselect(&mut self, c: Value, a: Value, b: Value) -> Value {
+        if self.cx.batch {
+            return self.cx.b.ins().bitselect(c, a, b);
+        }
         self.cx.b.ins().select(c, a, b)
     }
     fn and(&mut self, a: Value, b: Value) -> Value {
         self.cx.b.ins().band(a, b)
     }
     fn not(&mut self, a: Value) -> Value {
+        if self.cx.batch {
+            // Conditions are i32x4 masks.
+            return self.cx.b.ins().bnot(a);
+        }
         // Conditions are i8 0 or 1.
         self.cx.b.ins().bxor_imm_u(a, 1)
     }
     fn select(&mut self, c: Value, a: Value, b: Value) -> Value {
+        if self.cx.batch {
+            return vselect(&mut self.cx.b, c, a, b);
+        }
         self.cx.b.ins().select(c, a, b)
     }
 }
@@ -861,6 +1034,9 @@ impl ApproxPlan {
 pub(super) struct Code {
     module: Option<JITModule>,
     pub(super) entry: *const u8,
+    /// The batch function (four points per call), where the ISA has its instructions:
+    /// `fn(ctxs: *const *const ShadingContext, params, outs: *const *mut f32, sites)`.
+    pub(super) entry4: Option<*const u8>,
     /// The host data the code reads; it receives a pointer to the table.
     pub(super) sites: Sites,
     /// How each op node was lowered, in node order.
@@ -883,6 +1059,17 @@ fn known_f32(b: &FunctionBuilder, v: Value) -> Option<f32> {
     use cranelift_codegen::ir::{InstructionData, Opcode, ValueDef};
     match b.func.dfg.value_def(v) {
         ValueDef::Result(inst, 0) => match b.func.dfg.insts[inst] {
+            // A batch function's constants are splats or vector constants.
+            InstructionData::Unary {
+                opcode: Opcode::Splat,
+                arg,
+            } => known_f32(b, arg),
+            InstructionData::UnaryConst {
+                opcode: Opcode::Vconst,
+                constant_handle,
+            } if b.func.dfg.value_type(v) == types::F32X4 => {
+                uniform_lanes(b, constant_handle).map(f32::from_bits)
+            }
             InstructionData::UnaryIeee32 {
                 opcode: Opcode::F32const,
                 imm,
@@ -899,11 +1086,31 @@ fn nonint_exponent(b: &FunctionBuilder, e: Value) -> bool {
     known_f32(b, e).is_some_and(|e| e.is_finite() && e.floor() != e)
 }
 
+/// The lane bits of a 128-bit vector constant whose four 32-bit lanes are equal.
+fn uniform_lanes(b: &FunctionBuilder, h: cranelift_codegen::ir::Constant) -> Option<u32> {
+    let d = b.func.dfg.constants.get(h).as_slice();
+    if d.len() != 16 {
+        return None;
+    }
+    let lane = |k: usize| u32::from_le_bytes([d[4 * k], d[4 * k + 1], d[4 * k + 2], d[4 * k + 3]]);
+    (1..4).all(|k| lane(k) == lane(0)).then(|| lane(0))
+}
+
 /// The value of `v` when it is an `iconst`.
 fn known_i32(b: &FunctionBuilder, v: Value) -> Option<i32> {
     use cranelift_codegen::ir::{InstructionData, Opcode, ValueDef};
     match b.func.dfg.value_def(v) {
         ValueDef::Result(inst, 0) => match b.func.dfg.insts[inst] {
+            InstructionData::Unary {
+                opcode: Opcode::Splat,
+                arg,
+            } => known_i32(b, arg),
+            InstructionData::UnaryConst {
+                opcode: Opcode::Vconst,
+                constant_handle,
+            } if b.func.dfg.value_type(v) == types::I32X4 => {
+                uniform_lanes(b, constant_handle).map(|x| x as i32)
+            }
             InstructionData::UnaryImm {
                 opcode: Opcode::Iconst,
                 imm,
@@ -921,12 +1128,7 @@ fn known_number(b: &FunctionBuilder, v: Value) -> bool {
 
 /// minNum/maxNum, the non-NaN operand as llvmpipe gives it: `y` when
 /// `isnan(x) | (y < x)` (min) or `isnan(x) | (x < y)` (max), else `x`; the NaN test is left
-/// out when `x` is a constant number.
-fn min_max(b: &mut FunctionBuilder, x: Value, y: Value, min: bool) -> Value {
-    min_max_with(b, x, y, min, scalar_select)
-}
-
-/// [`min_max`] with the select `sel` (scalar or lane-wise).
+/// out when `x` is a constant number. `sel` is the select (scalar or lane-wise).
 fn min_max_with(b: &mut FunctionBuilder, x: Value, y: Value, min: bool, sel: Select) -> Value {
     let lt = if min {
         b.ins().fcmp(FloatCC::LessThan, y, x)
@@ -1008,7 +1210,6 @@ fn new_module(opt: OptLevel) -> Result<JITModule, CodegenError> {
 /// A lowered function: its CLIF, its sites and the names of the functions it imports.
 struct Lowered {
     ctx: cranelift_codegen::Context,
-    sites: Sites,
     lowered: Vec<(Op, crate::registry::Lowering)>,
     imports: Vec<(cranelift_codegen::ir::FuncRef, &'static str)>,
 }
@@ -1017,6 +1218,8 @@ struct Lowered {
 /// u32, out: *mut u32, sites: *const Site)` that writes every output's words at its slot;
 /// `param_offsets` gives each parameter's first word. Returns the function and its sites
 /// (indexed by the code through `sites`).
+// (The graph's layout, its bindings and the two mode switches are all the lowering needs.)
+#[allow(clippy::too_many_arguments)]
 fn lower(
     module: &mut JITModule,
     graph: &Graph,
@@ -1025,6 +1228,8 @@ fn lower(
     layout: &ContextLayout,
     textures: &Bindings,
     fast: bool,
+    batch: bool,
+    sites: &mut Sites,
 ) -> Result<Lowered, CodegenError> {
     let ptr = module.target_config().pointer_type();
     let mut ctx = module.make_context();
@@ -1032,7 +1237,6 @@ fn lower(
         ctx.func.signature.params.push(AbiParam::new(ptr));
     }
     let mut fbc = FunctionBuilderContext::new();
-    let mut sites = Sites::default();
     let mut b = FunctionBuilder::new(&mut ctx.func, &mut fbc);
     let block = b.create_block();
     b.append_block_params_for_function_params(block);
@@ -1050,18 +1254,35 @@ fn lower(
     let out_slot = slot(&mut b, OUT_WORDS);
     let frontend = module.isa().frontend_config();
     let wide = wide_ops(module.isa());
+    // The batch function's arguments are arrays of four context and four result pointers.
+    let (ctx_ptrs, out_ptrs): (Vec<Value>, Vec<Value>) = if batch {
+        let load = |b: &mut FunctionBuilder, base: Value, k: usize| {
+            b.ins().load(
+                ptr,
+                MemFlagsData::trusted(),
+                base,
+                (k * ptr.bytes() as usize) as i32,
+            )
+        };
+        (
+            (0..4).map(|k| load(&mut b, p[0], k)).collect(),
+            (0..4).map(|k| load(&mut b, p[2], k)).collect(),
+        )
+    } else {
+        (vec![p[0]], vec![p[2]])
+    };
     let mut fx = FunctionCx {
         b,
         module,
         imports: Default::default(),
         graph,
         vals: Vec::with_capacity(graph.nodes.len()),
-        ctx_ptr: p[0],
+        ctx_ptr: ctx_ptrs[0],
         params_ptr: p[1],
         sites_ptr: p[3],
         param_offsets,
         layout,
-        sites: &mut sites,
+        sites,
         node_tex: None,
         lowered: vec![],
         entry: None,
@@ -1070,12 +1291,14 @@ fn lower(
         out_slot,
         fast,
         wide,
+        batch,
+        ctx_ptrs,
     };
     // Fast mode on vectors: approximated nodes of one function at one depth are lowered
     // together, four lanes per vector ([`FunctionCx::lower_approx_group`]), in an order by
     // depth that makes them adjacent. Every other mode lowers in node order.
     let n = graph.nodes.len();
-    let plan = if fast && wide {
+    let plan = if fast && wide && !batch {
         ApproxPlan::of(graph)
     } else {
         None
@@ -1111,17 +1334,21 @@ fn lower(
         done[i] = true;
     }
     fx.b.set_srcloc(cranelift_codegen::ir::SourceLoc::default());
-    let out_ptr = p[2];
-    for (o, slot) in graph.outputs.iter().zip(slots) {
-        let v = fx.vals[o.value.0 as usize].clone();
-        let words = fx.words(&v);
-        for k in 0..slot.lanes {
-            let off = ((slot.offset + k) * 4) as i32;
-            let w = match words.get(k) {
-                Some(w) => *w,
-                None => fx.b.ins().iconst(types::I32, 0),
-            };
-            fx.b.ins().store(MemFlagsData::trusted(), w, out_ptr, off);
+    // The batch function stores each point's words at its own result pointer.
+    let points = out_ptrs.len();
+    for (point, &out_ptr) in out_ptrs.iter().enumerate() {
+        for (o, slot) in graph.outputs.iter().zip(slots) {
+            let v = fx.vals[o.value.0 as usize].clone();
+            let v = if points > 1 { fx.lane_of(&v, point) } else { v };
+            let words = fx.words(&v);
+            for k in 0..slot.lanes {
+                let off = ((slot.offset + k) * 4) as i32;
+                let w = match words.get(k) {
+                    Some(w) => *w,
+                    None => fx.b.ins().iconst(types::I32, 0),
+                };
+                fx.b.ins().store(MemFlagsData::trusted(), w, out_ptr, off);
+            }
         }
     }
     fx.b.ins().return_(&[]);
@@ -1130,7 +1357,6 @@ fn lower(
     let lowered = std::mem::take(&mut fx.lowered);
     Ok(Lowered {
         ctx,
-        sites,
         lowered,
         imports,
     })
@@ -1146,34 +1372,52 @@ pub(super) fn compile(
     textures: &Bindings,
 ) -> Result<Code, CodegenError> {
     let mut module = new_module(opt)?;
-    let Lowered {
-        mut ctx,
-        sites,
-        lowered,
-        ..
-    } = lower(
-        &mut module,
-        graph,
-        slots,
-        param_offsets,
-        layout,
-        textures,
-        opt == OptLevel::Fast,
-    )?;
-    let id = module
-        .declare_function("mxjit_graph", Linkage::Export, &ctx.func.signature)
-        .map_err(|e| err(e.to_string()))?;
-    module
-        .define_function(id, &mut ctx)
-        .map_err(|e| err(format!("{e:?}")))?;
-    module.clear_context(&mut ctx);
+    let mut sites = Sites::default();
+    let fast = opt == OptLevel::Fast;
+    let define = |module: &mut JITModule,
+                  sites: &mut Sites,
+                  name: &str,
+                  batch: bool|
+     -> Result<_, CodegenError> {
+        let Lowered {
+            mut ctx, lowered, ..
+        } = lower(
+            module,
+            graph,
+            slots,
+            param_offsets,
+            layout,
+            textures,
+            fast,
+            batch,
+            sites,
+        )?;
+        let id = module
+            .declare_function(name, Linkage::Export, &ctx.func.signature)
+            .map_err(|e| err(e.to_string()))?;
+        module
+            .define_function(id, &mut ctx)
+            .map_err(|e| err(format!("{e:?}")))?;
+        module.clear_context(&mut ctx);
+        Ok((id, lowered))
+    };
+    let (id, lowered) = define(&mut module, &mut sites, "mxjit_graph", false)?;
+    // The batch function needs the vector rounding and FMA instructions (`wide_ops`); on
+    // the baseline ISA batches run the scalar function per point.
+    let batch = if wide_ops(module.isa()) {
+        Some(define(&mut module, &mut sites, "mxjit_graph4", true)?.0)
+    } else {
+        None
+    };
     module
         .finalize_definitions()
         .map_err(|e| err(e.to_string()))?;
     let entry = module.get_finalized_function(id);
+    let entry4 = batch.map(|id| module.get_finalized_function(id));
     Ok(Code {
         module: Some(module),
         entry,
+        entry4,
         sites,
         lowered,
     })
@@ -1197,6 +1441,8 @@ pub(super) fn clif_text(
         layout,
         &Bindings::default(),
         false,
+        false,
+        &mut Sites::default(),
     )?;
     let mut w = NodeComments {
         graph,
@@ -1377,6 +1623,169 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
         }
     }
 
+    /// `v` splatted to a vector in the batch function (a condition as an i32 mask), else
+    /// `v`.
+    fn splat_if_batch(&mut self, v: Value) -> Value {
+        if !self.batch {
+            return v;
+        }
+        // Constants become vector constants (loaded from the constant pool, no shuffle).
+        let ty = self.b.func.dfg.value_type(v);
+        let bits = match ty {
+            types::F32 => known_f32(&self.b, v).map(f32::to_bits),
+            types::I32 => known_i32(&self.b, v).map(|x| x as u32),
+            _ => None,
+        };
+        if let Some(bits) = bits {
+            let vty = if ty == types::F32 {
+                types::F32X4
+            } else {
+                types::I32X4
+            };
+            let data: Vec<u8> = (0..4).flat_map(|_| bits.to_le_bytes()).collect();
+            let h = self.b.func.dfg.constants.insert(data.into());
+            return self.b.ins().vconst(vty, h);
+        }
+        match ty {
+            types::F32 => self.b.ins().splat(types::F32X4, v),
+            types::I8 => {
+                let m = self.b.ins().bmask(types::I32, v);
+                self.b.ins().splat(types::I32X4, m)
+            }
+            _ => self.b.ins().splat(types::I32X4, v),
+        }
+    }
+
+    /// The vector of four points' scalars (f32 lanes, i32 integers, i8 conditions as i32
+    /// masks).
+    fn gather(&mut self, l: [Value; 4]) -> Value {
+        let ty = self.b.func.dfg.value_type(l[0]);
+        let (vty, l) = match ty {
+            types::F32 => (types::F32X4, l),
+            types::I8 => (types::I32X4, l.map(|v| self.b.ins().bmask(types::I32, v))),
+            _ => (types::I32X4, l),
+        };
+        let mut v = self.b.ins().scalar_to_vector(vty, l[0]);
+        for (k, x) in l.iter().enumerate().skip(1) {
+            v = self.b.ins().insertlane(v, *x, k as u8);
+        }
+        v
+    }
+
+    /// A scalar value as the batch function's (every point the same).
+    fn broadcast(&mut self, v: Lanes) -> Lanes {
+        match v {
+            Lanes::F(l) => Lanes::F(l.into_iter().map(|x| self.splat_if_batch(x)).collect()),
+            Lanes::Shader(l) => {
+                Lanes::Shader(l.into_iter().map(|x| self.splat_if_batch(x)).collect())
+            }
+            Lanes::I(x) => Lanes::I(self.splat_if_batch(x)),
+            Lanes::B(x) => Lanes::B(self.splat_if_batch(x)),
+            other => other,
+        }
+    }
+
+    /// Point `k`'s scalar value of a batch value.
+    fn lane_of(&mut self, v: &Lanes, k: usize) -> Lanes {
+        let k = k as u8;
+        match v {
+            Lanes::F(l) => Lanes::F(l.iter().map(|x| self.b.ins().extractlane(*x, k)).collect()),
+            Lanes::Shader(l) => {
+                Lanes::Shader(l.iter().map(|x| self.b.ins().extractlane(*x, k)).collect())
+            }
+            Lanes::I(x) => Lanes::I(self.b.ins().extractlane(*x, k)),
+            Lanes::B(x) => {
+                let m = self.b.ins().extractlane(*x, k);
+                Lanes::B(self.b.ins().icmp_imm_u(IntCC::NotEqual, m, 0))
+            }
+            other => other.clone(),
+        }
+    }
+
+    /// The batch value of four points' scalar values of one shape.
+    fn gather_lanes(&mut self, l: [Lanes; 4]) -> Result<Lanes, CodegenError> {
+        let pick =
+            |l: &[Lanes; 4], f: &dyn Fn(&Lanes) -> Option<Vec<Value>>| -> Option<Vec<[Value; 4]>> {
+                let v: Vec<Vec<Value>> = l.iter().map(f).collect::<Option<_>>()?;
+                (0..v[0].len())
+                    .map(|i| {
+                        v.iter()
+                            .all(|x| x.len() == v[0].len())
+                            .then(|| core::array::from_fn(|k| v[k][i]))
+                    })
+                    .collect()
+            };
+        Ok(match &l[0] {
+            Lanes::F(_) | Lanes::Shader(_) => {
+                let shader = matches!(l[0], Lanes::Shader(_));
+                let cols = pick(&l, &|x| match x {
+                    Lanes::F(v) | Lanes::Shader(v) => Some(v.clone()),
+                    _ => None,
+                })
+                .ok_or_else(|| err("batch: points of different shapes"))?;
+                let v: Vec<Value> = cols.into_iter().map(|c| self.gather(c)).collect();
+                if shader {
+                    Lanes::Shader(v)
+                } else {
+                    Lanes::F(v)
+                }
+            }
+            Lanes::I(_) | Lanes::B(_) => {
+                let b = matches!(l[0], Lanes::B(_));
+                let c = pick(&l, &|x| match x {
+                    Lanes::I(v) | Lanes::B(v) => Some(vec![*v]),
+                    _ => None,
+                })
+                .ok_or_else(|| err("batch: points of different shapes"))?;
+                let v = self.gather(c[0]);
+                if b {
+                    Lanes::B(v)
+                } else {
+                    Lanes::I(v)
+                }
+            }
+            other => other.clone(),
+        })
+    }
+
+    /// In the batch function, lowers `f` once per point with the scalar instructions, that
+    /// point's lanes of the values of `args` and that point's context, and gathers the
+    /// results; otherwise lowers `f`.
+    fn per_point(
+        &mut self,
+        args: &[Handle],
+        mut f: impl FnMut(&mut Self) -> Result<Lanes, CodegenError>,
+    ) -> Result<Lanes, CodegenError> {
+        if !self.batch {
+            return f(self);
+        }
+        let saved: Vec<(usize, Lanes)> = args
+            .iter()
+            .map(|a| (a.0 as usize, self.vals[a.0 as usize].clone()))
+            .collect();
+        let ctx = self.ctx_ptr;
+        let mut out: Vec<Lanes> = Vec::with_capacity(4);
+        self.batch = false;
+        for k in 0..4 {
+            for (i, v) in &saved {
+                self.vals[*i] = self.lane_of(v, k);
+            }
+            self.ctx_ptr = self.ctx_ptrs[k];
+            let r = f(self);
+            if r.is_err() {
+                self.batch = true;
+            }
+            out.push(r?);
+        }
+        self.batch = true;
+        self.ctx_ptr = ctx;
+        for (i, v) in saved {
+            self.vals[i] = v;
+        }
+        let l: [Lanes; 4] = out.try_into().map_err(|_| err("batch: four points"))?;
+        self.gather_lanes(l)
+    }
+
     /// Lane `i` of a float value; one-lane values broadcast (FA variants).
     fn lane(&self, v: &Lanes, i: usize) -> Value {
         match v {
@@ -1390,7 +1799,10 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
         let node = &self.graph.nodes[h.0 as usize];
         let ty = node.ty.clone();
         match &node.expr {
-            Expr::Const(v) => self.constant(v),
+            Expr::Const(v) => {
+                let c = self.constant(v)?;
+                Ok(self.broadcast(c))
+            }
             Expr::Null => Ok(Lanes::Null),
             Expr::Param(i) => {
                 let p = &self.graph.params[*i as usize];
@@ -1400,9 +1812,13 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
                     _ => kind_of(&p.ty),
                 };
                 let base = self.param_offsets[*i as usize];
-                Ok(self.load_words(&kind, self.params_ptr, base))
+                let v = self.load_words(&kind, self.params_ptr, base);
+                Ok(self.broadcast(v))
             }
-            Expr::Geom(g) => Ok(self.geom(g, &ty)),
+            Expr::Geom(g) => {
+                let g = g.clone();
+                self.per_point(&[], |fx| Ok(fx.geom(&g, &ty)))
+            }
             Expr::Op {
                 op, args, output, ..
             } => {
@@ -1710,7 +2126,9 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
                 self.lowered.push((op, Lowering::Native(f)));
                 return Ok(v);
             }
-            Lowering::Runtime(_) => self.runtime_entry(op, ty, args, output, name)?,
+            Lowering::Runtime(_) => {
+                self.per_point(args, |fx| fx.runtime_entry(op, ty, args, output, name))?
+            }
             Lowering::Expanded => {
                 return Err(err(format!(
                     "{name}: {} is expanded by the IR builder and cannot be compiled",

@@ -136,6 +136,13 @@ pub struct OutputSlot {
 }
 
 type Entry = unsafe extern "C" fn(*const ShadingContext, *const u32, *mut f32, *const jit::Site);
+/// The batch function: four context pointers, the parameters, four result pointers.
+type Entry4 = unsafe extern "C" fn(
+    *const *const ShadingContext,
+    *const u32,
+    *const *mut f32,
+    *const jit::Site,
+);
 
 /// A compiled graph: native code that evaluates every output at a shading point. The code
 /// is freed when the last clone drops.
@@ -246,7 +253,9 @@ impl CompiledMaterial {
     }
 
     /// Evaluates at every point of `ctxs`; the results of point `i` go to
-    /// `out[i * lanes()..(i + 1) * lanes()]`. Does not allocate.
+    /// `out[i * lanes()..(i + 1) * lanes()]`. Does not allocate. Four points per call of
+    /// the batch function (f32x4 vectors) where the ISA has its instructions, else one
+    /// point per call; either way every point gets [`CompiledMaterial::eval_into`]'s bits.
     ///
     /// # Panics
     /// If `out` is shorter than `ctxs.len() * lanes()`.
@@ -255,9 +264,42 @@ impl CompiledMaterial {
             out.len() >= ctxs.len() * self.lanes,
             "result buffer too short"
         );
-        for (c, o) in ctxs.iter().zip(out.chunks_exact_mut(self.lanes.max(1))) {
-            self.eval_into(c, o);
+        let Some(entry4) = self.code.entry4 else {
+            for (c, o) in ctxs.iter().zip(out.chunks_exact_mut(self.lanes.max(1))) {
+                self.eval_into(c, o);
+            }
+            return;
+        };
+        // Four points per call; a last partial group repeats its last point (its lanes
+        // compute and store that point's values again, at the same place).
+        let base = out.as_mut_ptr();
+        for (g, group) in ctxs.chunks(4).enumerate() {
+            let last = group.len() - 1;
+            let ctx: [*const ShadingContext; 4] =
+                core::array::from_fn(|k| &group[k.min(last)] as *const _);
+            // SAFETY: point g*4 + k < ctxs.len() has `lanes` floats at that offset of `out`
+            // (checked above).
+            let outs: [*mut f32; 4] =
+                core::array::from_fn(|k| unsafe { base.add((g * 4 + k.min(last)) * self.lanes) });
+            // SAFETY: `entry4` has the `Entry4` signature (built in jit.rs); it reads the four
+            // contexts' fixed-layout fields and `params`, and writes `lanes` floats at each
+            // result pointer.
+            unsafe {
+                let f: Entry4 = std::mem::transmute::<*const u8, Entry4>(entry4);
+                f(
+                    ctx.as_ptr(),
+                    self.params.as_ptr(),
+                    outs.as_ptr(),
+                    self.code.sites.table.as_ptr(),
+                );
+            }
         }
+    }
+
+    /// Whether the material has the batch function (four points per call) that
+    /// [`CompiledMaterial::eval_batch`] uses.
+    pub fn has_batch_function(&self) -> bool {
+        self.code.entry4.is_some()
     }
 
     /// How each op node of the graph was lowered, in node order: its `sem` family

@@ -181,3 +181,82 @@ fn set_param_checks_type_and_lanes() {
     cm.eval_into(&ShadingContext::default(), &mut out);
     assert_eq!(out, [2.0, 4.0, 6.0]);
 }
+
+/// A context per point that varies every field a graph may read: a pixel of a bake, with
+/// point `i` of a batch also taking turns at extreme texture coordinates, positions and
+/// frames while the others stay ordinary.
+fn batch_contexts(n: usize, seed: usize) -> Vec<ShadingContext> {
+    let extremes = [
+        f32::NAN,
+        f32::INFINITY,
+        -f32::INFINITY,
+        1e38,
+        -1e-45,
+        0.0,
+        -0.0,
+        3.5e-39,
+    ];
+    (0..n)
+        .map(|i| {
+            let (col, row) = ((i * 7 + seed) % 16, (i * 3 + seed / 16) % 16);
+            let mut c = ShadingContext::bake_pixel(col, row, 16, 16);
+            if (i + seed).is_multiple_of(3) {
+                let x = extremes[(i + seed) % extremes.len()];
+                c.texcoord[0][(i / 3) % 2] = x;
+                c.position_object[i % 3] = x;
+                c.position_world[(i + 1) % 3] = x;
+                c.normal_world[i % 3] = x;
+                c.frame = x;
+            }
+            c
+        })
+        .collect()
+}
+
+#[test]
+fn batches_give_every_point_the_scalar_bits() {
+    let files = crate::common::probe_documents();
+    let mut mismatches = vec![];
+    let mut batched = 0;
+    for f in &files {
+        let doc = Arc::new(mxjit::front::load_file(f, &Default::default()).unwrap());
+        let lib = Library::stdlib().for_document(&doc).unwrap();
+        let opts = ir::BuildOptions {
+            fold: false,
+            ..Default::default()
+        };
+        let g = ir::build(&lib, &doc, &Request::All, &opts).unwrap();
+        for opt in [OptLevel::Speed, OptLevel::Fast] {
+            let cm = CompiledMaterial::compile(&g, opt)
+                .unwrap_or_else(|e| panic!("{}: {e}", f.display()));
+            batched += cm.has_batch_function() as usize;
+            let lanes = cm.lanes();
+            for (n, seed) in [(1, 0), (3, 5), (4, 17), (5, 2), (17, 9)] {
+                let ctxs = batch_contexts(n, seed);
+                let mut got = vec![0f32; n * lanes];
+                cm.eval_batch(&ctxs, &mut got);
+                let mut want = vec![0f32; lanes];
+                for (i, c) in ctxs.iter().enumerate() {
+                    cm.eval_into(c, &mut want);
+                    let g = &got[i * lanes..(i + 1) * lanes];
+                    if !g.iter().zip(&want).all(|(a, b)| same(*a, *b)) {
+                        mismatches.push(format!(
+                            "{} ({opt:?}): batch of {n}, point {i}: batch {g:?}, scalar {want:?}",
+                            f.display()
+                        ));
+                    }
+                }
+            }
+        }
+    }
+    println!(
+        "batch: {batched} of {} compiled probes have a batch function, {} mismatching points",
+        2 * files.len(),
+        mismatches.len()
+    );
+    assert!(
+        mismatches.is_empty(),
+        "{}",
+        mismatches[..mismatches.len().min(20)].join("\n")
+    );
+}

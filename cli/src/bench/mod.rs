@@ -6,8 +6,9 @@
 //! [`Mode`]: `interp64` (the yardstick), `interp32`, `jit-none` (Cranelift without
 //! optimisation), `jit` (optimised, precise math: the host's libm through runtime calls),
 //! `jit-fast` ([`OptLevel::Fast`]: inline polynomial approximations, see
-//! `mxjit_runtime::approx`), and `rust`, the hand-written Rust of [`peers`] for the graphs
-//! that have one.
+//! `mxjit_runtime::approx`), `jit-batch` and `jit-fast-batch` (the same code evaluating
+//! each chunk through `CompiledMaterial::eval_batch`: four points per call in f32x4
+//! vectors), and `rust`, the hand-written Rust of [`peers`] for the graphs that have one.
 //!
 //! # Points
 //!
@@ -65,18 +66,24 @@ pub enum Mode {
     Jit,
     /// The JIT at [`OptLevel::Fast`].
     JitFast,
+    /// The JIT at [`OptLevel::Speed`], batched (`eval_batch`).
+    JitBatch,
+    /// The JIT at [`OptLevel::Fast`], batched.
+    JitFastBatch,
     /// The hand-written Rust of [`peers`] (graphs without one skip it).
     Rust,
 }
 
 impl Mode {
     /// Every mode, in the order of the report.
-    pub const ALL: [Mode; 6] = [
+    pub const ALL: [Mode; 8] = [
         Mode::Interp64,
         Mode::Interp32,
         Mode::JitNone,
         Mode::Jit,
         Mode::JitFast,
+        Mode::JitBatch,
+        Mode::JitFastBatch,
         Mode::Rust,
     ];
 
@@ -88,6 +95,8 @@ impl Mode {
             Mode::JitNone => "jit-none",
             Mode::Jit => "jit",
             Mode::JitFast => "jit-fast",
+            Mode::JitBatch => "jit-batch",
+            Mode::JitFastBatch => "jit-fast-batch",
             Mode::Rust => "rust",
         }
     }
@@ -103,8 +112,8 @@ impl Mode {
     fn opt(self) -> Option<OptLevel> {
         match self {
             Mode::JitNone => Some(OptLevel::None),
-            Mode::Jit => Some(OptLevel::Speed),
-            Mode::JitFast => Some(OptLevel::Fast),
+            Mode::Jit | Mode::JitBatch => Some(OptLevel::Speed),
+            Mode::JitFast | Mode::JitFastBatch => Some(OptLevel::Fast),
             _ => None,
         }
     }
@@ -275,6 +284,8 @@ pub enum Evaluator<'g> {
     Interp32(Interp<'g, f32>, Vec<(String, Vec<Lane>)>),
     /// A JIT mode's compiled material.
     Jit(CompiledMaterial),
+    /// A batched JIT mode's compiled material.
+    JitBatch(CompiledMaterial),
     /// A hand-written peer.
     Rust(fn(&ShadingContext, &mut [f32])),
 }
@@ -297,12 +308,16 @@ impl<'g> Evaluator<'g> {
                 Interp::with_store(g, store).map_err(|e| e.to_string())?,
                 lane_layout(g),
             ),
-            Mode::JitNone | Mode::Jit | Mode::JitFast => {
+            Mode::JitNone | Mode::Jit | Mode::JitFast | Mode::JitBatch | Mode::JitFastBatch => {
                 let opt = mode.opt().unwrap_or(OptLevel::Speed);
                 let bound = mxjit::texture::bind(g, store).map_err(|e| e.to_string())?;
-                Evaluator::Jit(
-                    CompiledMaterial::compile_bound(g, opt, &bound).map_err(|e| e.to_string())?,
-                )
+                let cm =
+                    CompiledMaterial::compile_bound(g, opt, &bound).map_err(|e| e.to_string())?;
+                if matches!(mode, Mode::JitBatch | Mode::JitFastBatch) {
+                    Evaluator::JitBatch(cm)
+                } else {
+                    Evaluator::Jit(cm)
+                }
             }
             Mode::Rust => match peers::peer(name) {
                 Some(p) => Evaluator::Rust(p.eval),
@@ -316,21 +331,32 @@ impl<'g> Evaluator<'g> {
         match self {
             Evaluator::Interp64(it, l) => write_words(&it.eval(ctx), l, out),
             Evaluator::Interp32(it, l) => write_words(&it.eval(ctx), l, out),
-            Evaluator::Jit(cm) => cm.eval_into(ctx, out),
+            Evaluator::Jit(cm) | Evaluator::JitBatch(cm) => cm.eval_into(ctx, out),
             Evaluator::Rust(f) => f(ctx, out),
+        }
+    }
+
+    /// Evaluates at every point of `ctxs` into `out` (`lanes` per point): the batched
+    /// modes in one `eval_batch` call, the others point by point.
+    pub fn eval_chunk(&mut self, ctxs: &[ShadingContext], lanes: usize, out: &mut [f32]) {
+        if let Evaluator::JitBatch(cm) = self {
+            return cm.eval_batch(ctxs, out);
+        }
+        if lanes == 0 {
+            for c in ctxs {
+                self.eval(c, &mut []);
+            }
+        } else {
+            for (c, o) in ctxs.iter().zip(out.chunks_exact_mut(lanes)) {
+                self.eval(c, o);
+            }
         }
     }
 }
 
-/// Evaluates every point once with `eval` into `out` (`lanes` per point); returns the ns
+/// Evaluates every point once with `ev` into `out` (`lanes` per point); returns the ns
 /// per sample. The contexts of each chunk of 1024 points are made before the clock starts.
-fn time_pass(
-    n: usize,
-    side: usize,
-    lanes: usize,
-    eval: &mut dyn FnMut(&ShadingContext, &mut [f32]),
-    out: &mut [f32],
-) -> f64 {
+fn time_pass(n: usize, side: usize, lanes: usize, ev: &mut Evaluator, out: &mut [f32]) -> f64 {
     const CHUNK: usize = 1024;
     let mut ctxs: Vec<ShadingContext> = Vec::with_capacity(CHUNK);
     let mut ns = 0u128;
@@ -338,17 +364,9 @@ fn time_pass(
         let end = (start + CHUNK).min(n);
         ctxs.clear();
         ctxs.extend((start..end).map(|i| point(i, side)));
+        let buf = &mut out[start * lanes..end * lanes];
         let t = Instant::now();
-        if lanes == 0 {
-            for c in &ctxs {
-                eval(c, &mut []);
-            }
-        } else {
-            let buf = &mut out[start * lanes..end * lanes];
-            for (c, o) in ctxs.iter().zip(buf.chunks_exact_mut(lanes)) {
-                eval(c, o);
-            }
-        }
+        ev.eval_chunk(&ctxs, lanes, buf);
         ns += t.elapsed().as_nanos();
     }
     ns as f64 / n as f64
@@ -471,7 +489,7 @@ pub fn bench_graph(
             }
         }
         let Some(ev) = ev else { continue };
-        if let Evaluator::Jit(cm) = &ev {
+        if let Evaluator::Jit(cm) | Evaluator::JitBatch(cm) = &ev {
             if cm.lanes() != lanes {
                 return Err(format!(
                     "{name}: the JIT writes {} lanes, the layout has {lanes}",
@@ -486,7 +504,7 @@ pub fn bench_graph(
     // so that a change of machine state affects every mode alike.
     for run in 0..=runs {
         for (_, _, ev, out, times) in evs.iter_mut() {
-            let ns = time_pass(n, side, lanes, &mut |c, o| ev.eval(c, o), out);
+            let ns = time_pass(n, side, lanes, ev, out);
             if run > 0 {
                 times.push(ns);
             }

@@ -46,9 +46,11 @@ fn every_mode_on_the_trig_graph() {
     assert_eq!(e(Mode::Interp64).max_ulp, 0);
     assert!(e(Mode::Interp64).max_abs < 6e-8);
     // The JIT modes and the peer give the f32 interpreter's bits: the same errors.
-    for m in [Mode::JitNone, Mode::Jit, Mode::Rust] {
+    for m in [Mode::JitNone, Mode::Jit, Mode::JitBatch, Mode::Rust] {
         assert_eq!(e(m), e(Mode::Interp32), "{m:?}");
     }
+    // Batched fast mode gives fast mode's bits.
+    assert_eq!(e(Mode::JitFastBatch), e(Mode::JitFast));
     // The acceptance bound of jit-fast on outputs in [0, 1].
     let fast = e(Mode::JitFast);
     println!(
