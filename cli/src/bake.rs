@@ -179,9 +179,10 @@ pub fn to_channels(ty: &Type, words: &[f32], out: &mut [f32]) {
 }
 
 /// The pixels of output `slot` of a compiled material at `width` x `height` ([`channels`]
-/// values each, rows top to bottom), shaded on the current rayon pool a row per task, with
-/// quad or forward derivatives (the module docs). `progress` is called with 1 after each
-/// row.
+/// values each, rows top to bottom), shaded on the current rayon pool a row per task (in
+/// runs of 64 pixels through `CompiledMaterial::eval_batch`, four points per call where
+/// the ISA allows), with quad or forward derivatives (the module docs). `progress` is
+/// called with 1 after each row.
 pub fn bake_compiled(
     cm: &CompiledMaterial,
     slot: usize,
@@ -197,17 +198,29 @@ pub fn bake_compiled(
         .par_chunks_mut(width * nch)
         .enumerate()
         .for_each_init(
-            || vec![0.0f32; cm.lanes()],
-            |buf, (row, line)| {
-                for (col, px) in line.chunks_exact_mut(nch).enumerate() {
-                    cm.eval_into(&pixel_context(col, row, width, height, quad), buf);
-                    to_channels(&s.ty, &buf[s.offset..], px);
+            || (Vec::with_capacity(RUN), vec![0.0f32; cm.lanes() * RUN]),
+            |(ctxs, buf), (row, line)| {
+                let lanes = cm.lanes();
+                for start in (0..width).step_by(RUN) {
+                    let end = (start + RUN).min(width);
+                    ctxs.clear();
+                    ctxs.extend((start..end).map(|c| pixel_context(c, row, width, height, quad)));
+                    cm.eval_batch(ctxs, &mut buf[..(end - start) * lanes]);
+                    for (i, px) in line[start * nch..end * nch]
+                        .chunks_exact_mut(nch)
+                        .enumerate()
+                    {
+                        to_channels(&s.ty, &buf[i * lanes + s.offset..], px);
+                    }
                 }
                 progress(1);
             },
         );
     pixels
 }
+
+/// Pixels per `eval_batch` call of [`bake_compiled`].
+const RUN: usize = 64;
 
 /// The shading context of pixel (col, row) of a bake.
 fn pixel_context(col: usize, row: usize, w: usize, h: usize, quad: bool) -> ShadingContext {
