@@ -33,6 +33,11 @@ impl Bindings {
         self.nodes.get(index).and_then(Option::as_ref)
     }
 
+    /// Every bound texture node's files.
+    pub fn iter(&self) -> impl Iterator<Item = &Arc<NodeTextures>> {
+        self.nodes.iter().flatten()
+    }
+
     /// Bound texture nodes.
     pub fn len(&self) -> usize {
         self.bound

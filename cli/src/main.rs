@@ -358,9 +358,13 @@ fn bench(
         return Ok(ExitCode::FAILURE);
     }
     let mut lib = lib.clone();
+    // The benchmark set's texture graph reads the example materials' textures, also when
+    // it is given explicitly.
+    let textures = PathBuf::from("examples/materials/textures");
+    if textures.is_dir() {
+        lib.path.push(textures);
+    }
     let docs = if docs.is_empty() {
-        // The default set's texture graph reads the example materials' textures.
-        lib.path.push(PathBuf::from("examples/materials/textures"));
         let dir = PathBuf::from("benches/graphs");
         let mut found: Vec<PathBuf> = std::fs::read_dir(&dir)
             .map(|rd| {

@@ -460,6 +460,18 @@ pub fn bench_graph(
     store: &Arc<TextureStore>,
     opts: &BenchOptions,
 ) -> Result<GraphResult, String> {
+    // A texture graph whose files are missing would time its nodes' defaults.
+    let bound = mxjit::texture::bind(g, store).map_err(|e| e.to_string())?;
+    if let Some(f) = bound
+        .iter()
+        .flat_map(|t| t.files.iter())
+        .find_map(|b| b.missing_file())
+    {
+        return Err(format!(
+            "{name}: texture file {} does not exist; not timing the nodes' defaults (add its folder with --path)",
+            f.display()
+        ));
+    }
     let layout = lane_layout(g);
     let lanes: usize = layout.iter().map(|(_, l)| l.len()).sum();
     let side = side(opts.points);

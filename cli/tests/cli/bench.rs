@@ -149,3 +149,34 @@ fn the_command_writes_its_table_json_and_plot() {
     assert!(String::from_utf8_lossy(&bad.stderr).contains("turbo"));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn a_graph_whose_texture_files_are_missing_is_not_timed() {
+    let doc = Path::new(MANIFEST).join("benches/graphs/texture.mtlx");
+    let run = |cwd: &Path| {
+        Command::new(env!("CARGO_BIN_EXE_mxjit"))
+            .current_dir(cwd)
+            .args(["bench", doc.to_str().unwrap(), "--modes", "jit"])
+            .args(["--points", "64", "--runs", "1"])
+            .output()
+            .unwrap()
+    };
+    // From the repository root the example textures are on the search path, also for a
+    // document given explicitly.
+    let ok = run(Path::new(MANIFEST));
+    assert!(
+        ok.status.success(),
+        "{}",
+        String::from_utf8_lossy(&ok.stderr)
+    );
+    assert!(String::from_utf8_lossy(&ok.stdout).contains("texture  jit"));
+    // Elsewhere they are not found: an error naming the file, no row.
+    let bad = run(&std::env::temp_dir());
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(!bad.status.success());
+    assert!(
+        err.contains("does not exist") && err.contains(".png") && err.contains("--path"),
+        "{err}"
+    );
+    assert!(!String::from_utf8_lossy(&bad.stdout).contains("texture  jit"));
+}

@@ -504,6 +504,13 @@ pub struct Binding {
 }
 
 impl Binding {
+    /// The file of a binding without `<UDIM>`, `<UVTILE>` or frame tokens when it does
+    /// not exist (an empty name binds no file and is never missing).
+    pub fn missing_file(&self) -> Option<&Path> {
+        let slot = self.plain.as_ref()?;
+        (!slot.path.exists()).then_some(slot.path.as_path())
+    }
+
     /// Calls `f` with the texture for a lookup at `uv` in frame `frame` (`None` when the
     /// file is missing, unreadable or the name is empty) and the tile's origin, which the
     /// caller subtracts from `uv` to sample within the tile (`[0, 0]` unless the name has
