@@ -224,6 +224,9 @@ enum Cmd {
         /// Print the Cranelift IR (CLIF) the JIT generates, with node-name comments.
         #[arg(long)]
         clif: bool,
+        /// With --clif: the batch function's (four points per call in f32x4 vectors).
+        #[arg(long, requires = "clif")]
+        batch: bool,
         #[command(flatten)]
         lib: LibArgs,
     },
@@ -808,6 +811,7 @@ fn run(cli: Cli) -> Result<ExitCode, mxjit::diag::Error> {
             param,
             no_fold,
             clif,
+            batch,
             lib,
         } => {
             let opts = load_options(&lib);
@@ -826,7 +830,12 @@ fn run(cli: Cli) -> Result<ExitCode, mxjit::diag::Error> {
             };
             let g = mxjit::ir::build(&l, &doc, &req, &bopts)?;
             if clif {
-                match mxjit::codegen::clif_text(&g) {
+                let text = if batch {
+                    mxjit::codegen::clif_text_batch(&g)
+                } else {
+                    mxjit::codegen::clif_text(&g)
+                };
+                match text {
                     Ok(t) => print!("{t}"),
                     Err(e) => {
                         eprintln!("error: {e}");

@@ -1430,6 +1430,7 @@ pub(super) fn clif_text(
     slots: &[OutputSlot],
     param_offsets: &[usize],
     layout: &ContextLayout,
+    batch: bool,
 ) -> Result<String, CodegenError> {
     let mut module = new_module(OptLevel::None)?;
     // Bindings only reach the sites' data, never the code: none are needed for the text.
@@ -1441,7 +1442,7 @@ pub(super) fn clif_text(
         layout,
         &Bindings::default(),
         false,
-        false,
+        batch,
         &mut Sites::default(),
     )?;
     let mut w = NodeComments {

@@ -385,6 +385,20 @@ pub fn clif_text(graph: &Graph) -> Result<String, CodegenError> {
         &l.slots,
         &l.param_offsets,
         &ContextLayout::of_shading_context(),
+        false,
+    )
+}
+
+/// [`clif_text`] of the batch function (four points per call, f32x4 vectors; see
+/// `CompiledMaterial::eval_batch`).
+pub fn clif_text_batch(graph: &Graph) -> Result<String, CodegenError> {
+    let l = Layout::of(graph);
+    jit::clif_text(
+        graph,
+        &l.slots,
+        &l.param_offsets,
+        &ContextLayout::of_shading_context(),
+        true,
     )
 }
 
