@@ -120,13 +120,31 @@ pub struct OpInfo {
 
 macro_rules! registry {
     ($($op:ident => $group:ident, $low:expr, $tol:ident $(, $flag:ident $(($arg:expr))?)*;)*) => {
+        /// Every op's entry, indexed by the op's position in [`Op::ALL`] (its discriminant).
+        const TABLE: [OpInfo; Op::ALL.len()] = {
+            let mut t = [entry(Op::ALL[0]); Op::ALL.len()];
+            let mut i = 1;
+            while i < Op::ALL.len() {
+                t[i] = entry(Op::ALL[i]);
+                i += 1;
+            }
+            t
+        };
+
         impl Op {
             /// The op's registry entry.
+            #[inline]
             pub fn info(self) -> OpInfo {
+                TABLE[self as usize]
+            }
+        }
+
+        /// The entry of `op` (evaluated at compile time into [`TABLE`]).
+        const fn entry(op: Op) -> OpInfo {
                 use Lowering::{Expanded, Native, Runtime};
                 #[allow(unused_imports)]
                 use Family::*;
-                match self {
+                match op {
                     $(Op::$op => {
                         #[allow(unused_mut)]
                         let mut i = OpInfo {
@@ -141,7 +159,6 @@ macro_rules! registry {
                         i
                     })*
                 }
-            }
         }
     };
     (@flag $i:ident, reads_context) => { $i.reads_context = true; };

@@ -739,9 +739,23 @@ pub fn differential(data: &[u8]) -> usize {
                 it.set_param(i, &v).expect("interp set_param");
             }
         }
-        for _ in 0..points {
-            let ctx = random_context(&mut u).unwrap_or_default();
+        let ctxs: Vec<ShadingContext> = (0..points)
+            .map(|_| random_context(&mut u).unwrap_or_default())
+            .collect();
+        // The batch function (four points per call) gives every point the scalar bits.
+        let lanes = cm.lanes();
+        let mut batch = vec![0f32; ctxs.len() * lanes];
+        cm.eval_batch(&ctxs, &mut batch);
+        for (i, ctx) in ctxs.iter().enumerate() {
+            let ctx = ctx.clone();
             cm.eval_into(&ctx, &mut buf);
+            let b = &batch[i * lanes..(i + 1) * lanes];
+            assert!(
+                b.iter().zip(&buf).all(|(a, b)| same(*a, *b)),
+                "BATCH MISMATCH ({opt:?}, fold {fold}, round {round}) at point {i}:\n  \
+                 batch  {b:?}\n  scalar {buf:?}\n--- document ---\n{}",
+                doc.text
+            );
             let want = it.eval(&ctx);
             assert_eq!(
                 cm.outputs().len(),

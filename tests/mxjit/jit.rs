@@ -231,7 +231,8 @@ fn batches_give_every_point_the_scalar_bits() {
                 .unwrap_or_else(|e| panic!("{}: {e}", f.display()));
             batched += cm.has_batch_function() as usize;
             let lanes = cm.lanes();
-            for (n, seed) in [(1, 0), (3, 5), (4, 17), (5, 2), (17, 9)] {
+            let long = if opt == OptLevel::Speed { 4096 } else { 64 };
+            for (n, seed) in [(1, 0), (3, 5), (4, 17), (5, 2), (17, 9), (long, 1)] {
                 let ctxs = batch_contexts(n, seed);
                 let mut got = vec![0f32; n * lanes];
                 cm.eval_batch(&ctxs, &mut got);

@@ -917,6 +917,24 @@ fn run_case(case: &Case, stats: &RefCell<Stats>) -> Result<(), TestCaseError> {
                     }
                 }
             }
+            // The batch function gives every context the scalar function's bits.
+            let ctxs: Vec<ShadingContext> = contexts.iter().map(|(_, c)| c.clone()).collect();
+            let lanes = cm.lanes();
+            let mut all = vec![0f32; ctxs.len() * lanes];
+            cm.eval_batch(&ctxs, &mut all);
+            for (i, c) in ctxs.iter().enumerate() {
+                cm.eval_into(c, &mut buf);
+                let got = &all[i * lanes..(i + 1) * lanes];
+                if !got.iter().zip(&buf).all(|(a, b)| same(*a, *b)) {
+                    return Err(fail(
+                        &r,
+                        format!(
+                            "BATCH MISMATCH ({cfg}) at {}: batch {got:?}, scalar {buf:?}",
+                            contexts[i].0
+                        ),
+                    ));
+                }
+            }
         }
         let mut st = stats.borrow_mut();
         st.builds += 1;

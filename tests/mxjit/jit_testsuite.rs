@@ -182,6 +182,23 @@ fn compare(g: &Graph, label: &str, t: &mut Tally) {
             }
         }
     }
+    // The batch function: every pixel of the bake in one eval_batch gives eval_into's bits.
+    let ctxs: Vec<ShadingContext> = (0..N * N)
+        .map(|i| ShadingContext::bake_pixel(i % N, i / N, N, N))
+        .collect();
+    let lanes = cm.lanes();
+    let mut all = vec![f32::from_bits(0x7fc0_dead); ctxs.len() * lanes];
+    cm.eval_batch(&ctxs, &mut all);
+    for (i, c) in ctxs.iter().enumerate() {
+        cm.eval_into(c, &mut buf);
+        let got = &all[i * lanes..(i + 1) * lanes];
+        if !got.iter().zip(&buf).all(|(a, b)| same(*a, *b)) {
+            t.failures.push(format!(
+                "{label}: batch at pixel {i}: batch {got:?}, scalar {buf:?}"
+            ));
+            break;
+        }
+    }
     for (k, o) in g.outputs.iter().enumerate() {
         if wordless[k] && bad[k].0 == 0 {
             *t.wordless.entry(o.ty.to_string()).or_default() += 1;

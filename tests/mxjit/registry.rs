@@ -68,3 +68,15 @@ fn every_tolerance_class_has_a_row() {
         assert!(rows.contains(&c), "{}: class {c} has no row", op.name());
     }
 }
+
+#[test]
+fn the_table_is_indexed_by_declaration_order() {
+    // `Op::info` reads a table indexed by the discriminant, built from `Op::ALL`.
+    for (i, op) in Op::ALL.iter().enumerate() {
+        assert_eq!(*op as usize, i, "{}", op.name());
+    }
+    assert_eq!(Op::Image.info().files, &[(0, Some(1))]);
+    assert!(Op::Sin.info().approximated && !Op::Add.info().approximated);
+    assert!(Op::Position.info().reads_context);
+    assert_eq!(Op::Blur.info().lowering, Lowering::Expanded);
+}
