@@ -198,13 +198,21 @@ pub fn bake_compiled(
         .par_chunks_mut(width * nch)
         .enumerate()
         .for_each_init(
-            || (Vec::with_capacity(RUN), vec![0.0f32; cm.lanes() * RUN]),
+            || {
+                // A run of contexts made once per task, updated in place per pixel.
+                let ctxs: Vec<ShadingContext> = (0..RUN)
+                    .map(|c| pixel_context(c, 0, width, height, quad))
+                    .collect();
+                (ctxs, vec![0.0f32; cm.lanes() * RUN])
+            },
             |(ctxs, buf), (row, line)| {
                 let lanes = cm.lanes();
                 for start in (0..width).step_by(RUN) {
                     let end = (start + RUN).min(width);
-                    ctxs.clear();
-                    ctxs.extend((start..end).map(|c| pixel_context(c, row, width, height, quad)));
+                    let ctxs = &mut ctxs[..end - start];
+                    for (k, c) in ctxs.iter_mut().enumerate() {
+                        c.set_bake_pixel(start + k, row, width, height, quad);
+                    }
                     cm.eval_batch(ctxs, &mut buf[..(end - start) * lanes]);
                     for (i, px) in line[start * nch..end * nch]
                         .chunks_exact_mut(nch)

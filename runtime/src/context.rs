@@ -202,13 +202,8 @@ impl ShadingContext {
     /// dv/dy = -1/height, and the matching position derivatives dP/dx = (2/width, 0, 0),
     /// dP/dy = (0, -2/height, 0)).
     pub fn bake_pixel(col: usize, row: usize, width: usize, height: usize) -> ShadingContext {
-        let (w, h) = (width.max(1) as f32, height.max(1) as f32);
-        let u = (col as f32 + 0.5) / w;
-        let v = 1.0 - (row as f32 + 0.5) / h;
-        let mut ctx = ShadingContext::bake(u, v);
-        ctx.footprint = [1.0 / w, 0.0, 0.0, -1.0 / h];
-        let (dx, dy) = ([2.0 / w, 0.0, 0.0], [0.0, -2.0 / h, 0.0]);
-        ctx.position_derivs = [dx, dy, dx, dy];
+        let mut ctx = ShadingContext::default();
+        ctx.set_bake_pixel(col, row, width, height, false);
         ctx
     }
 
@@ -218,16 +213,44 @@ impl ShadingContext {
     /// sign that every footprint use cancels (the derivative and the coordinate step flip
     /// together). For comparing with GPU bakes, such as the reference's.
     pub fn bake_pixel_quad(col: usize, row: usize, width: usize, height: usize) -> ShadingContext {
-        let mut ctx = ShadingContext::bake_pixel(col, row, width, height);
-        let sx = if col % 2 == 1 { -1.0 } else { 1.0 };
-        let sy = if row % 2 == 1 { -1.0 } else { 1.0 };
-        let f = ctx.footprint;
-        ctx.footprint = [f[0] * sx, f[1] * sx, f[2] * sy, f[3] * sy];
-        for (i, d) in ctx.position_derivs.iter_mut().enumerate() {
-            let s = if i % 2 == 0 { sx } else { sy };
-            *d = d.map(|x| x * s);
-        }
+        let mut ctx = ShadingContext::default();
+        ctx.set_bake_pixel(col, row, width, height, true);
         ctx
+    }
+
+    /// Sets the fields that [`ShadingContext::bake_pixel`] (or, with `quad`,
+    /// [`ShadingContext::bake_pixel_quad`]) gives pixel (`col`, `row`): texture coordinates,
+    /// positions, footprint and position derivatives; every other field is left as it is.
+    /// On a context that one of them made, it gives exactly that function's context for the
+    /// new pixel, without building one (a bake updates a run of contexts in place).
+    pub fn set_bake_pixel(
+        &mut self,
+        col: usize,
+        row: usize,
+        width: usize,
+        height: usize,
+        quad: bool,
+    ) {
+        let (w, h) = (width.max(1) as f32, height.max(1) as f32);
+        let u = (col as f32 + 0.5) / w;
+        let v = 1.0 - (row as f32 + 0.5) / h;
+        let p = [2.0 * u - 1.0, 2.0 * v - 1.0, 0.0];
+        self.position_object = p;
+        self.position_world = p;
+        self.texcoord = [[u, v, 0.0]; MAX_TEXCOORDS];
+        self.footprint = [1.0 / w, 0.0, 0.0, -1.0 / h];
+        let (dx, dy) = ([2.0 / w, 0.0, 0.0], [0.0, -2.0 / h, 0.0]);
+        self.position_derivs = [dx, dy, dx, dy];
+        if quad {
+            let sx = if col % 2 == 1 { -1.0 } else { 1.0 };
+            let sy = if row % 2 == 1 { -1.0 } else { 1.0 };
+            let f = self.footprint;
+            self.footprint = [f[0] * sx, f[1] * sx, f[2] * sy, f[3] * sy];
+            for (i, d) in self.position_derivs.iter_mut().enumerate() {
+                let s = if i % 2 == 0 { sx } else { sy };
+                *d = d.map(|x| x * s);
+            }
+        }
     }
 
     /// The named property `name`, if the host set it.

@@ -1,10 +1,10 @@
 //! Native code for IR graphs (Cranelift, in `jit.rs`, the only module that imports it).
 //!
-//! Every op the interpreter implements compiles: hot ops as native CLIF, noise as calls of
-//! the runtime's node entries, the rest as host kernels that run the interpreter's own f32
-//! code (`kernel.rs`). Results are bit-identical to the f32 interpreter (tests/jit*.rs). Ops
-//! neither evaluator implements yet (textures, convolution, bump) are a [`CodegenError`]
-//! naming the node.
+//! Every op compiles as its registry entry declares (`crate::registry`): the `sem`
+//! family's function as native CLIF, or a call of the runtime's node entry; there is no
+//! other lowering, and an op without one is a [`CodegenError`] naming the node. Each graph
+//! gets a scalar function and, where the ISA allows, a batch function for four points per
+//! call. Results are bit-identical to the f32 interpreter (tests/mxjit/jit*.rs).
 
 mod jit;
 

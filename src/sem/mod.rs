@@ -9,10 +9,12 @@
 //! same value because the functions have no side effects and no operation traps (a division
 //! by zero on the side not taken is an IEEE value, dropped by the select).
 //!
-//! Families written here: [`adjust`], [`channel`] (but the surface shader converts),
-//! [`compositing`], [`procedural`] (ramps, splits, shapes) and four nodes of [`math`]. The
-//! other families are still the interpreter's own code (`interp::ops`), which the JIT
-//! lowers with hand-written CLIF, as a runtime entry call, or as a host kernel.
+//! Families written here: [`math`], [`linalg`], [`conditional`], [`channel`],
+//! [`compositing`], [`adjust`], [`procedural`] (ramps, splits, shapes), [`shader`],
+//! [`geometric`] and [`texture`]; which op belongs to which is its registry entry
+//! (`crate::registry`). The noise, random and flake nodes are the runtime's functions,
+//! called by the interpreter and, through their `abi.rs` entries, by the JIT. In the JIT's
+//! batch function the same functions are emitted on f32x4 vectors of four points.
 
 pub mod adjust;
 pub mod channel;
