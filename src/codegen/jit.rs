@@ -450,6 +450,29 @@ impl ClifSem<'_, '_, '_> {
             .collect()
     }
 
+    /// A transcendental function of `args`: for an approximated op fast mode's inline
+    /// approximation `approx` (on all four lanes in the batch function, in lane 0 of a
+    /// vector when `wide`), otherwise the runtime entry `sym` (once per point in the batch
+    /// function).
+    fn transcendental<const N: usize>(
+        &mut self,
+        args: [Value; N],
+        sym: &str,
+        approx: impl for<'x, 'y> FnOnce(&mut ClifOps<'x, 'y>, [Value; N]) -> Value,
+    ) -> Value {
+        if self.approx {
+            if self.cx.batch {
+                return ClifOps::run_vec(&mut self.cx.b, args, approx);
+            }
+            let wide = self.cx.wide;
+            return ClifOps::run(&mut self.cx.b, wide, args, approx);
+        }
+        if self.cx.batch {
+            return self.lanewise(&args, |o, a| vec![o.call(sym, a)])[0];
+        }
+        self.call(sym, &args)
+    }
+
     fn call(&mut self, sym: &str, args: &[Value]) -> Value {
         match self.cx.lib_call(sym, args) {
             Ok(v) => v[0],
@@ -511,85 +534,23 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
         self.cx.b.ins().floor(a)
     }
     fn atan2(&mut self, y: Value, x: Value) -> Value {
-        if self.approx && self.cx.batch {
-            return ClifOps::run_vec(&mut self.cx.b, [y, x], |o, [y, x]| {
-                mxjit_runtime::approx::atan2(o, y, x)
-            });
-        }
-        if self.cx.batch {
-            return self.lanewise(&[y, x], |o, a| vec![o.atan2(a[0], a[1])])[0];
-        }
-        if self.approx {
-            let wide = self.cx.wide;
-            return ClifOps::run(&mut self.cx.b, wide, [y, x], |o, [y, x]| {
-                mxjit_runtime::approx::atan2(o, y, x)
-            });
-        }
-        self.call("mxr_atan2_f32", &[y, x])
+        self.transcendental([y, x], "mxr_atan2_f32", |o, [y, x]| {
+            mxjit_runtime::approx::atan2(o, y, x)
+        })
     }
     fn pow(&mut self, x: Value, y: Value) -> Value {
-        if self.approx && self.cx.batch {
-            return ClifOps::run_vec(&mut self.cx.b, [x, y], |o, [x, y]| {
-                mxjit_runtime::approx::pow(o, x, y)
-            });
-        }
-        if self.cx.batch {
-            return self.lanewise(&[x, y], |o, a| vec![o.pow(a[0], a[1])])[0];
-        }
-        if self.approx {
-            let wide = self.cx.wide;
-            return ClifOps::run(&mut self.cx.b, wide, [x, y], |o, [x, y]| {
-                mxjit_runtime::approx::pow(o, x, y)
-            });
-        }
-        self.call("mxr_pow_f32", &[x, y])
+        self.transcendental([x, y], "mxr_pow_f32", |o, [x, y]| {
+            mxjit_runtime::approx::pow(o, x, y)
+        })
     }
     fn pow_pos(&mut self, x: Value, y: Value) -> Value {
-        if self.approx && self.cx.batch {
-            return ClifOps::run_vec(&mut self.cx.b, [x, y], |o, [x, y]| {
-                mxjit_runtime::approx::pow_abs(o, x, y)
-            });
-        }
-        if self.cx.batch {
-            return self.lanewise(&[x, y], |o, a| vec![o.pow_pos(a[0], a[1])])[0];
-        }
-        if self.approx {
-            let wide = self.cx.wide;
-            return ClifOps::run(&mut self.cx.b, wide, [x, y], |o, [x, y]| {
-                mxjit_runtime::approx::pow_abs(o, x, y)
-            });
-        }
-        self.call("mxr_pow_f32", &[x, y])
+        self.transcendental([x, y], "mxr_pow_f32", |o, [x, y]| {
+            mxjit_runtime::approx::pow_abs(o, x, y)
+        })
     }
     fn func(&mut self, f: crate::sem::Func, x: Value) -> Value {
         use crate::sem::Func;
         use mxjit_runtime::approx;
-        if self.approx && self.cx.batch {
-            return ClifOps::run_vec(&mut self.cx.b, [x], |o, [x]| match f {
-                Func::Sin => approx::sin(o, x),
-                Func::Cos => approx::cos(o, x),
-                Func::Tan => approx::tan(o, x),
-                Func::Exp => approx::exp(o, x),
-                Func::Ln => approx::ln(o, x),
-                Func::Asin => approx::asin(o, x),
-                Func::Acos => approx::acos(o, x),
-            });
-        }
-        if self.cx.batch {
-            return self.lanewise(&[x], |o, a| vec![o.func(f, a[0])])[0];
-        }
-        if self.approx {
-            let wide = self.cx.wide;
-            return ClifOps::run(&mut self.cx.b, wide, [x], |o, [x]| match f {
-                Func::Sin => approx::sin(o, x),
-                Func::Cos => approx::cos(o, x),
-                Func::Tan => approx::tan(o, x),
-                Func::Exp => approx::exp(o, x),
-                Func::Ln => approx::ln(o, x),
-                Func::Asin => approx::asin(o, x),
-                Func::Acos => approx::acos(o, x),
-            });
-        }
         let sym = match f {
             Func::Sin => "mxr_sin_f32",
             Func::Cos => "mxr_cos_f32",
@@ -599,7 +560,15 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
             Func::Asin => "mxr_asin_f32",
             Func::Acos => "mxr_acos_f32",
         };
-        self.call(sym, &[x])
+        self.transcendental([x], sym, |o, [x]| match f {
+            Func::Sin => approx::sin(o, x),
+            Func::Cos => approx::cos(o, x),
+            Func::Tan => approx::tan(o, x),
+            Func::Exp => approx::exp(o, x),
+            Func::Ln => approx::ln(o, x),
+            Func::Asin => approx::asin(o, x),
+            Func::Acos => approx::acos(o, x),
+        })
     }
     fn neg(&mut self, a: Value) -> Value {
         self.cx.b.ins().fneg(a)

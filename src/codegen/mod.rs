@@ -379,27 +379,19 @@ impl Layout {
 /// Cranelift's optimisation), with a `; %N name (op)` comment before each IR node's
 /// instructions.
 pub fn clif_text(graph: &Graph) -> Result<String, CodegenError> {
-    let l = Layout::of(graph);
-    jit::clif_text(
-        graph,
-        &l.slots,
-        &l.param_offsets,
-        &ContextLayout::of_shading_context(),
-        false,
-    )
+    clif_of(graph, false)
 }
 
 /// [`clif_text`] of the batch function (four points per call, f32x4 vectors; see
 /// `CompiledMaterial::eval_batch`).
 pub fn clif_text_batch(graph: &Graph) -> Result<String, CodegenError> {
+    clif_of(graph, true)
+}
+
+fn clif_of(graph: &Graph, batch: bool) -> Result<String, CodegenError> {
     let l = Layout::of(graph);
-    jit::clif_text(
-        graph,
-        &l.slots,
-        &l.param_offsets,
-        &ContextLayout::of_shading_context(),
-        true,
-    )
+    let cl = ContextLayout::of_shading_context();
+    jit::clif_text(graph, &l.slots, &l.param_offsets, &cl, batch)
 }
 
 /// A parameter value as words (f32 bits, i32 bits, booleans 0/1; strings none).

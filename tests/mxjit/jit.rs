@@ -11,18 +11,23 @@ use mxjit_runtime::ShadingContext;
 
 use crate::common::same_bits as same;
 
+/// The IR of probe document `f`, unfolded (the evaluators, not the folder, compute it).
+fn unfolded(f: &std::path::Path) -> ir::Graph {
+    let doc = Arc::new(mxjit::front::load_file(f, &Default::default()).unwrap());
+    let lib = Library::stdlib().for_document(&doc).unwrap();
+    let opts = ir::BuildOptions {
+        fold: false,
+        ..Default::default()
+    };
+    ir::build(&lib, &doc, &Request::All, &opts).unwrap()
+}
+
 #[test]
 fn compiled_probes_match_the_interpreter_bit_for_bit() {
     let files = crate::common::probe_documents();
     let (mut compiled, mut mismatches, mut failed) = (0, vec![], vec![]);
     for f in &files {
-        let doc = Arc::new(mxjit::front::load_file(f, &Default::default()).unwrap());
-        let lib = Library::stdlib().for_document(&doc).unwrap();
-        let opts = ir::BuildOptions {
-            fold: false,
-            ..Default::default()
-        };
-        let g = ir::build(&lib, &doc, &Request::All, &opts).unwrap();
+        let g = unfolded(f);
         let cm = match CompiledMaterial::compile(&g, OptLevel::Speed) {
             Ok(cm) => cm,
             Err(e) => {
@@ -219,13 +224,7 @@ fn batches_give_every_point_the_scalar_bits() {
     let mut mismatches = vec![];
     let mut batched = 0;
     for f in &files {
-        let doc = Arc::new(mxjit::front::load_file(f, &Default::default()).unwrap());
-        let lib = Library::stdlib().for_document(&doc).unwrap();
-        let opts = ir::BuildOptions {
-            fold: false,
-            ..Default::default()
-        };
-        let g = ir::build(&lib, &doc, &Request::All, &opts).unwrap();
+        let g = unfolded(f);
         for opt in [OptLevel::Speed, OptLevel::Fast] {
             let cm = CompiledMaterial::compile(&g, opt)
                 .unwrap_or_else(|e| panic!("{}: {e}", f.display()));
