@@ -93,13 +93,21 @@ pub fn bind(graph: &Graph, store: &Arc<TextureStore>) -> Result<Bindings> {
             }
         }
         // image: uaddressmode, vaddressmode, filtertype, framerange, frameendaction.
-        let (mut sampler, mut frames) = (Sampler::default(), Frames::default());
+        let trilinear = store.options().trilinear;
+        let (mut sampler, mut frames) = (
+            Sampler {
+                trilinear,
+                ..Sampler::default()
+            },
+            Frames::default(),
+        );
         if *op == Op::Image {
             let s = |i: usize| text(i).unwrap_or("");
             sampler = Sampler {
                 u: Address::parse(s(4)),
                 v: Address::parse(s(5)),
                 filter: Filter::parse(s(6)),
+                trilinear,
             };
             frames = Frames::parse(s(7), s(9));
         }

@@ -98,6 +98,10 @@ enum Cmd {
         /// reference oracle, which has no color management).
         #[arg(long)]
         no_color_management: bool,
+        /// Texture filter of footprints: ewa (the reference's elliptical weighted average)
+        /// or trilinear (cheaper, further from the reference).
+        #[arg(long, default_value = "ewa")]
+        texture_filter: String,
         #[command(flatten)]
         lib: LibArgs,
     },
@@ -135,12 +139,13 @@ enum Cmd {
         /// examples/materials/textures as a texture search path).
         docs: Vec<PathBuf>,
         /// Modes, comma-separated: interp64, interp32, jit-none, jit, jit-fast, jit-batch,
-        /// jit-fast-batch (four points per call in f32x4 vectors), rust (the hand-written
-        /// peers, for the graphs that have one).
+        /// jit-fast-batch (four points per call in f32x4 vectors), jit-trilinear (the
+        /// cheaper trilinear texture filter instead of the reference's EWA), rust (the
+        /// hand-written peers, for the graphs that have one).
         #[arg(
             long,
             value_delimiter = ',',
-            default_value = "interp64,interp32,jit-none,jit,jit-fast,jit-batch,jit-fast-batch,rust"
+            default_value = "interp64,interp32,jit-none,jit,jit-fast,jit-batch,jit-fast-batch,jit-trilinear,rust"
         )]
         modes: Vec<String>,
         /// Shading points (the pixels of a square bake).
@@ -351,7 +356,7 @@ fn bench(
         match Mode::parse(m.trim()) {
             Some(m) => ms.push(m),
             None => {
-                eprintln!("error: --modes {m}: expected interp64, interp32, jit-none, jit, jit-fast, jit-batch, jit-fast-batch or rust");
+                eprintln!("error: --modes {m}: expected interp64, interp32, jit-none, jit, jit-fast, jit-batch, jit-fast-batch, jit-trilinear or rust");
                 return Ok(ExitCode::FAILURE);
             }
         }
@@ -491,8 +496,17 @@ fn run(cli: Cli) -> Result<ExitCode, mxjit::diag::Error> {
             isa,
             derivatives,
             no_color_management,
+            texture_filter,
             lib,
         } => {
+            let trilinear = match texture_filter.as_str() {
+                "ewa" => false,
+                "trilinear" => true,
+                other => {
+                    eprintln!("error: --texture-filter {other}: expected ewa or trilinear");
+                    return Ok(ExitCode::FAILURE);
+                }
+            };
             let isa = match isa.as_str() {
                 "host" => mxjit::codegen::Isa::Host,
                 "baseline" => mxjit::codegen::Isa::Baseline,
@@ -527,6 +541,14 @@ fn run(cli: Cli) -> Result<ExitCode, mxjit::diag::Error> {
                 paths,
                 store,
             } = open(&doc, output, &lib)?;
+            let store = if trilinear {
+                TextureStore::new(StoreOptions {
+                    trilinear,
+                    ..store.options().clone()
+                })
+            } else {
+                store
+            };
             let bopts = BakeOptions {
                 width,
                 height,

@@ -51,6 +51,7 @@ fn bench(c: &mut Criterion) {
             u: Address::Periodic,
             v: Address::Periodic,
             filter,
+            trilinear: false,
         };
         // Build the mip chain outside the timing.
         tex.sample([0.5f32, 0.5], dx, dy, &s, [0.0; 4]);

@@ -2514,3 +2514,57 @@ fn every_document_f64_interpreter_is_within_1e5_of_f32() {
         fail.join("\n")
     );
 }
+
+#[test]
+fn the_trilinear_filter_differs_from_ewa_and_both_evaluators_agree() {
+    let dir = TempDir::new("trilinear");
+    fixture(&dir);
+    // The 64 x 64 checkerboard at about 1.5 texels per pixel: between mip levels 0 and 1,
+    // where the two filters weigh the texels differently.
+    let body = nodegraph(
+        "ng",
+        &[
+            node("texcoord", "tc", "vector2", &[]),
+            node(
+                "multiply",
+                "uv",
+                "vector2",
+                &[ic("in1", "vector2", "tc"), iv("in2", "float", "0.19")],
+            ),
+            image(
+                "img",
+                "color3",
+                "checker64.png",
+                &[ic("texcoord", "vector2", "uv")],
+            ),
+            output("out", "color3", "img"),
+        ]
+        .concat(),
+    );
+    let g = build(&dir.0, &doc("", &body), &["ng/out"]);
+    let ewa = TextureStore::new(StoreOptions::default());
+    let tri = TextureStore::new(StoreOptions {
+        trilinear: true,
+        ..StoreOptions::default()
+    });
+    // Mat checks the JIT (both opt levels) against the interpreter bit for bit.
+    let (mut a, mut b) = (Mat::new(&g, &ewa), Mat::new(&g, &tri));
+    let (mut differ, mut worst) = (0, 0f32);
+    for row in 0..8 {
+        for col in 0..8 {
+            let ctx = ShadingContext::bake_pixel(col, row, 8, 8);
+            let (x, y) = (a.eval(&ctx)[0].clone(), b.eval(&ctx)[0].clone());
+            for (x, y) in x.iter().zip(&y) {
+                assert!(y.is_finite() && (0.0..=1.0).contains(y), "trilinear {y}");
+                worst = worst.max((x - y).abs());
+            }
+            if x != y {
+                differ += 1;
+            }
+        }
+    }
+    println!("trilinear against EWA, minified: {differ} of 64 pixels differ, at most {worst:.3e}");
+    assert!(differ > 0, "the store option selects another filter");
+    // Both are averages of the same texels.
+    assert!(worst < 0.25, "{worst}");
+}

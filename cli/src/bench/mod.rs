@@ -8,7 +8,9 @@
 //! `jit-fast` ([`OptLevel::Fast`]: inline polynomial approximations, see
 //! `mxjit_runtime::approx`), `jit-batch` and `jit-fast-batch` (the same code evaluating
 //! each chunk through `CompiledMaterial::eval_batch`: four points per call in f32x4
-//! vectors), and `rust`, the hand-written Rust of [`peers`] for the graphs that have one.
+//! vectors), `jit-trilinear` (`jit` with the store's cheaper trilinear texture filter
+//! instead of the reference-matching EWA: `StoreOptions::trilinear`), and `rust`, the
+//! hand-written Rust of [`peers`] for the graphs that have one.
 //!
 //! # Points
 //!
@@ -70,13 +72,15 @@ pub enum Mode {
     JitBatch,
     /// The JIT at [`OptLevel::Fast`], batched.
     JitFastBatch,
+    /// The JIT at [`OptLevel::Speed`] with trilinear texture filtering.
+    JitTrilinear,
     /// The hand-written Rust of [`peers`] (graphs without one skip it).
     Rust,
 }
 
 impl Mode {
     /// Every mode, in the order of the report.
-    pub const ALL: [Mode; 8] = [
+    pub const ALL: [Mode; 9] = [
         Mode::Interp64,
         Mode::Interp32,
         Mode::JitNone,
@@ -84,6 +88,7 @@ impl Mode {
         Mode::JitFast,
         Mode::JitBatch,
         Mode::JitFastBatch,
+        Mode::JitTrilinear,
         Mode::Rust,
     ];
 
@@ -97,6 +102,7 @@ impl Mode {
             Mode::JitFast => "jit-fast",
             Mode::JitBatch => "jit-batch",
             Mode::JitFastBatch => "jit-fast-batch",
+            Mode::JitTrilinear => "jit-trilinear",
             Mode::Rust => "rust",
         }
     }
@@ -112,7 +118,7 @@ impl Mode {
     fn opt(self) -> Option<OptLevel> {
         match self {
             Mode::JitNone => Some(OptLevel::None),
-            Mode::Jit | Mode::JitBatch => Some(OptLevel::Speed),
+            Mode::Jit | Mode::JitBatch | Mode::JitTrilinear => Some(OptLevel::Speed),
             Mode::JitFast | Mode::JitFastBatch => Some(OptLevel::Fast),
             _ => None,
         }
@@ -308,8 +314,23 @@ impl<'g> Evaluator<'g> {
                 Interp::with_store(g, store).map_err(|e| e.to_string())?,
                 lane_layout(g),
             ),
-            Mode::JitNone | Mode::Jit | Mode::JitFast | Mode::JitBatch | Mode::JitFastBatch => {
+            Mode::JitNone
+            | Mode::Jit
+            | Mode::JitFast
+            | Mode::JitBatch
+            | Mode::JitFastBatch
+            | Mode::JitTrilinear => {
                 let opt = mode.opt().unwrap_or(OptLevel::Speed);
+                let trilinear;
+                let store = if mode == Mode::JitTrilinear {
+                    trilinear = TextureStore::new(mxjit::texture::StoreOptions {
+                        trilinear: true,
+                        ..store.options().clone()
+                    });
+                    &trilinear
+                } else {
+                    store
+                };
                 let bound = mxjit::texture::bind(g, store).map_err(|e| e.to_string())?;
                 let cm =
                     CompiledMaterial::compile_bound(g, opt, &bound).map_err(|e| e.to_string())?;

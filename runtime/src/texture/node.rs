@@ -105,7 +105,10 @@ fn hex_tiling<R: Real>(a: &[R], i: usize) -> HexTiling<R> {
 pub fn hextiled_image<R: Real>(tex: Option<&NodeTextures>, a: &[R; HEXTILED_IMAGE_ARGS]) -> [R; 4] {
     let default = [a[22], a[23], a[24], a[25]];
     lookup(tex, 0, v2(a, 0), 0, |t, uv| {
-        let s = Sampler::default();
+        let s = Sampler {
+            trilinear: tex.is_some_and(|t| t.sampler.trilinear),
+            ..Sampler::default()
+        };
         let mut sample =
             |st: [R; 2], dx: [R; 2], dy: [R; 2]| t.sample_st(st, dx, dy, &s, [R::lit(0.0); 4]);
         hextile::hextiledimage(
@@ -144,7 +147,10 @@ pub fn hextiled_normal<R: Real>(
         )
     };
     let r = lookup(tex, 0, tc, 0, |t, uv| {
-        let s = Sampler::default();
+        let s = Sampler {
+            trilinear: tex.is_some_and(|t| t.sampler.trilinear),
+            ..Sampler::default()
+        };
         let mut sample =
             |st: [R; 2], dx: [R; 2], dy: [R; 2]| t.sample_st(st, dx, dy, &s, [R::lit(0.0); 4]);
         body(&mut sample, uv)

@@ -165,6 +165,11 @@ pub struct Sampler {
     pub v: Address,
     /// Filter.
     pub filter: Filter,
+    /// Filter a footprint trilinearly (the filter at the two mip levels around the
+    /// footprint's level of detail, blended) instead of the reference-matching elliptical
+    /// weighted average: cheaper, and further from the reference
+    /// ([`crate::texture::StoreOptions::trilinear`]).
+    pub trilinear: bool,
 }
 
 impl Default for Sampler {
@@ -173,6 +178,7 @@ impl Default for Sampler {
             u: Address::Periodic,
             v: Address::Periodic,
             filter: Filter::Linear,
+            trilinear: false,
         }
     }
 }
@@ -435,6 +441,9 @@ impl Texture {
         if footprint.iter().any(|d| !d.is_finite()) {
             return self.sample_level(0, st, sampler, border);
         }
+        if sampler.trilinear && sampler.filter != Filter::Closest {
+            return self.sample_trilinear(st, dst_dx, dst_dy, sampler, border);
+        }
         let level = self.footprint_level(dst_dx, dst_dy);
         match sampler.filter {
             Filter::Closest => self.sample_level(level, st, sampler, border),
@@ -442,6 +451,41 @@ impl Texture {
                 self.sample_ewa(level, st, dst_dx, dst_dy, sampler, border)
             }
         }
+    }
+
+    /// Trilinear filtering (a GPU's without anisotropy): the level of detail is `log2` of
+    /// the longer screen axis of the footprint in level-0 texels, clamped to the chain;
+    /// the filter at the levels below and above it is blended by its fraction (level 0
+    /// alone when it is at most 0).
+    fn sample_trilinear(
+        &self,
+        st: [f32; 2],
+        duv_dx: [f32; 2],
+        duv_dy: [f32; 2],
+        s: &Sampler,
+        border: [f32; 4],
+    ) -> [f32; 4] {
+        let (w, h) = (self.base.width as f32, self.base.height as f32);
+        let (sx, tx) = (duv_dx[0] * w, duv_dx[1] * h);
+        let (sy, ty) = (duv_dy[0] * w, duv_dy[1] * h);
+        let p2 = crate::real::glsl_max(sx * sx + tx * tx, sy * sy + ty * ty);
+        let top = self.max_level();
+        let lod = 0.5 * p2.log2();
+        if lod.is_nan() || lod <= 0.0 {
+            return self.sample_level(0, st, s, border);
+        }
+        if lod >= top as f32 {
+            return self.sample_level(top, st, s, border);
+        }
+        let l0 = lod.floor();
+        let t = lod - l0;
+        let l0 = l0 as usize;
+        let a = self.sample_level(l0, st, s, border);
+        if t == 0.0 {
+            return a;
+        }
+        let b = self.sample_level(l0 + 1, st, s, border);
+        core::array::from_fn(|k| a[k] + t * (b[k] - a[k]))
     }
 
     /// The mip level of a footprint, as llvmpipe picks it with anisotropic filtering on:
@@ -825,7 +869,12 @@ mod tests {
                 Address::Periodic,
                 Address::Mirror,
             ] {
-                let s = Sampler { u: a, v: a, filter };
+                let s = Sampler {
+                    u: a,
+                    v: a,
+                    filter,
+                    trilinear: false,
+                };
                 for &u in &vals {
                     for &v in &vals {
                         for &d in &[0.0f32, 0.01, 1e30, f32::NAN, f32::INFINITY] {

@@ -40,6 +40,11 @@ pub struct StoreOptions {
     /// counted. Which files fit, once the budget runs out, depends on the order of first
     /// lookups.
     pub max_total_bytes: u64,
+    /// Filter footprints trilinearly instead of with the reference-matching elliptical
+    /// weighted average (EWA, the default): cheaper, at a larger difference from the
+    /// reference (`mxjit bench`'s `jit-trilinear` mode measures both). Applies to every
+    /// texture node bound to the store.
+    pub trilinear: bool,
 }
 
 impl Default for StoreOptions {
@@ -51,6 +56,7 @@ impl Default for StoreOptions {
             allow_any_path: false,
             limits: Limits::default(),
             max_total_bytes: 8 << 30,
+            trilinear: false,
         }
     }
 }
@@ -263,6 +269,11 @@ fn absolute(p: &Path) -> PathBuf {
 }
 
 impl TextureStore {
+    /// The options the store was made with.
+    pub fn options(&self) -> &StoreOptions {
+        &self.opts
+    }
+
     /// A new, empty store.
     pub fn new(opts: StoreOptions) -> Arc<TextureStore> {
         let roots = opts.search_paths.iter().map(|p| absolute(p)).collect();
