@@ -226,28 +226,6 @@ impl<'x, 'b> ClifOps<'x, 'b> {
         f(&mut ClifOps { b, wide: true }, args)
     }
 
-    /// The approximation of `op` on vectors `args` (the wide form).
-    fn core(b: &'x mut FunctionBuilder<'b>, op: Op, args: &[Value]) -> Value {
-        use mxjit_runtime::approx;
-        let o = &mut ClifOps { b, wide: true };
-        match op {
-            Op::Sin => approx::sin(o, args[0]),
-            Op::Cos => approx::cos(o, args[0]),
-            Op::Tan => approx::tan(o, args[0]),
-            Op::Exp => approx::exp(o, args[0]),
-            Op::Ln => approx::ln(o, args[0]),
-            Op::Asin => approx::asin(o, args[0]),
-            Op::Acos => approx::acos(o, args[0]),
-            Op::Atan2 => approx::atan2(o, args[0], args[1]),
-            _ => approx::pow(o, args[0], args[1]),
-        }
-    }
-
-    /// [`mxjit_runtime::approx::pow_abs`] on vectors.
-    fn pow_abs(b: &'x mut FunctionBuilder<'b>, x: Value, y: Value) -> Value {
-        mxjit_runtime::approx::pow_abs(&mut ClifOps { b, wide: true }, x, y)
-    }
-
     fn splat(&mut self, ty: types::Type, bits: u32) -> Value {
         let data: Vec<u8> = (0..4).flat_map(|_| bits.to_le_bytes()).collect();
         let h = self.b.func.dfg.constants.insert(data.into());
@@ -877,75 +855,10 @@ fn wide_ops(isa: &dyn cranelift_codegen::isa::TargetIsa) -> bool {
     on("has_sse41") && on("has_fma")
 }
 
-/// [`power_guards`] with constants from `konst` and the select `sel` (scalar or lane-wise).
-fn power_guards_with(
-    b: &mut FunctionBuilder,
-    a: Value,
-    e: Value,
-    p: Value,
-    konst: fn(&mut FunctionBuilder, f32) -> Value,
-    sel: Select,
-) -> Value {
-    let zero = konst(b, 0.0);
-    let one = konst(b, 1.0);
-    let fl = b.ins().floor(e);
-    let frac = b.ins().fcmp(FloatCC::NotEqual, fl, e);
-    let neg = b.ins().fcmp(FloatCC::LessThan, a, zero);
-    let bad = b.ins().band(neg, frac);
-    let x0 = b.ins().fcmp(FloatCC::Equal, a, zero);
-    let z = b.ins().bor(x0, bad);
-    let r = sel(b, z, zero, p);
-    let y0 = b.ins().fcmp(FloatCC::Equal, e, zero);
-    sel(b, y0, one, r)
-}
-
-/// A splatted f32x4 constant.
-fn vconst_f32(b: &mut FunctionBuilder, x: f32) -> Value {
-    let data: Vec<u8> = (0..4).flat_map(|_| x.to_bits().to_le_bytes()).collect();
-    let h = b.func.dfg.constants.insert(data.into());
-    b.ins().vconst(types::F32X4, h)
-}
-
 /// Lane-wise `c ? x : y` of f32x4 values for an i32x4 compare mask `c`.
 fn vselect(b: &mut FunctionBuilder, c: Value, x: Value, y: Value) -> Value {
     let m = b.ins().bitcast(types::F32X4, MemFlagsData::new(), c);
     b.ins().bitselect(m, x, y)
-}
-
-/// The guard before an approximation, on f32x4 arguments: asin and acos clamp to [-1, 1]
-/// (GLSL clamp, as the precise lowering).
-fn approx_pre(b: &mut FunctionBuilder, op: Op, raw: &[Value]) -> Vec<Value> {
-    match op {
-        Op::Asin | Op::Acos => {
-            let (lo, hi) = (vconst_f32(b, -1.0), vconst_f32(b, 1.0));
-            let m = min_max_with(b, raw[0], lo, false, vselect);
-            vec![min_max_with(b, m, hi, true, vselect)]
-        }
-        _ => raw.to_vec(),
-    }
-}
-
-/// The guard after an approximation `r` of f32x4 arguments `raw`: safe_ln's floor,
-/// atan2(0, 0) = 0 and power's OIIO safe_pow guards ([`power_guards`]), as the scalar fast
-/// lowering has them.
-fn approx_post(b: &mut FunctionBuilder, op: Op, raw: &[Value], r: Value) -> Value {
-    match op {
-        Op::Ln => {
-            let zero = vconst_f32(b, 0.0);
-            let le = b.ins().fcmp(FloatCC::LessThanOrEqual, raw[0], zero);
-            let floor = vconst_f32(b, (f32::MIN_POSITIVE as f64).ln() as f32);
-            vselect(b, le, floor, r)
-        }
-        Op::Atan2 => {
-            let zero = vconst_f32(b, 0.0);
-            let y0 = b.ins().fcmp(FloatCC::Equal, raw[0], zero);
-            let x0 = b.ins().fcmp(FloatCC::Equal, raw[1], zero);
-            let both = b.ins().band(y0, x0);
-            vselect(b, both, zero, r)
-        }
-        Op::Power => power_guards_with(b, raw[0], raw[1], r, vconst_f32, vselect),
-        _ => r,
-    }
 }
 
 /// The functions fast mode approximates inline ([`mxjit_runtime::approx`]): the registry's
@@ -1047,12 +960,6 @@ fn known_f32(b: &FunctionBuilder, v: Value) -> Option<f32> {
         },
         _ => None,
     }
-}
-
-/// True when `e` is a constant finite non-integer: power's guards then reduce to `x <= 0`
-/// giving 0 (neither `e == 0` nor an odd integer exponent can occur).
-fn nonint_exponent(b: &FunctionBuilder, e: Value) -> bool {
-    known_f32(b, e).is_some_and(|e| e.is_finite() && e.floor() != e)
 }
 
 /// The lane bits of a 128-bit vector constant whose four 32-bit lanes are equal.
@@ -1804,10 +1711,9 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
 
     /// Lowers the nodes of `group` (each approximated with `op` in fast mode; their
     /// arguments are lowered) together: every lane of every node is one site, the sites go
-    /// four at a time through one vector evaluation of the approximation (lane k of the
-    /// vectors holds site k; unused lanes hold 0), with the node's guards before and after
-    /// ([`approx_pre`], [`approx_post`]) on the same vectors. Each lane computes exactly what
-    /// a node lowered alone computes (the fast arms of [`FunctionCx::op`]).
+    /// four at a time through one vector evaluation of the op's `sem` function, guards
+    /// included ([`FunctionCx::sem_on_vectors`]; lane k of the vectors holds site k). Each
+    /// lane computes exactly what a node lowered alone computes.
     fn lower_approx_group(&mut self, op: Op, group: &[usize]) -> Result<Vec<Lanes>, CodegenError> {
         struct Site {
             node: usize,
@@ -1834,8 +1740,6 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
         }
         let mut results: Vec<Vec<Value>> =
             lanes_of.iter().map(|&n| Vec::with_capacity(n)).collect();
-        // power with constant non-integer exponents in every lane: |x|^y, and 0 for x <= 0.
-        let nonint = op == Op::Power && sites.iter().all(|s| nonint_exponent(&self.b, s.raw[1]));
         for chunk in sites.chunks(4) {
             let arity = chunk[0].raw.len();
             let mut raw = Vec::with_capacity(arity);
@@ -1846,22 +1750,51 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
                 }
                 raw.push(v);
             }
-            let r = if nonint {
-                let p = ClifOps::pow_abs(&mut self.b, raw[0], raw[1]);
-                let zero = vconst_f32(&mut self.b, 0.0);
-                let le = self.b.ins().fcmp(FloatCC::LessThanOrEqual, raw[0], zero);
-                vselect(&mut self.b, le, zero, p)
-            } else {
-                let core = approx_pre(&mut self.b, op, &raw);
-                let r = ClifOps::core(&mut self.b, op, &core);
-                approx_post(&mut self.b, op, &raw, r)
-            };
+            // The op's own `sem` function on the vectors, as the batch function evaluates it:
+            // guards and approximation written once.
+            let r = self.sem_on_vectors(op, &raw)?;
             for (k, site) in chunk.iter().enumerate() {
                 let x = self.b.ins().extractlane(r, k as u8);
                 results[site.node].push(x);
             }
         }
         Ok(results.into_iter().map(Lanes::F).collect())
+    }
+
+    /// The approximated math op `op` of one-lane float arguments held in f32x4 vectors
+    /// (each lane its own site): [`crate::sem::math::eval`] through [`ClifSem`] in batch
+    /// form, with fast mode's approximations.
+    fn sem_on_vectors(&mut self, op: Op, raw: &[Value]) -> Result<Value, CodegenError> {
+        use crate::sem::{Arg, Args, Val};
+        let args: Vec<Arg<'_, ClifSem>> = raw
+            .iter()
+            .map(|v| Arg::F(core::slice::from_ref(v)))
+            .collect();
+        let batch = self.batch;
+        self.batch = true;
+        let mut o = ClifSem {
+            cx: self,
+            error: None,
+            approx: true,
+        };
+        let out = crate::sem::math::eval(
+            &mut o,
+            op,
+            &Type::Float,
+            &Args {
+                args: &args,
+                output: 0,
+            },
+        );
+        let out = match out {
+            Some(Val::F(l)) if l.len() == 1 => Some(l[0]),
+            _ => None,
+        };
+        o.cx.batch = batch;
+        if let Some(e) = o.error.take() {
+            return Err(e);
+        }
+        out.ok_or_else(|| err(format!("{}: no vector lowering", op.name())))
     }
 
     fn constant(&mut self, v: &MxValue) -> Result<Lanes, CodegenError> {

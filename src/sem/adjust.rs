@@ -8,7 +8,9 @@
 //! (`mxjit_runtime::color`, shared with randomcolor). Degenerate inputs are in
 //! docs/semantics.md.
 
-use super::{clamp, mix, mix_strict, safe_div, safe_pow, saturate, sign, Args, Lanes, Ops};
+use super::{
+    clamp, hermite, mix, mix_strict, safe_div, safe_pow, saturate, sign, Args, Lanes, Ops,
+};
 use crate::ops::Op;
 
 /// The default `lumacoeffs` of `saturate` (ACEScg), used by colorcorrect's inner saturate.
@@ -166,15 +168,12 @@ fn range<O: Ops>(o: &mut O, x: O::F, r: &Remap<O::F>, gamma: O::F) -> O::F {
 /// `mx_smoothstep_float`: 1 at or above `high`, else 0 at or below `low`, else the GLSL
 /// builtin as llvmpipe computes it, `t * (t * (3 - 2t))` with `t` saturated (NaN gives 0).
 fn mx_smoothstep<O: Ops>(o: &mut O, x: O::F, low: O::F, high: O::F) -> O::F {
-    let (zero, one, two, three) = (o.c(0.0), o.c(1.0), o.c(2.0), o.c(3.0));
+    let (zero, one) = (o.c(0.0), o.c(1.0));
     let d = o.sub(x, low);
     let w = o.sub(high, low);
     let q = o.div(d, w);
     let t = saturate(o, q);
-    let t2 = o.mul(two, t);
-    let u = o.sub(three, t2);
-    let v = o.mul(t, u);
-    let s = o.mul(t, v);
+    let s = hermite(o, t);
     let below = o.le(x, low);
     let r = o.select(below, zero, s);
     let above = o.ge(x, high);

@@ -716,7 +716,7 @@ pub fn saturate<O: Ops>(o: &mut O, t: O::F) -> O::F {
 /// The GLSL builtin `smoothstep(e0, e1, x)`; `e0 == e1` is the hard step `x > e0 ? 1 : 0`,
 /// which is what IEEE division gives the reference there.
 pub fn smoothstep<O: Ops>(o: &mut O, e0: O::F, e1: O::F, x: O::F) -> O::F {
-    let (zero, one, two, three) = (o.c(0.0), o.c(1.0), o.c(2.0), o.c(3.0));
+    let (zero, one) = (o.c(0.0), o.c(1.0));
     let d = o.sub(e1, e0);
     let n = o.sub(x, e0);
     let pos = o.gt(n, zero);
@@ -725,6 +725,12 @@ pub fn smoothstep<O: Ops>(o: &mut O, e0: O::F, e1: O::F, x: O::F) -> O::F {
     let sat = saturate(o, q);
     let flat = o.eq(d, zero);
     let t = o.select(flat, step, sat);
+    hermite(o, t)
+}
+
+/// The smoothstep polynomial as llvmpipe computes it: `t * (t * (3 - 2t))`.
+pub fn hermite<O: Ops>(o: &mut O, t: O::F) -> O::F {
+    let (two, three) = (o.c(2.0), o.c(3.0));
     let t2 = o.mul(two, t);
     let u = o.sub(three, t2);
     let v = o.mul(t, u);

@@ -351,22 +351,17 @@ fn hexagon<O: Ops>(o: &mut O, tc: [O::F; 2], center: [O::F; 2], radius: O::F) ->
     let minus_kz_r = o.mul(mk[2], radius);
     let mkx_ky = [mk[0], k[1]];
     let kxy = [k[0], k[1]];
-    let d1 = dot2(o, kxy, p);
-    let m1 = o.min(d1, zero);
-    let s1 = {
-        let x = o.mul(kxy[0], m1);
-        let y = o.mul(kxy[1], m1);
-        [o.mul(x, two), o.mul(y, two)]
+    // p - 2 * min(dot(k, p), 0) * k: a reflection across the line normal to k.
+    let fold = |o: &mut O, k: [O::F; 2], p: [O::F; 2]| {
+        let d = dot2(o, k, p);
+        let m = o.min(d, zero);
+        let x = o.mul(k[0], m);
+        let y = o.mul(k[1], m);
+        let s = [o.mul(x, two), o.mul(y, two)];
+        sub2(o, p, s)
     };
-    let p1 = sub2(o, p, s1);
-    let d2 = dot2(o, mkx_ky, p1);
-    let m2 = o.min(d2, zero);
-    let s2 = {
-        let x = o.mul(mkx_ky[0], m2);
-        let y = o.mul(mkx_ky[1], m2);
-        [o.mul(x, two), o.mul(y, two)]
-    };
-    let p2 = sub2(o, p1, s2);
+    let p1 = fold(o, kxy, p);
+    let p2 = fold(o, mkx_ky, p1);
     let c = clamp(o, p2[0], minus_kz_r, kz_r);
     let p3 = sub2(o, p2, [c, radius]);
     let dd = dot2(o, p3, [one, one]);
