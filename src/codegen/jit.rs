@@ -1005,19 +1005,35 @@ fn known_number(b: &FunctionBuilder, v: Value) -> bool {
 /// minNum/maxNum, the non-NaN operand as llvmpipe gives it: `y` when
 /// `isnan(x) | (y < x)` (min) or `isnan(x) | (x < y)` (max), else `x`; the NaN test is left
 /// out when `x` is a constant number. `sel` is the select (scalar or lane-wise).
+///
+/// Emitted as `isnan(x) ? y : (lt ? y : x)`, the same value: the inner select is the shape
+/// Cranelift's x64 backend lowers to one `minss`/`minps` (`y < x ? y : x`) or
+/// `maxss`/`maxps` (`x < y ? y : x`), whose NaN rule (the second operand, `x`) is ours
+/// when only `y` is NaN; the outer select gives `y` when `x` is.
+///
+/// With `y` a nonzero constant number, `minss x, y` (`x < y ? x : y`, NaN gives `y`) or
+/// `maxss x, y` alone is the same value: the operands differ where it takes the other one
+/// only when `x == y`, which for `y != 0` means the same bits.
 fn min_max_with(b: &mut FunctionBuilder, x: Value, y: Value, min: bool, sel: Select) -> Value {
+    if known_f32(b, y).is_some_and(|c| !c.is_nan() && c != 0.0) {
+        let lt = if min {
+            b.ins().fcmp(FloatCC::LessThan, x, y)
+        } else {
+            b.ins().fcmp(FloatCC::LessThan, y, x)
+        };
+        return sel(b, lt, x, y);
+    }
     let lt = if min {
         b.ins().fcmp(FloatCC::LessThan, y, x)
     } else {
         b.ins().fcmp(FloatCC::LessThan, x, y)
     };
-    let take_y = if known_number(b, x) {
-        lt
-    } else {
-        let x_nan = b.ins().fcmp(FloatCC::Unordered, x, x);
-        b.ins().bor(x_nan, lt)
-    };
-    sel(b, take_y, y, x)
+    let m = sel(b, lt, y, x);
+    if known_number(b, x) {
+        return m;
+    }
+    let x_nan = b.ins().fcmp(FloatCC::Unordered, x, x);
+    sel(b, x_nan, y, m)
 }
 
 /// `c ? x : y`: [`scalar_select`] or [`vselect`].

@@ -260,3 +260,116 @@ fn batches_give_every_point_the_scalar_bits() {
         mismatches[..mismatches.len().min(20)].join("\n")
     );
 }
+
+/// `min`, `max` and `clamp` with one operand a folded constant (the single `minss`/`maxss`
+/// lowering for nonzero constant numbers, the NaN-tested one otherwise) and with both
+/// operands read from the context, at every pair of special values: the scalar function,
+/// the batch function and interp32 give the same bits (NaN equals NaN).
+#[test]
+fn min_max_clamp_keep_their_nan_and_signed_zero_rules() {
+    let specials = [
+        0.0f32,
+        -0.0,
+        1.0,
+        -1.0,
+        0.5,
+        1e-45,
+        -1e-45,
+        3e38,
+        f32::INFINITY,
+        f32::NEG_INFINITY,
+        f32::NAN,
+    ];
+    // A constant `name` of value `c` as nodes that fold to it (a document cannot write
+    // Inf or NaN): exp(1000) is Inf, times -1 is -Inf, times 0 is NaN.
+    let konst = |name: &str, c: f32| -> String {
+        let big = format!(
+            r#"<exp name="{name}_e" type="float"><input name="in" type="float" value="1000" /></exp>"#
+        );
+        let times = |k: &str| {
+            format!(
+                r#"{big}<multiply name="{name}" type="float"><input name="in1" type="float" nodename="{name}_e" /><input name="in2" type="float" value="{k}" /></multiply>"#
+            )
+        };
+        if c.is_nan() {
+            times("0")
+        } else if c == f32::INFINITY {
+            times("1")
+        } else if c == f32::NEG_INFINITY {
+            times("-1")
+        } else {
+            format!(
+                r#"<constant name="{name}" type="float"><input name="value" type="float" value="{c:e}" /></constant>"#
+            )
+        }
+    };
+    // x is the position's x, y its y, c a folded constant.
+    let mut graphs = vec![];
+    for op in ["min", "max"] {
+        graphs.push(format!(
+            r#"<{op} name="n" type="float"><input name="in1" type="float" nodename="x" /><input name="in2" type="float" nodename="y" /></{op}>"#
+        ));
+        for c in specials {
+            for (in1, in2) in [("x", "c"), ("c", "x")] {
+                graphs.push(format!(
+                    r#"{}<{op} name="n" type="float"><input name="in1" type="float" nodename="{in1}" /><input name="in2" type="float" nodename="{in2}" /></{op}>"#,
+                    konst("c", c)
+                ));
+            }
+        }
+    }
+    for lo in specials {
+        for hi in [0.0f32, -0.0, 1.0, f32::NAN, f32::INFINITY] {
+            graphs.push(format!(
+                r#"{}{}<clamp name="n" type="float"><input name="in" type="float" nodename="x" /><input name="low" type="float" nodename="lo" /><input name="high" type="float" nodename="hi" /></clamp>"#,
+                konst("lo", lo),
+                konst("hi", hi)
+            ));
+        }
+    }
+    let ctxs: Vec<ShadingContext> = specials
+        .iter()
+        .flat_map(|&x| {
+            specials.iter().map(move |&y| ShadingContext {
+                position_object: [x, y, 0.0],
+                ..Default::default()
+            })
+        })
+        .collect();
+    let mut bad = vec![];
+    for node in &graphs {
+        let text = format!(
+            r#"<?xml version="1.0"?><materialx version="1.39">
+              <position name="p" type="vector3" />
+              <extract name="x" type="float"><input name="in" type="vector3" nodename="p" /><input name="index" type="integer" value="0" /></extract>
+              <extract name="y" type="float"><input name="in" type="vector3" nodename="p" /><input name="index" type="integer" value="1" /></extract>
+              {node}
+              <output name="out" type="float" nodename="n" />
+            </materialx>"#
+        );
+        let doc = Arc::new(mxjit::front::load_str(&text, "t.mtlx", &Default::default()).unwrap());
+        let lib = Library::stdlib().for_document(&doc).unwrap();
+        let g = ir::build(&lib, &doc, &Request::All, &Default::default()).unwrap();
+        let mut it = Interp::<f32>::new(&g).unwrap();
+        for opt in [OptLevel::None, OptLevel::Speed] {
+            let cm = CompiledMaterial::compile(&g, opt).unwrap();
+            let mut batch = vec![0f32; ctxs.len()];
+            cm.eval_batch(&ctxs, &mut batch);
+            for (c, b) in ctxs.iter().zip(&batch) {
+                let want = match it.eval(c)[0] {
+                    mxjit::interp::V::F { l, .. } => l[0],
+                    ref v => panic!("{node}: {v:?}"),
+                };
+                let mut s = [0f32];
+                cm.eval_into(c, &mut s);
+                if !same(s[0], want) || !same(*b, want) {
+                    bad.push(format!(
+                        "{node} ({opt:?}) at x={:?} y={:?}: scalar {:?}, batch {b:?}, interp32 {want:?}",
+                        c.position_object[0], c.position_object[1], s[0]
+                    ));
+                }
+            }
+        }
+    }
+    assert!(bad.is_empty(), "{}", bad[..bad.len().min(20)].join("\n"));
+}
