@@ -179,6 +179,8 @@ struct FunctionCx<'a, 'b> {
     /// The batch function's four shading contexts (`ctx_ptr` is one of them while a lane is
     /// lowered alone).
     ctx_ptrs: Vec<Value>,
+    /// The batch function's array of the four context pointers (its first argument).
+    ctx_array: Value,
 }
 
 /// [`mxjit_runtime::approx::Ops`] as CLIF instructions: the fast-math approximations
@@ -428,6 +430,33 @@ impl ClifSem<'_, '_, '_> {
             .collect()
     }
 
+    /// [`ClifSem::lanewise`] for code that calls the runtime: in the batch function `f` is
+    /// lowered once, in a loop over the four points ([`FunctionCx::lane_loop`]), so that a
+    /// call is one call site and not four. `args` are f32x4 or i32x4 (integer) vectors.
+    fn lanewise_calls(
+        &mut self,
+        args: &[Value],
+        mut f: impl FnMut(&mut Self, &[Value]) -> Vec<Value>,
+    ) -> Vec<Value> {
+        if !self.cx.batch {
+            return f(self, args);
+        }
+        let kinds: Vec<(Value, LaneKind)> = args
+            .iter()
+            .map(|v| {
+                let k = if self.cx.b.func.dfg.value_type(*v) == types::F32X4 {
+                    LaneKind::F
+                } else {
+                    LaneKind::I
+                };
+                (*v, k)
+            })
+            .collect();
+        let (lp, lane) = self.cx.lane_loop_begin(&kinds);
+        let r = f(self, &lane);
+        self.cx.lane_loop_end(lp, &r)
+    }
+
     /// A transcendental function of `args`: for an approximated op fast mode's inline
     /// approximation `approx` (on all four lanes in the batch function, in lane 0 of a
     /// vector when `wide`), otherwise the runtime entry `sym` (once per point in the batch
@@ -446,6 +475,8 @@ impl ClifSem<'_, '_, '_> {
             return ClifOps::run(&mut self.cx.b, wide, args, approx);
         }
         if self.cx.batch {
+            // A libm call has few arguments and one result: four unrolled calls, with the
+            // lanes in registers, run faster than a loop through the frame.
             return self.lanewise(&args, |o, a| vec![o.call(sym, a)])[0];
         }
         self.call(sym, &args)
@@ -598,7 +629,7 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
         if self.cx.batch {
             let mut args = floats.to_vec();
             args.push(int);
-            let r = self.lanewise(&args, |o, a| {
+            let r = self.lanewise_calls(&args, |o, a| {
                 let (f, i) = a.split_at(a.len() - 1);
                 o.texture(t, f, i[0]).to_vec()
             });
@@ -645,7 +676,7 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
         })
     }
     fn cm_convert(&mut self, from: Value, to: Value, rgb: [Value; 3]) -> [Value; 3] {
-        let r = self.lanewise(&[from, to, rgb[0], rgb[1], rgb[2]], |o, a| {
+        let r = self.lanewise_calls(&[from, to, rgb[0], rgb[1], rgb[2]], |o, a| {
             o.call_out::<3>("mxr_cm_convert_f32", a).to_vec()
         });
         [r[0], r[1], r[2]]
@@ -749,11 +780,11 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
         b.ins().select(z, one, s)
     }
     fn rgbtohsv(&mut self, c: [Value; 3]) -> [Value; 3] {
-        let r = self.lanewise(&c, |o, a| o.call_out::<3>("mxr_rgbtohsv_f32", a).to_vec());
+        let r = self.lanewise_calls(&c, |o, a| o.call_out::<3>("mxr_rgbtohsv_f32", a).to_vec());
         [r[0], r[1], r[2]]
     }
     fn hsvtorgb(&mut self, c: [Value; 3]) -> [Value; 3] {
-        let r = self.lanewise(&c, |o, a| o.call_out::<3>("mxr_hsvtorgb_f32", a).to_vec());
+        let r = self.lanewise_calls(&c, |o, a| o.call_out::<3>("mxr_hsvtorgb_f32", a).to_vec());
         [r[0], r[1], r[2]]
     }
     fn min(&mut self, a: Value, b: Value) -> Value {
@@ -1036,6 +1067,37 @@ fn min_max_with(b: &mut FunctionBuilder, x: Value, y: Value, min: bool, sel: Sel
     sel(b, x_nan, y, m)
 }
 
+/// What a batch vector's lanes are, in a loop over the points ([`FunctionCx::lane_loop_begin`]).
+#[derive(Clone, Copy)]
+enum LaneKind {
+    /// f32x4: f32 lanes.
+    F,
+    /// i32x4: i32 lanes.
+    I,
+    /// i32x4 masks: boolean conditions.
+    B,
+}
+
+/// An open loop over the batch function's four points: the point index `k` (a parameter of
+/// the loop block `head`), its byte offset `4k` in a slot of vectors, the block after the
+/// loop, and the context pointer to restore.
+struct LaneLoop {
+    k: Value,
+    lane_off: Value,
+    head: cranelift_codegen::ir::Block,
+    exit: cranelift_codegen::ir::Block,
+    ctx: Value,
+}
+
+/// A frame slot of `n` 16-byte vectors (at least one), 16-byte aligned.
+fn vector_slot(b: &mut FunctionBuilder, n: usize) -> StackSlot {
+    b.create_sized_stack_slot(StackSlotData::new(
+        StackSlotKind::ExplicitSlot,
+        (16 * n.max(1)) as u32,
+        4,
+    ))
+}
+
 /// `c ? x : y`: [`scalar_select`] or [`vselect`].
 type Select = fn(&mut FunctionBuilder, Value, Value, Value) -> Value;
 
@@ -1185,6 +1247,7 @@ fn lower(
         wide,
         batch,
         ctx_ptrs,
+        ctx_array: p[0],
     };
     // Fast mode on vectors: approximated nodes of one function at one depth are lowered
     // together, four lanes per vector ([`FunctionCx::lower_approx_group`]), in an order by
@@ -1641,6 +1704,165 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
         })
     }
 
+    /// Opens a loop over the batch function's four points (see [`LaneLoop`]): stores the
+    /// vectors `args` in a frame slot, and returns the loop with the current point's lanes of
+    /// them (f32, i32, or a boolean condition), loaded in the loop. While the loop is open
+    /// the instructions are scalar and `ctx_ptr` is the current point's context.
+    fn lane_loop_begin(&mut self, args: &[(Value, LaneKind)]) -> (LaneLoop, Vec<Value>) {
+        let ptr = self.module.target_config().pointer_type();
+        let args_slot = vector_slot(&mut self.b, args.len());
+        for (i, (v, _)) in args.iter().enumerate() {
+            self.b
+                .ins()
+                .stack_store(ptr, *v, args_slot, (16 * i) as i32);
+        }
+        let head = self.b.create_block();
+        let k = self.b.append_block_param(head, types::I32);
+        let exit = self.b.create_block();
+        let zero = self.b.ins().iconst(types::I32, 0);
+        self.b.ins().jump(head, &[zero.into()]);
+        self.b.switch_to_block(head);
+        let k_ptr = self.b.ins().uextend(ptr, k);
+        // Lane k of the slot's vectors is 4k bytes in; context pointer k is 8k into the array.
+        let lane_off = self.b.ins().ishl_imm_u(k_ptr, 2);
+        let base = self.b.ins().stack_addr(ptr, args_slot, 0);
+        let at = self.b.ins().iadd(base, lane_off);
+        let flags = MemFlagsData::trusted();
+        let lane: Vec<Value> = args
+            .iter()
+            .enumerate()
+            .map(|(i, (_, kind))| {
+                let off = (16 * i) as i32;
+                match kind {
+                    LaneKind::F => self.b.ins().load(types::F32, flags, at, off),
+                    LaneKind::I => self.b.ins().load(types::I32, flags, at, off),
+                    LaneKind::B => {
+                        let m = self.b.ins().load(types::I32, flags, at, off);
+                        self.b.ins().icmp_imm_u(IntCC::NotEqual, m, 0)
+                    }
+                }
+            })
+            .collect();
+        let ctx_off = self.b.ins().imul_imm_u(k_ptr, ptr.bytes() as i64);
+        let ctx_at = self.b.ins().iadd(self.ctx_array, ctx_off);
+        let ctx = self.b.ins().load(ptr, flags, ctx_at, 0);
+        let lp = LaneLoop {
+            k,
+            lane_off,
+            exit,
+            head,
+            ctx: self.ctx_ptr,
+        };
+        self.batch = false;
+        self.ctx_ptr = ctx;
+        (lp, lane)
+    }
+
+    /// Closes the loop of [`FunctionCx::lane_loop_begin`]: stores the point's scalar
+    /// `results` (f32, i32 or boolean conditions) as lane k of a frame slot, branches back
+    /// for the next point, and after the fourth returns the results as vectors (f32x4,
+    /// i32x4, i32x4 masks).
+    fn lane_loop_end(&mut self, lp: LaneLoop, results: &[Value]) -> Vec<Value> {
+        let ptr = self.module.target_config().pointer_type();
+        let flags = MemFlagsData::trusted();
+        let out_slot = vector_slot(&mut self.b, results.len());
+        let base = self.b.ins().stack_addr(ptr, out_slot, 0);
+        let at = self.b.ins().iadd(base, lp.lane_off);
+        let mut tys = Vec::with_capacity(results.len());
+        for (j, v) in results.iter().enumerate() {
+            let (v, ty) = match self.b.func.dfg.value_type(*v) {
+                types::F32 => (*v, types::F32X4),
+                types::I8 => (self.b.ins().bmask(types::I32, *v), types::I32X4),
+                _ => (*v, types::I32X4),
+            };
+            self.b.ins().store(flags, v, at, (16 * j) as i32);
+            tys.push(ty);
+        }
+        let next = self.b.ins().iadd_imm_u(lp.k, 1);
+        let more = self.b.ins().icmp_imm_u(IntCC::UnsignedLessThan, next, 4);
+        self.b
+            .ins()
+            .brif(more, lp.head, &[next.into()], lp.exit, &[]);
+        self.b.seal_block(lp.head);
+        self.b.switch_to_block(lp.exit);
+        self.b.seal_block(lp.exit);
+        self.batch = true;
+        self.ctx_ptr = lp.ctx;
+        tys.into_iter()
+            .enumerate()
+            .map(|(j, ty)| self.b.ins().stack_load(ptr, ty, out_slot, (16 * j) as i32))
+            .collect()
+    }
+
+    /// [`FunctionCx::per_point`] for code that calls the runtime: in the batch function `f`
+    /// is lowered once, in a loop over the four points ([`FunctionCx::lane_loop_begin`]),
+    /// with the values of `args` as that point's lanes. One call site instead of four: less
+    /// code to compile, and the values live across the calls are saved once.
+    fn per_point_calls(
+        &mut self,
+        args: &[Handle],
+        mut f: impl FnMut(&mut Self) -> Result<Lanes, CodegenError>,
+    ) -> Result<Lanes, CodegenError> {
+        if !self.batch {
+            return f(self);
+        }
+        let saved: Vec<(usize, Lanes)> = args
+            .iter()
+            .map(|a| (a.0 as usize, self.vals[a.0 as usize].clone()))
+            .collect();
+        // The arguments' vectors, flat, and where each value's lanes are among them.
+        let mut flat: Vec<(Value, LaneKind)> = vec![];
+        for (_, v) in &saved {
+            match v {
+                Lanes::F(l) | Lanes::Shader(l) => flat.extend(l.iter().map(|x| (*x, LaneKind::F))),
+                Lanes::I(x) => flat.push((*x, LaneKind::I)),
+                Lanes::B(x) => flat.push((*x, LaneKind::B)),
+                _ => {}
+            }
+        }
+        let (lp, lane) = self.lane_loop_begin(&flat);
+        let mut next = lane.into_iter();
+        let mut take = |n: usize| -> Vec<Value> { next.by_ref().take(n).collect() };
+        for (i, v) in &saved {
+            self.vals[*i] = match v {
+                Lanes::F(l) => Lanes::F(take(l.len())),
+                Lanes::Shader(l) => Lanes::Shader(take(l.len())),
+                Lanes::I(_) => Lanes::I(take(1)[0]),
+                Lanes::B(_) => Lanes::B(take(1)[0]),
+                other => other.clone(),
+            };
+        }
+        let r = f(self);
+        // Close the loop whatever `f` gave, so that the builder is left consistent.
+        let (shape, words): (Option<&Lanes>, Vec<Value>) = match &r {
+            Ok(l @ (Lanes::F(v) | Lanes::Shader(v))) => (Some(l), v.clone()),
+            Ok(l @ (Lanes::I(x) | Lanes::B(x))) => (Some(l), vec![*x]),
+            _ => (None, vec![]),
+        };
+        let shape = shape.map(|l| match l {
+            Lanes::F(_) => 0,
+            Lanes::Shader(_) => 1,
+            Lanes::I(_) => 2,
+            _ => 3,
+        });
+        let vs = self.lane_loop_end(lp, &words);
+        for (i, v) in saved {
+            self.vals[i] = v;
+        }
+        let r = r?;
+        Ok(match shape {
+            Some(0) => Lanes::F(vs),
+            Some(1) => Lanes::Shader(vs),
+            Some(2) => Lanes::I(vs[0]),
+            Some(3) => Lanes::B(vs[0]),
+            _ => {
+                return Err(err(format!(
+                    "batch: a runtime call gave a value of no lanes ({r:?})"
+                )))
+            }
+        })
+    }
+
     /// In the batch function, lowers `f` once per point with the scalar instructions, that
     /// point's lanes of the values of `args` and that point's context, and gathers the
     /// results; otherwise lowers `f`.
@@ -2046,7 +2268,7 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
                 return Ok(v);
             }
             Lowering::Runtime(_) => {
-                self.per_point(args, |fx| fx.runtime_entry(op, ty, args, output, name))?
+                self.per_point_calls(args, |fx| fx.runtime_entry(op, ty, args, output, name))?
             }
             Lowering::Expanded => {
                 return Err(err(format!(
