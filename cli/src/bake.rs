@@ -155,6 +155,7 @@ pub fn channels(ty: &Type) -> Option<usize> {
 /// The channels of an output (`out`: [`channels`] values) from its words in a compiled
 /// material's layout ([`mxjit::codegen::OutputSlot`]); missing words read 0 (a shader with
 /// no value is the zero closure).
+#[inline]
 pub fn to_channels(ty: &Type, words: &[f32], out: &mut [f32]) {
     let w = |i: usize| words.get(i).copied().unwrap_or(0.0);
     let rgba = match ty {
@@ -175,7 +176,11 @@ pub fn to_channels(ty: &Type, words: &[f32], out: &mut [f32]) {
             return;
         }
     };
-    out.copy_from_slice(&rgba);
+    // Element by element: `copy_from_slice` of a run-time length is a `memcpy` call.
+    debug_assert_eq!(out.len(), 4, "{ty:?} has 4 channels");
+    for (o, x) in out.iter_mut().zip(rgba) {
+        *o = x;
+    }
 }
 
 /// The pixels of output `slot` of a compiled material at `width` x `height` ([`channels`]
@@ -193,6 +198,7 @@ pub fn bake_compiled(
 ) -> Vec<f32> {
     let s = &cm.outputs()[slot];
     let nch = channels(&s.ty).unwrap_or(4);
+    let reads = cm.context_reads();
     let mut pixels = vec![0.0f32; width * height * nch];
     pixels
         .par_chunks_mut(width * nch)
@@ -210,9 +216,8 @@ pub fn bake_compiled(
                 for start in (0..width).step_by(RUN) {
                     let end = (start + RUN).min(width);
                     let ctxs = &mut ctxs[..end - start];
-                    for (k, c) in ctxs.iter_mut().enumerate() {
-                        c.set_bake_pixel(start + k, row, width, height, quad);
-                    }
+                    // Only the fields the material reads change from pixel to pixel.
+                    ShadingContext::set_bake_run(ctxs, start, row, width, height, quad, &reads);
                     cm.eval_batch(ctxs, &mut buf[..(end - start) * lanes]);
                     for (i, px) in line[start * nch..end * nch]
                         .chunks_exact_mut(nch)

@@ -1,5 +1,7 @@
 //! The host's description of one shading point.
 
+use core::mem::offset_of;
+
 /// How many texture-coordinate sets a [`ShadingContext`] carries.
 pub const MAX_TEXCOORDS: usize = 4;
 /// How many geometric-color sets a [`ShadingContext`] carries.
@@ -82,6 +84,82 @@ pub struct ShadingContext {
     pub position_derivs: [[f32; 3]; 4],
     /// Named geometric properties.
     pub geomprops: Vec<GeomProp>,
+}
+
+/// The words of a [`ShadingContext`]'s fixed part (everything but `geomprops`).
+const CONTEXT_WORDS: usize = offset_of!(ShadingContext, geomprops) / 4;
+const _: () = assert!(
+    CONTEXT_WORDS <= 128,
+    "ContextReads keeps a bit per word in a u128"
+);
+
+/// Which parts of a [`ShadingContext`] a compiled material reads: a bit per f32 word of the
+/// fixed part, and whether it looks up named properties (`geomprops`). A host that fills
+/// contexts for one material (a bake, a batch of hits) need only set these; a field outside
+/// them never changes a result.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct ContextReads {
+    words: u128,
+    /// The material reads named properties (`geompropvalue`).
+    pub geomprops: bool,
+}
+
+impl ContextReads {
+    /// Every field.
+    pub const ALL: ContextReads = ContextReads {
+        words: if CONTEXT_WORDS == 128 {
+            u128::MAX
+        } else {
+            (1u128 << CONTEXT_WORDS) - 1
+        },
+        geomprops: true,
+    };
+
+    /// The `n` words of a field at byte offset `offset` (as `offset_of!` gives it).
+    pub const fn field(offset: usize, n: usize) -> ContextReads {
+        let first = offset / 4;
+        let mask = if n >= 128 {
+            u128::MAX
+        } else {
+            (1u128 << n) - 1
+        };
+        ContextReads {
+            words: mask << first,
+            geomprops: false,
+        }
+    }
+
+    /// Adds the f32 word at byte offset `offset` of the fixed part.
+    pub fn insert(&mut self, offset: usize) {
+        assert!(
+            offset / 4 < CONTEXT_WORDS,
+            "offset {offset} is past the context's fields"
+        );
+        self.words |= 1u128 << (offset / 4);
+    }
+
+    /// Both sets' parts.
+    pub fn union(self, other: ContextReads) -> ContextReads {
+        ContextReads {
+            words: self.words | other.words,
+            geomprops: self.geomprops || other.geomprops,
+        }
+    }
+
+    /// Whether any part of `other` is in this set.
+    pub fn any(&self, other: ContextReads) -> bool {
+        self.words & other.words != 0 || (self.geomprops && other.geomprops)
+    }
+
+    /// Whether the word at byte offset `offset` is in this set.
+    pub fn reads(&self, offset: usize) -> bool {
+        offset / 4 < CONTEXT_WORDS && self.words >> (offset / 4) & 1 == 1
+    }
+
+    /// How many words of the fixed part are in this set.
+    pub fn words(&self) -> u32 {
+        self.words.count_ones()
+    }
 }
 
 impl Default for ShadingContext {
@@ -231,25 +309,105 @@ impl ShadingContext {
         height: usize,
         quad: bool,
     ) {
+        self.set_bake_pixel_read(col, row, width, height, quad, &ContextReads::ALL);
+    }
+
+    /// [`ShadingContext::set_bake_pixel`] of only the fields in `reads` (a compiled
+    /// material's `context_reads`): those get exactly the values `set_bake_pixel` gives them,
+    /// the others are left as they are.
+    pub fn set_bake_pixel_read(
+        &mut self,
+        col: usize,
+        row: usize,
+        width: usize,
+        height: usize,
+        quad: bool,
+        reads: &ContextReads,
+    ) {
+        Self::set_bake_run(
+            core::slice::from_mut(self),
+            col,
+            row,
+            width,
+            height,
+            quad,
+            reads,
+        );
+    }
+
+    /// [`ShadingContext::set_bake_pixel_read`] of a run of pixels of one row: `ctxs[k]` is
+    /// pixel (`col + k`, `row`). What depends on the row alone is computed once, and only
+    /// the fields in `reads` are written: what a bake pays per pixel.
+    pub fn set_bake_run(
+        ctxs: &mut [ShadingContext],
+        col: usize,
+        row: usize,
+        width: usize,
+        height: usize,
+        quad: bool,
+        reads: &ContextReads,
+    ) {
         let (w, h) = (width.max(1) as f32, height.max(1) as f32);
-        let u = (col as f32 + 0.5) / w;
         let v = 1.0 - (row as f32 + 0.5) / h;
-        let p = [2.0 * u - 1.0, 2.0 * v - 1.0, 0.0];
-        self.position_object = p;
-        self.position_world = p;
-        self.texcoord = [[u, v, 0.0]; MAX_TEXCOORDS];
-        self.footprint = [1.0 / w, 0.0, 0.0, -1.0 / h];
-        let (dx, dy) = ([2.0 / w, 0.0, 0.0], [0.0, -2.0 / h, 0.0]);
-        self.position_derivs = [dx, dy, dx, dy];
-        if quad {
-            let sx = if col % 2 == 1 { -1.0 } else { 1.0 };
-            let sy = if row % 2 == 1 { -1.0 } else { 1.0 };
-            let f = self.footprint;
-            self.footprint = [f[0] * sx, f[1] * sx, f[2] * sy, f[3] * sy];
-            for (i, d) in self.position_derivs.iter_mut().enumerate() {
-                let s = if i % 2 == 0 { sx } else { sy };
-                *d = d.map(|x| x * s);
+        let at = ContextReads::field;
+        let pos_object = reads.any(at(offset_of!(ShadingContext, position_object), 3));
+        let pos_world = reads.any(at(offset_of!(ShadingContext, position_world), 3));
+        let sets: [bool; MAX_TEXCOORDS] = core::array::from_fn(|i| {
+            reads.any(at(offset_of!(ShadingContext, texcoord) + 12 * i, 3))
+        });
+        let footprint = reads.any(at(offset_of!(ShadingContext, footprint), 4));
+        let derivs = reads.any(at(offset_of!(ShadingContext, position_derivs), 12));
+        // The quad's partner is the pixel to the left (above) for odd columns (rows).
+        let sy = if quad && row % 2 == 1 { -1.0 } else { 1.0 };
+        let dy = [0.0, -2.0 / h, 0.0].map(|x| x * sy);
+        for (k, c) in ctxs.iter_mut().enumerate() {
+            let col = col + k;
+            let u = (col as f32 + 0.5) / w;
+            let p = [2.0 * u - 1.0, 2.0 * v - 1.0, 0.0];
+            if pos_object {
+                c.position_object = p;
             }
+            if pos_world {
+                c.position_world = p;
+            }
+            for (t, &set) in c.texcoord.iter_mut().zip(&sets) {
+                if set {
+                    *t = [u, v, 0.0];
+                }
+            }
+            let sx = if quad && col % 2 == 1 { -1.0 } else { 1.0 };
+            if footprint {
+                c.footprint = [1.0 / w * sx, 0.0 * sx, 0.0 * sy, -1.0 / h * sy];
+            }
+            if derivs {
+                let dx = [2.0 / w, 0.0, 0.0].map(|x| x * sx);
+                c.position_derivs = [dx, dy, dx, dy];
+            }
+        }
+    }
+
+    /// Sets every word of the fixed part that `reads` leaves out to `x`, and removes the
+    /// named properties when `reads` has none: a context on which the material that reads
+    /// `reads` gives the same results as on `self` (what tests check).
+    pub fn set_unread(&mut self, reads: &ContextReads, x: f32) {
+        // SAFETY: the fixed part of this #[repr(C)] struct is CONTEXT_WORDS f32 words from
+        // its start: every field before `geomprops` is an f32 or an array of them (align 4,
+        // so no padding between them), and the last, `position_derivs`, ends where
+        // `geomprops` starts (no padding after it either; checked here).
+        const _: () = assert!(
+            offset_of!(ShadingContext, position_derivs) + core::mem::size_of::<[[f32; 3]; 4]>()
+                == 4 * CONTEXT_WORDS
+        );
+        let words = unsafe {
+            core::slice::from_raw_parts_mut(self as *mut ShadingContext as *mut f32, CONTEXT_WORDS)
+        };
+        for (k, w) in words.iter_mut().enumerate() {
+            if !reads.reads(4 * k) {
+                *w = x;
+            }
+        }
+        if !reads.geomprops {
+            self.geomprops.clear();
         }
     }
 

@@ -15,6 +15,7 @@ use crate::ir::{Expr, Geom, Graph, Handle, Space};
 use crate::ops::Op;
 use crate::texture::Bindings;
 use crate::types::{Type, Value as MxValue};
+use mxjit_runtime::ContextReads;
 
 /// How one value is laid out in words (parameters, results): a float-based value is its
 /// lanes as f32 bits; an integer its i32 bits; a boolean 0 or 1; a shader its color then
@@ -181,6 +182,8 @@ struct FunctionCx<'a, 'b> {
     ctx_ptrs: Vec<Value>,
     /// The batch function's array of the four context pointers (its first argument).
     ctx_array: Value,
+    /// The context words and properties the code reads.
+    reads: ContextReads,
 }
 
 /// [`mxjit_runtime::approx::Ops`] as CLIF instructions: the fast-math approximations
@@ -622,7 +625,7 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
             crate::sem::CtxMatrix::WorldToObject => self.cx.layout.world_to_object,
         };
         let ctx = self.cx.ctx_ptr;
-        core::array::from_fn(|k| self.cx.load_f32(ctx, off + 4 * k))
+        core::array::from_fn(|k| self.cx.ctx_load(ctx, off + 4 * k))
     }
     fn texture(&mut self, t: crate::sem::Tex, floats: &[Value], int: Value) -> [Value; 4] {
         use crate::sem::Tex;
@@ -654,7 +657,7 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
         let out = cx.b.ins().stack_addr(ptr, cx.out_slot, 0);
         let r = match t {
             Tex::Image => {
-                let frame = cx.load_f32(cx.ctx_ptr, cx.layout.frame);
+                let frame = cx.ctx_load(cx.ctx_ptr, cx.layout.frame);
                 cx.lib_call("mxr_image_f32", &[tex, frame, int, args, out])
             }
             Tex::HexTiledImage => cx.lib_call("mxr_hextiledimage_f32", &[tex, args, out]),
@@ -708,7 +711,7 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
             C::Time => (l.time, 1),
         };
         let ctx = self.cx.ctx_ptr;
-        (0..n).map(|k| self.cx.load_f32(ctx, off + 4 * k)).collect()
+        (0..n).map(|k| self.cx.ctx_load(ctx, off + 4 * k)).collect()
     }
     fn geomprop(&mut self, name: &str, ty: &Type) -> Option<(Value, crate::sem::Val<Self>)> {
         use crate::sem::Val;
@@ -954,6 +957,8 @@ pub(super) struct Code {
     pub(super) sites: Sites,
     /// How each op node was lowered, in node order.
     pub(super) lowered: Vec<(Op, crate::registry::Lowering)>,
+    /// The context words and properties the functions read.
+    pub(super) reads: ContextReads,
 }
 
 impl Drop for Code {
@@ -1166,6 +1171,8 @@ struct Lowered {
     ctx: cranelift_codegen::Context,
     lowered: Vec<(Op, crate::registry::Lowering)>,
     imports: Vec<(cranelift_codegen::ir::FuncRef, &'static str)>,
+    /// The context words and properties the function reads.
+    reads: ContextReads,
 }
 
 /// Lowers `graph` into the CLIF of `extern "C" fn(ctx: *const ShadingContext, params: *const
@@ -1248,6 +1255,7 @@ fn lower(
         batch,
         ctx_ptrs,
         ctx_array: p[0],
+        reads: ContextReads::default(),
     };
     // Fast mode on vectors: approximated nodes of one function at one depth are lowered
     // together, four lanes per vector ([`FunctionCx::lower_approx_group`]), in an order by
@@ -1310,10 +1318,12 @@ fn lower(
     let imports = fx.imports.iter().map(|(n, f)| (*f, *n)).collect();
     fx.b.finalize(frontend);
     let lowered = std::mem::take(&mut fx.lowered);
+    let reads = fx.reads;
     Ok(Lowered {
         ctx,
         lowered,
         imports,
+        reads,
     })
 }
 
@@ -1335,7 +1345,10 @@ pub(super) fn compile(
                   batch: bool|
      -> Result<_, CodegenError> {
         let Lowered {
-            mut ctx, lowered, ..
+            mut ctx,
+            lowered,
+            reads,
+            ..
         } = lower(
             module,
             graph,
@@ -1354,13 +1367,15 @@ pub(super) fn compile(
             .define_function(id, &mut ctx)
             .map_err(|e| err(format!("{e:?}")))?;
         module.clear_context(&mut ctx);
-        Ok((id, lowered))
+        Ok((id, lowered, reads))
     };
-    let (id, lowered) = define(&mut module, &mut sites, "mxjit_graph", false)?;
+    let (id, lowered, mut reads) = define(&mut module, &mut sites, "mxjit_graph", false)?;
     // The batch function needs the vector rounding and FMA instructions (`wide_ops`); on
     // the baseline ISA batches run the scalar function per point.
     let batch = if wide_ops(module.isa()) {
-        Some(define(&mut module, &mut sites, "mxjit_graph4", true)?.0)
+        let (id4, _, reads4) = define(&mut module, &mut sites, "mxjit_graph4", true)?;
+        reads = reads.union(reads4);
+        Some(id4)
     } else {
         None
     };
@@ -1375,6 +1390,7 @@ pub(super) fn compile(
         entry4,
         sites,
         lowered,
+        reads,
     })
 }
 
@@ -1534,6 +1550,13 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
         self.b
             .ins()
             .load(types::F32, MemFlagsData::trusted(), base, offset as i32)
+    }
+
+    /// The context word at byte `offset` of `ctx` (a shading context), recorded in
+    /// [`FunctionCx::reads`]: every read of a context field goes through here.
+    fn ctx_load(&mut self, ctx: Value, offset: usize) -> Value {
+        self.reads.insert(offset);
+        self.load_f32(ctx, offset)
     }
 
     fn arg(&self, h: Handle) -> &Lanes {
@@ -2071,7 +2094,7 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
                 let off = l.footprint + (*a as usize & 1) * 8;
                 let ctx = self.ctx_ptr;
                 let mut lanes: Vec<Value> =
-                    (0..2).map(|k| self.load_f32(ctx, off + k * 4)).collect();
+                    (0..2).map(|k| self.ctx_load(ctx, off + k * 4)).collect();
                 if ty.lanes() == Some(3) {
                     lanes.push(self.f32const(0.0));
                 }
@@ -2095,7 +2118,7 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
                     if out_of_range {
                         self.f32const(0.0)
                     } else {
-                        self.load_f32(ctx, off + k * 4)
+                        self.ctx_load(ctx, off + k * 4)
                     }
                 })
                 .collect(),
@@ -2126,6 +2149,7 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
         let lanes_v = self.b.ins().iconst(types::I32, lanes as i64);
         let out = self.b.ins().stack_addr(ptr, self.out_slot, 0);
         let ctx = self.ctx_ptr;
+        self.reads.geomprops = true;
         let found = self.lib_call("mxr_geomprop", &[ctx, name_ptr, len, kind_v, lanes_v, out])?[0];
         let found = self.b.ins().icmp_imm_u(IntCC::NotEqual, found, 0);
         let word = |fx: &mut Self| fx.b.ins().load(types::I32, MemFlagsData::trusted(), out, 0);

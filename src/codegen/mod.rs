@@ -296,6 +296,13 @@ impl CompiledMaterial {
         }
     }
 
+    /// The parts of a [`ShadingContext`] the material reads (recorded as its code was
+    /// generated): a host that fills contexts for this material need only set these, and a
+    /// field outside them never changes a result.
+    pub fn context_reads(&self) -> mxjit_runtime::ContextReads {
+        self.code.reads
+    }
+
     /// Whether the material has the batch function (four points per call) that
     /// [`CompiledMaterial::eval_batch`] uses.
     pub fn has_batch_function(&self) -> bool {

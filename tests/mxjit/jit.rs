@@ -261,6 +261,70 @@ fn batches_give_every_point_the_scalar_bits() {
     );
 }
 
+/// `CompiledMaterial::context_reads` holds every context word and the named properties the
+/// code reads: on every probe (both opt levels), setting every other word to NaN or to 7
+/// (and dropping the named properties when it says none are read) changes no bit of any
+/// point, in the scalar and the batch function.
+#[test]
+fn context_reads_hold_every_field_a_material_reads() {
+    let files = crate::common::probe_documents();
+    let (mut checked, mut words, mut mismatches) = (0, 0u64, vec![]);
+    for f in &files {
+        let g = unfolded(f);
+        for opt in [OptLevel::Speed, OptLevel::Fast] {
+            let cm = CompiledMaterial::compile(&g, opt)
+                .unwrap_or_else(|e| panic!("{}: {e}", f.display()));
+            let reads = cm.context_reads();
+            words += reads.words() as u64;
+            let lanes = cm.lanes();
+            let ctxs: Vec<ShadingContext> = batch_contexts(9, 4)
+                .into_iter()
+                .map(|mut c| {
+                    c.geomprops = crate::jit_extreme::geomprops(0.25);
+                    c
+                })
+                .collect();
+            let mut want = vec![0f32; ctxs.len() * lanes];
+            cm.eval_batch(&ctxs, &mut want);
+            for poison in [f32::NAN, 7.0] {
+                let poisoned: Vec<ShadingContext> = ctxs
+                    .iter()
+                    .map(|c| {
+                        let mut c = c.clone();
+                        c.set_unread(&reads, poison);
+                        c
+                    })
+                    .collect();
+                let mut got = vec![0f32; ctxs.len() * lanes];
+                cm.eval_batch(&poisoned, &mut got);
+                let mut one = vec![0f32; lanes];
+                for (i, c) in poisoned.iter().enumerate() {
+                    cm.eval_into(c, &mut one);
+                    let w = &want[i * lanes..(i + 1) * lanes];
+                    let b = &got[i * lanes..(i + 1) * lanes];
+                    let ok = |x: &[f32]| x.iter().zip(w).all(|(a, b)| same(*a, *b));
+                    if !ok(&one) || !ok(b) {
+                        mismatches.push(format!(
+                            "{} ({opt:?}), unread = {poison}, point {i}: {w:?}, scalar {one:?}, batch {b:?}",
+                            f.display()
+                        ));
+                    }
+                }
+            }
+            checked += 1;
+        }
+    }
+    println!(
+        "context reads: {checked} compiled probes, {words} context words read in all, {} mismatching points",
+        mismatches.len()
+    );
+    assert!(
+        mismatches.is_empty(),
+        "{}",
+        mismatches[..mismatches.len().min(20)].join("\n")
+    );
+}
+
 /// `min`, `max` and `clamp` with one operand a folded constant (the single `minss`/`maxss`
 /// lowering for nonzero constant numbers, the NaN-tested one otherwise) and with both
 /// operands read from the context, at every pair of special values: the scalar function,

@@ -83,7 +83,7 @@ fn extreme_context(x: f32) -> ShadingContext {
 }
 
 /// Named properties `gp_<type>` of value `x` for the synthesized `geompropvalue` probes.
-fn geomprops(x: f32) -> Vec<GeomProp> {
+pub(crate) fn geomprops(x: f32) -> Vec<GeomProp> {
     let mut v = vec![
         ("integer", GeomPropValue::Integer(x as i32)),
         ("boolean", GeomPropValue::Boolean(x != 0.0)),

@@ -1,7 +1,9 @@
 //! Determinism (issue 10, part 3): every probe document baked by the JIT gives the same
 //! bits, NaN payloads included, with the host's full ISA (SSE4.1, AVX, FMA where the CPU has
 //! them) and with the baseline x86-64 ISA (SSE2 only), each on 1 and on 2 threads. A render
-//! farm of mixed CPUs and thread counts makes no seams.
+//! farm of mixed CPUs and thread counts makes no seams. The interpreter (f32), which builds
+//! every pixel's whole context, bakes the same bits too: the JIT's bake sets only the context
+//! fields the material reads (`CompiledMaterial::context_reads`).
 //!
 //! (tests/mxjit/jit_fast.rs checks the host and baseline ISAs at extreme shading points too, and
 //! cli/tests/cli/concurrency.rs compiles from two threads at once.)
@@ -12,17 +14,18 @@ use mxjit::codegen::Isa;
 use mxjit::front::load_file;
 use mxjit::library::Library;
 use mxjit::texture::{StoreOptions, TextureStore};
-use mxjit_cli::bake::{bake, BakeOptions};
+use mxjit_cli::bake::{bake, BakeOptions, Engine};
 
 #[test]
 fn every_probe_bakes_the_same_bits_on_both_isas_and_thread_counts() {
     let files = crate::common::probe_documents();
     assert!(files.len() > 600, "{} probes", files.len());
     let configs = [
-        (Isa::Host, 1),
-        (Isa::Host, 2),
-        (Isa::Baseline, 1),
-        (Isa::Baseline, 2),
+        (Isa::Host, 1, Engine::Jit),
+        (Isa::Host, 2, Engine::Jit),
+        (Isa::Baseline, 1, Engine::Jit),
+        (Isa::Baseline, 2, Engine::Jit),
+        (Isa::Host, 1, Engine::Interp),
     ];
     let (mut outputs, mut words) = (0usize, 0usize);
     for f in &files {
@@ -38,12 +41,13 @@ fn every_probe_bakes_the_same_bits_on_both_isas_and_thread_counts() {
         });
         let runs: Vec<_> = configs
             .iter()
-            .map(|&(isa, threads)| {
+            .map(|&(isa, threads, engine)| {
                 let opts = BakeOptions {
                     width: 12,
                     height: 12,
                     threads,
                     isa,
+                    engine,
                     ..Default::default()
                 };
                 bake(&doc, &lib, &paths, &opts, &store, &|_| {}).outputs
