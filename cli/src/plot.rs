@@ -19,6 +19,7 @@ fn color(m: Mode) -> RGBColor {
         Mode::JitFast => RGBColor(214, 39, 40),
         Mode::JitBatch => RGBColor(23, 190, 207),
         Mode::JitFastBatch => RGBColor(227, 119, 194),
+        Mode::JitSoa => RGBColor(140, 86, 75),
         Mode::JitTrilinear => RGBColor(188, 189, 34),
         Mode::Rust => RGBColor(148, 103, 189),
     }

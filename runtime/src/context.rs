@@ -390,18 +390,7 @@ impl ShadingContext {
     /// named properties when `reads` has none: a context on which the material that reads
     /// `reads` gives the same results as on `self` (what tests check).
     pub fn set_unread(&mut self, reads: &ContextReads, x: f32) {
-        // SAFETY: the fixed part of this #[repr(C)] struct is CONTEXT_WORDS f32 words from
-        // its start: every field before `geomprops` is an f32 or an array of them (align 4,
-        // so no padding between them), and the last, `position_derivs`, ends where
-        // `geomprops` starts (no padding after it either; checked here).
-        const _: () = assert!(
-            offset_of!(ShadingContext, position_derivs) + core::mem::size_of::<[[f32; 3]; 4]>()
-                == 4 * CONTEXT_WORDS
-        );
-        let words = unsafe {
-            core::slice::from_raw_parts_mut(self as *mut ShadingContext as *mut f32, CONTEXT_WORDS)
-        };
-        for (k, w) in words.iter_mut().enumerate() {
+        for (k, w) in self.words_mut().iter_mut().enumerate() {
             if !reads.reads(4 * k) {
                 *w = x;
             }
@@ -409,6 +398,33 @@ impl ShadingContext {
         if !reads.geomprops {
             self.geomprops.clear();
         }
+    }
+
+    /// Component `component` of `field`, or `None` where there is none (a set index past
+    /// the arrays, a component past the field's words).
+    pub fn get(&self, field: Field, component: usize) -> Option<f32> {
+        let at = field.offset()?;
+        (component < field.words()).then(|| self.words()[at / 4 + component])
+    }
+
+    /// The fixed part as its f32 words, in memory order (word `k` is at byte `4k`).
+    fn words(&self) -> &[f32; CONTEXT_WORDS] {
+        // SAFETY: as in `words_mut`, of a shared borrow.
+        unsafe { &*(self as *const ShadingContext as *const [f32; CONTEXT_WORDS]) }
+    }
+
+    /// The fixed part as its f32 words, in memory order (word `k` is at byte `4k`).
+    fn words_mut(&mut self) -> &mut [f32; CONTEXT_WORDS] {
+        // The last fixed field, `position_derivs`, ends where `geomprops` starts.
+        const _: () = assert!(
+            offset_of!(ShadingContext, position_derivs) + core::mem::size_of::<[[f32; 3]; 4]>()
+                == 4 * CONTEXT_WORDS
+        );
+        // SAFETY: the fixed part of this #[repr(C)] struct is CONTEXT_WORDS f32 words from
+        // its start: every field before `geomprops` is an f32 or an array of them (align 4,
+        // so no padding between them), the first is at offset 0, and the last ends at word
+        // CONTEXT_WORDS (checked above). The borrow of `self` covers them.
+        unsafe { &mut *(self as *mut ShadingContext as *mut [f32; CONTEXT_WORDS]) }
     }
 
     /// The named property `name`, if the host set it.
@@ -436,5 +452,212 @@ impl ShadingContext {
             _ => return None,
         }
         Some(w)
+    }
+}
+
+/// A field of a [`ShadingContext`]'s fixed part, for addressing it by name: where it is and
+/// how many f32 words it has (a host that keeps its shading points as arrays, see
+/// [`SoaPoints`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Field {
+    /// `position_object` (3 words).
+    PositionObject,
+    /// `position_world` (3).
+    PositionWorld,
+    /// `normal_object` (3).
+    NormalObject,
+    /// `normal_world` (3).
+    NormalWorld,
+    /// `tangent_object` (3).
+    TangentObject,
+    /// `tangent_world` (3).
+    TangentWorld,
+    /// `bitangent_object` (3).
+    BitangentObject,
+    /// `bitangent_world` (3).
+    BitangentWorld,
+    /// `texcoord[i]`, i < [`MAX_TEXCOORDS`] (3).
+    Texcoord(usize),
+    /// `geomcolor[i]`, i < [`MAX_GEOMCOLORS`] (4).
+    GeomColor(usize),
+    /// `frame` (1).
+    Frame,
+    /// `time` (1).
+    Time,
+    /// `object_to_world` (16, row-major).
+    ObjectToWorld,
+    /// `world_to_object` (16).
+    WorldToObject,
+    /// `footprint` (4).
+    Footprint,
+    /// `position_derivs` (12: dP/dx, dP/dy in object space, then in world space).
+    PositionDerivs,
+}
+
+impl Field {
+    /// Every field, in memory order.
+    pub fn all() -> impl Iterator<Item = Field> {
+        use Field::*;
+        let fixed = [
+            PositionObject,
+            PositionWorld,
+            NormalObject,
+            NormalWorld,
+            TangentObject,
+            TangentWorld,
+            BitangentObject,
+            BitangentWorld,
+        ];
+        fixed
+            .into_iter()
+            .chain((0..MAX_TEXCOORDS).map(Texcoord))
+            .chain((0..MAX_GEOMCOLORS).map(GeomColor))
+            .chain([
+                Frame,
+                Time,
+                ObjectToWorld,
+                WorldToObject,
+                Footprint,
+                PositionDerivs,
+            ])
+    }
+
+    /// Its byte offset in a [`ShadingContext`], or `None` for a set index past the arrays.
+    pub fn offset(self) -> Option<usize> {
+        use Field::*;
+        Some(match self {
+            PositionObject => offset_of!(ShadingContext, position_object),
+            PositionWorld => offset_of!(ShadingContext, position_world),
+            NormalObject => offset_of!(ShadingContext, normal_object),
+            NormalWorld => offset_of!(ShadingContext, normal_world),
+            TangentObject => offset_of!(ShadingContext, tangent_object),
+            TangentWorld => offset_of!(ShadingContext, tangent_world),
+            BitangentObject => offset_of!(ShadingContext, bitangent_object),
+            BitangentWorld => offset_of!(ShadingContext, bitangent_world),
+            Texcoord(i) if i < MAX_TEXCOORDS => offset_of!(ShadingContext, texcoord) + 12 * i,
+            GeomColor(i) if i < MAX_GEOMCOLORS => offset_of!(ShadingContext, geomcolor) + 16 * i,
+            Texcoord(_) | GeomColor(_) => return None,
+            Frame => offset_of!(ShadingContext, frame),
+            Time => offset_of!(ShadingContext, time),
+            ObjectToWorld => offset_of!(ShadingContext, object_to_world),
+            WorldToObject => offset_of!(ShadingContext, world_to_object),
+            Footprint => offset_of!(ShadingContext, footprint),
+            PositionDerivs => offset_of!(ShadingContext, position_derivs),
+        })
+    }
+
+    /// Its number of f32 words.
+    pub fn words(self) -> usize {
+        use Field::*;
+        match self {
+            Frame | Time => 1,
+            GeomColor(_) | Footprint => 4,
+            ObjectToWorld | WorldToObject => 16,
+            PositionDerivs => 12,
+            _ => 3,
+        }
+    }
+}
+
+impl ContextReads {
+    /// The fields and components (word index within the field) in this set, in memory
+    /// order: the arrays a host must give a [`SoaPoints`] for the material that reads it.
+    pub fn fields(&self) -> impl Iterator<Item = (Field, usize)> + '_ {
+        Field::all().flat_map(move |f| {
+            let at = f.offset().unwrap_or(usize::MAX);
+            (0..f.words()).filter_map(move |c| self.reads(at + 4 * c).then_some((f, c)))
+        })
+    }
+}
+
+/// Shading points kept as a structure of arrays: for some words of the context's fixed part
+/// (a [`Field`]'s component), an array of one value per point; every other word, and the
+/// named properties, are those of the `base` context, shared by all points. What a host that
+/// keeps its hits as arrays hands a compiled material's `eval_soa`; it need only give the
+/// words the material reads (its `context_reads`, [`ContextReads::fields`]).
+#[derive(Clone, Debug)]
+pub struct SoaPoints<'a> {
+    len: usize,
+    /// The context of every word not given as an array.
+    pub base: ShadingContext,
+    /// (word index, values) of the words given as arrays, in the order given.
+    arrays: Vec<(usize, &'a [f32])>,
+}
+
+impl<'a> SoaPoints<'a> {
+    /// `len` points whose every word is `base`'s until set.
+    pub fn new(len: usize, base: ShadingContext) -> SoaPoints<'a> {
+        SoaPoints {
+            len,
+            base,
+            arrays: vec![],
+        }
+    }
+
+    /// The number of points.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Whether there are no points.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Component `component` of `field` takes `values[i]` at point `i` (replacing an
+    /// earlier array for it).
+    ///
+    /// # Panics
+    /// If `values` does not have one value per point, or the field or component does not
+    /// exist (a set index past the arrays, a component past the field's words).
+    pub fn set(&mut self, field: Field, component: usize, values: &'a [f32]) -> &mut Self {
+        assert_eq!(values.len(), self.len, "{field:?}: one value per point");
+        let at = field
+            .offset()
+            .expect("no such texture-coordinate or color set");
+        assert!(
+            component < field.words(),
+            "{field:?} has {} words",
+            field.words()
+        );
+        let word = at / 4 + component;
+        self.arrays.retain(|(w, _)| *w != word);
+        self.arrays.push((word, values));
+        self
+    }
+
+    /// Writes point `i`'s words that are in `reads` and given as arrays into `ctx`; the
+    /// others are left as they are. On a clone of `base` that only this function has
+    /// changed since, that gives point `i`'s context in every word of `reads`.
+    pub fn write_point(&self, i: usize, reads: &ContextReads, ctx: &mut ShadingContext) {
+        let words = ctx.words_mut();
+        for &(w, values) in &self.arrays {
+            if reads.reads(4 * w) {
+                words[w] = values[i];
+            }
+        }
+    }
+
+    /// These points with only the arrays of words in `reads` (the others then read as
+    /// `base`'s, which does not change what a material that reads only `reads` gives):
+    /// [`SoaPoints::write_point`] then need not test each word.
+    pub fn only(&self, reads: &ContextReads) -> SoaPoints<'a> {
+        SoaPoints {
+            len: self.len,
+            base: self.base.clone(),
+            arrays: self
+                .arrays
+                .iter()
+                .filter(|(w, _)| reads.reads(4 * w))
+                .copied()
+                .collect(),
+        }
+    }
+
+    /// Point `i`'s whole context (allocates; [`SoaPoints::write_point`] does not).
+    pub fn point(&self, i: usize) -> ShadingContext {
+        let mut c = self.base.clone();
+        self.write_point(i, &ContextReads::ALL, &mut c);
+        c
     }
 }

@@ -57,5 +57,5 @@ pub mod real;
 pub mod texture;
 
 pub use abi::{lookup, AbiType, Symbol, SYMBOLS};
-pub use context::{ContextReads, ShadingContext};
+pub use context::{ContextReads, Field, ShadingContext, SoaPoints};
 pub use real::Real;

@@ -296,6 +296,39 @@ impl CompiledMaterial {
         }
     }
 
+    /// Evaluates at every point of `points`, a structure of arrays, into `out` as one too:
+    /// lane `l` of point `i` goes to `out[l * points.len() + i]`. Point `i` is
+    /// `points.point(i)`, and gets its bits from [`CompiledMaterial::eval_batch`]: four
+    /// points' contexts are filled, in four reused contexts, with only the words the
+    /// material reads ([`CompiledMaterial::context_reads`]). Allocates once per call: the
+    /// four contexts (clones of `points.base`), the list of arrays read, a group's results.
+    ///
+    /// # Panics
+    /// If `out` is shorter than `points.len() * lanes()`.
+    pub fn eval_soa(&self, points: &mxjit_runtime::SoaPoints, out: &mut [f32]) {
+        let n = points.len();
+        assert!(out.len() >= n * self.lanes, "result buffer too short");
+        let all = mxjit_runtime::ContextReads::ALL;
+        let points = points.only(&self.code.reads);
+        let mut ctxs: [ShadingContext; 4] = core::array::from_fn(|_| points.base.clone());
+        let mut words = vec![0f32; 4 * self.lanes];
+        for start in (0..n).step_by(4) {
+            let m = (n - start).min(4);
+            for (k, c) in ctxs[..m].iter_mut().enumerate() {
+                points.write_point(start + k, &all, c);
+            }
+            self.eval_batch(&ctxs[..m], &mut words[..m * self.lanes]);
+            for (k, w) in words[..m * self.lanes]
+                .chunks_exact(self.lanes.max(1))
+                .enumerate()
+            {
+                for (l, x) in w.iter().enumerate() {
+                    out[l * n + start + k] = *x;
+                }
+            }
+        }
+    }
+
     /// The parts of a [`ShadingContext`] the material reads (recorded as its code was
     /// generated): a host that fills contexts for this material need only set these, and a
     /// field outside them never changes a result.

@@ -325,6 +325,71 @@ fn context_reads_hold_every_field_a_material_reads() {
     );
 }
 
+/// `eval_soa` gives every point of a structure of arrays the bits `eval_batch` gives its
+/// context, on every probe at both opt levels and several lengths, whether the arrays hold
+/// every word of the contexts or only those the material reads (the rest from the base).
+#[test]
+fn soa_points_get_the_batch_bits() {
+    use mxjit_runtime::{Field, SoaPoints};
+    let files = crate::common::probe_documents();
+    let mut mismatches = vec![];
+    for f in &files {
+        let g = unfolded(f);
+        for opt in [OptLevel::Speed, OptLevel::Fast] {
+            let cm = CompiledMaterial::compile(&g, opt)
+                .unwrap_or_else(|e| panic!("{}: {e}", f.display()));
+            let reads = cm.context_reads();
+            let lanes = cm.lanes();
+            for (n, seed) in [(1, 3), (4, 8), (7, 1), (17, 6)] {
+                let ctxs: Vec<ShadingContext> = batch_contexts(n, seed)
+                    .into_iter()
+                    .map(|mut c| {
+                        c.geomprops = crate::jit_extreme::geomprops(0.5);
+                        c
+                    })
+                    .collect();
+                let mut want = vec![0f32; n * lanes];
+                cm.eval_batch(&ctxs, &mut want);
+                let every: Vec<(Field, usize)> = Field::all()
+                    .flat_map(|f| (0..f.words()).map(move |c| (f, c)))
+                    .collect();
+                let read: Vec<(Field, usize)> = reads.fields().collect();
+                for (which, words) in [("every word", &every), ("the words read", &read)] {
+                    let arrays: Vec<Vec<f32>> = words
+                        .iter()
+                        .map(|&(f, c)| ctxs.iter().map(|x| x.get(f, c).unwrap()).collect())
+                        .collect();
+                    // The base differs from every point in every word it is not given.
+                    let mut base = ShadingContext::filled(-3.0);
+                    base.geomprops = ctxs[0].geomprops.clone();
+                    let mut points = SoaPoints::new(n, base);
+                    for (&(f, c), a) in words.iter().zip(&arrays) {
+                        points.set(f, c, a);
+                    }
+                    let mut got = vec![0f32; n * lanes];
+                    cm.eval_soa(&points, &mut got);
+                    for i in 0..n {
+                        let w = &want[i * lanes..(i + 1) * lanes];
+                        let s: Vec<f32> = (0..lanes).map(|l| got[l * n + i]).collect();
+                        if !s.iter().zip(w).all(|(a, b)| same(*a, *b)) {
+                            mismatches.push(format!(
+                                "{} ({opt:?}), {which}, {n} points, point {i}: soa {s:?}, batch {w:?}",
+                                f.display()
+                            ));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert!(
+        mismatches.is_empty(),
+        "{} mismatching points:\n{}",
+        mismatches.len(),
+        mismatches[..mismatches.len().min(20)].join("\n")
+    );
+}
+
 /// `min`, `max` and `clamp` with one operand a folded constant (the single `minss`/`maxss`
 /// lowering for nonzero constant numbers, the NaN-tested one otherwise) and with both
 /// operands read from the context, at every pair of special values: the scalar function,

@@ -8,7 +8,9 @@
 //! `jit-fast` ([`OptLevel::Fast`]: inline polynomial approximations, see
 //! `mxjit_runtime::approx`), `jit-batch` and `jit-fast-batch` (the same code evaluating
 //! each chunk through `CompiledMaterial::eval_batch`: four points per call in f32x4
-//! vectors), `jit-trilinear` (`jit` with the store's cheaper trilinear texture filter
+//! vectors), `jit-soa` (the same as `jit-batch` through `CompiledMaterial::eval_soa`: the
+//! chunk's points as arrays of the context words the material reads, made before the clock
+//! starts, and the results as arrays), `jit-trilinear` (`jit` with the store's cheaper trilinear texture filter
 //! instead of the reference-matching EWA: `StoreOptions::trilinear`), and `rust`, the
 //! hand-written Rust of [`peers`] for the graphs that have one.
 //!
@@ -72,6 +74,8 @@ pub enum Mode {
     JitBatch,
     /// The JIT at [`OptLevel::Fast`], batched.
     JitFastBatch,
+    /// The JIT at [`OptLevel::Speed`] on structures of arrays (`eval_soa`).
+    JitSoa,
     /// The JIT at [`OptLevel::Speed`] with trilinear texture filtering.
     JitTrilinear,
     /// The hand-written Rust of [`peers`] (graphs without one skip it).
@@ -80,7 +84,7 @@ pub enum Mode {
 
 impl Mode {
     /// Every mode, in the order of the report.
-    pub const ALL: [Mode; 9] = [
+    pub const ALL: [Mode; 10] = [
         Mode::Interp64,
         Mode::Interp32,
         Mode::JitNone,
@@ -88,6 +92,7 @@ impl Mode {
         Mode::JitFast,
         Mode::JitBatch,
         Mode::JitFastBatch,
+        Mode::JitSoa,
         Mode::JitTrilinear,
         Mode::Rust,
     ];
@@ -102,6 +107,7 @@ impl Mode {
             Mode::JitFast => "jit-fast",
             Mode::JitBatch => "jit-batch",
             Mode::JitFastBatch => "jit-fast-batch",
+            Mode::JitSoa => "jit-soa",
             Mode::JitTrilinear => "jit-trilinear",
             Mode::Rust => "rust",
         }
@@ -118,7 +124,7 @@ impl Mode {
     fn opt(self) -> Option<OptLevel> {
         match self {
             Mode::JitNone => Some(OptLevel::None),
-            Mode::Jit | Mode::JitBatch | Mode::JitTrilinear => Some(OptLevel::Speed),
+            Mode::Jit | Mode::JitBatch | Mode::JitSoa | Mode::JitTrilinear => Some(OptLevel::Speed),
             Mode::JitFast | Mode::JitFastBatch => Some(OptLevel::Fast),
             _ => None,
         }
@@ -292,6 +298,8 @@ pub enum Evaluator<'g> {
     Jit(CompiledMaterial),
     /// A batched JIT mode's compiled material.
     JitBatch(CompiledMaterial),
+    /// The structure-of-arrays mode's compiled material (timed by `time_pass`).
+    JitSoa(CompiledMaterial),
     /// A hand-written peer.
     Rust(fn(&ShadingContext, &mut [f32])),
 }
@@ -319,6 +327,7 @@ impl<'g> Evaluator<'g> {
             | Mode::JitFast
             | Mode::JitBatch
             | Mode::JitFastBatch
+            | Mode::JitSoa
             | Mode::JitTrilinear => {
                 let opt = mode.opt().unwrap_or(OptLevel::Speed);
                 let trilinear;
@@ -336,6 +345,8 @@ impl<'g> Evaluator<'g> {
                     CompiledMaterial::compile_bound(g, opt, &bound).map_err(|e| e.to_string())?;
                 if matches!(mode, Mode::JitBatch | Mode::JitFastBatch) {
                     Evaluator::JitBatch(cm)
+                } else if mode == Mode::JitSoa {
+                    Evaluator::JitSoa(cm)
                 } else {
                     Evaluator::Jit(cm)
                 }
@@ -352,7 +363,9 @@ impl<'g> Evaluator<'g> {
         match self {
             Evaluator::Interp64(it, l) => write_words(&it.eval(ctx), l, out),
             Evaluator::Interp32(it, l) => write_words(&it.eval(ctx), l, out),
-            Evaluator::Jit(cm) | Evaluator::JitBatch(cm) => cm.eval_into(ctx, out),
+            Evaluator::Jit(cm) | Evaluator::JitBatch(cm) | Evaluator::JitSoa(cm) => {
+                cm.eval_into(ctx, out)
+            }
             Evaluator::Rust(f) => f(ctx, out),
         }
     }
@@ -376,7 +389,9 @@ impl<'g> Evaluator<'g> {
 }
 
 /// Evaluates every point once with `ev` into `out` (`lanes` per point); returns the ns
-/// per sample. The contexts of each chunk of 1024 points are made before the clock starts.
+/// per sample. The contexts of each chunk of 1024 points are made before the clock starts;
+/// for `jit-soa` so are the chunk's arrays, and the results are put back in point order after
+/// it stops.
 fn time_pass(n: usize, side: usize, lanes: usize, ev: &mut Evaluator, out: &mut [f32]) -> f64 {
     const CHUNK: usize = 1024;
     let mut ctxs: Vec<ShadingContext> = Vec::with_capacity(CHUNK);
@@ -386,6 +401,28 @@ fn time_pass(n: usize, side: usize, lanes: usize, ev: &mut Evaluator, out: &mut 
         ctxs.clear();
         ctxs.extend((start..end).map(|i| point(i, side)));
         let buf = &mut out[start * lanes..end * lanes];
+        if let Evaluator::JitSoa(cm) = ev {
+            let fields: Vec<_> = cm.context_reads().fields().collect();
+            let arrays: Vec<Vec<f32>> = fields
+                .iter()
+                .map(|&(f, c)| ctxs.iter().map(|x| x.get(f, c).unwrap_or(0.0)).collect())
+                .collect();
+            let mut points = mxjit_runtime::SoaPoints::new(ctxs.len(), ctxs[0].clone());
+            for (&(f, c), a) in fields.iter().zip(&arrays) {
+                points.set(f, c, a);
+            }
+            let mut soa = vec![0f32; buf.len()];
+            let t = Instant::now();
+            cm.eval_soa(&points, &mut soa);
+            ns += t.elapsed().as_nanos();
+            let m = ctxs.len();
+            for (i, o) in buf.chunks_exact_mut(lanes.max(1)).enumerate() {
+                for (l, x) in o.iter_mut().enumerate() {
+                    *x = soa[l * m + i];
+                }
+            }
+            continue;
+        }
         let t = Instant::now();
         ev.eval_chunk(&ctxs, lanes, buf);
         ns += t.elapsed().as_nanos();
