@@ -199,7 +199,7 @@ pub fn bake_compiled(
     let s = &cm.outputs()[slot];
     let nch = channels(&s.ty).unwrap_or(4);
     let reads = cm.context_reads();
-    let mut pixels = vec![0.0f32; width * height * nch];
+    let mut pixels = image_buffer(width * height * nch);
     pixels
         .par_chunks_mut(width * nch)
         .enumerate()
@@ -230,6 +230,31 @@ pub fn bake_compiled(
             },
         );
     pixels
+}
+
+/// A zeroed buffer for an image of `len` floats. On Linux its 2 MiB-aligned interior is
+/// advised to be backed by transparent huge pages (it is where the kernel's setting is
+/// `madvise` or `always`): written for the first time, a fresh 16 MB image otherwise takes
+/// 4096 page faults, measured at about 8 ns per pixel of a 1024 x 1024 bake on one thread
+/// (56.7 against 48.2 ns per pixel for benches/graphs/arithmetic.mtlx).
+pub fn image_buffer(len: usize) -> Vec<f32> {
+    let v = vec![0.0f32; len];
+    #[cfg(target_os = "linux")]
+    {
+        const HUGE: usize = 2 << 20;
+        let start = v.as_ptr() as usize;
+        let (a, b) = (
+            start.next_multiple_of(HUGE),
+            (start + 4 * len) / HUGE * HUGE,
+        );
+        if b > a {
+            // SAFETY: [a, b) lies inside `v`'s allocation, which is this process's;
+            // MADV_HUGEPAGE is advice on how it is backed and changes no contents. Its
+            // result is ignored: without huge pages the buffer works the same.
+            unsafe { libc::madvise(a as *mut libc::c_void, b - a, libc::MADV_HUGEPAGE) };
+        }
+    }
+    v
 }
 
 /// Pixels per `eval_batch` call of [`bake_compiled`].
