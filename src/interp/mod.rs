@@ -20,7 +20,6 @@ pub struct Interp<'g, R: Real> {
     graph: &'g Graph,
     slots: Vec<V<'g, R>>,
     params: Vec<V<'g, R>>,
-    args: Vec<V<'g, R>>,
     textures: crate::texture::Bindings,
 }
 
@@ -81,7 +80,6 @@ impl<'g, R: Real> Interp<'g, R> {
             graph,
             slots,
             params,
-            args: Vec::with_capacity(32),
             textures,
         })
     }
@@ -118,13 +116,11 @@ impl<'g, R: Real> Interp<'g, R> {
                 Expr::Op {
                     op, output, args, ..
                 } => {
-                    // Reused buffers: no allocation per node once they have grown.
-                    self.args.clear();
-                    for h in args {
-                        self.args.push(self.slots[h.0 as usize]);
-                    }
+                    // The arguments by reference, on the stack for up to 8 of them.
+                    let args: smallvec::SmallVec<[&V<'g, R>; 8]> =
+                        args.iter().map(|h| &self.slots[h.0 as usize]).collect();
                     let cx = ops::Cx {
-                        args: &self.args,
+                        args: &args,
                         ty: &n.ty,
                         output: *output,
                         ctx,

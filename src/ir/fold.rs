@@ -111,6 +111,7 @@ fn evaluate(op: Op, output: u32, ty: &Type, args: &[Handle], g: &Graph) -> Optio
         vals.push(V::from_value(v));
     }
     let ctx = mxjit_runtime::ShadingContext::default();
+    let vals: Vec<&V<'_, f32>> = vals.iter().collect();
     let cx = ops::Cx {
         args: &vals,
         ty,

@@ -15,8 +15,9 @@ use crate::types::Type;
 /// What an op sees: its arguments (in nodedef input order) and their types, its output
 /// type and output index, and the shading context.
 pub(crate) struct Cx<'a, 'g, R: Real> {
-    /// Arguments in nodedef input order.
-    pub args: &'a [V<'g, R>],
+    /// Arguments in nodedef input order (borrowed from the interpreter's slots: a value is
+    /// up to 16 lanes, and copying each node's arguments was a fifth of its time).
+    pub args: &'a [&'a V<'g, R>],
     /// The output type.
     pub ty: &'a Type,
     /// Which output of a multi-output node.
@@ -45,7 +46,7 @@ pub(super) fn sem<'g, R: Real>(op: Op, cx: &Cx<'_, 'g, R>) -> V<'g, R> {
         if let V::Shader {
             color,
             transparency,
-        } = a
+        } = *a
         {
             let mut l = [R::ZERO; 6];
             l[..3].copy_from_slice(color);
@@ -58,7 +59,7 @@ pub(super) fn sem<'g, R: Real>(op: Op, cx: &Cx<'_, 'g, R>) -> V<'g, R> {
     let buf: smallvec::SmallVec<[Arg<'_, crate::sem::Scalar<'_, R>>; 8]> = cx
         .args
         .iter()
-        .map(|a| match a {
+        .map(|a| match *a {
             V::I(i) => Arg::I(*i),
             V::B(b) => Arg::B(*b),
             V::S(s) => Arg::S(s),
@@ -83,7 +84,7 @@ pub(super) fn sem<'g, R: Real>(op: Op, cx: &Cx<'_, 'g, R>) -> V<'g, R> {
         Some(crate::sem::Val::F(l)) => V::f(&l),
         Some(crate::sem::Val::I(i)) => V::I(i),
         Some(crate::sem::Val::B(b)) => V::B(b),
-        Some(crate::sem::Val::Arg(i)) => cx.args.get(i).copied().unwrap_or(V::Null),
+        Some(crate::sem::Val::Arg(i)) => cx.args.get(i).map_or(V::Null, |v| **v),
         Some(crate::sem::Val::Null) | None => V::Null,
     }
 }

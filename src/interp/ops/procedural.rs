@@ -120,14 +120,15 @@ struct Args<'c, 'a, 'g, R: Real>(&'c Cx<'a, 'g, R>);
 
 impl<'g, R: Real> Args<'_, '_, 'g, R> {
     fn v(&self, i: usize) -> V<'g, R> {
-        self.0.args.get(i).copied().unwrap_or(V::Null)
+        self.0.args.get(i).map_or(V::Null, |v| **v)
     }
-    /// Lane `k` of argument `i` (a one-lane argument broadcasts).
+    /// Lane `k` of argument `i` (a one-lane argument broadcasts; a missing one is 0, as
+    /// `V::Null`'s lanes are).
     fn x(&self, i: usize, k: usize) -> R {
-        self.v(i).lane(k)
+        self.0.args.get(i).map_or(R::ZERO, |v| v.lane(k))
     }
     fn int(&self, i: usize) -> i32 {
-        self.v(i).int()
+        self.0.args.get(i).map_or(0, |v| v.int())
     }
     fn v2(&self, i: usize) -> [R; 2] {
         [0, 1].map(|k| self.x(i, k))
@@ -165,8 +166,9 @@ mod tests {
     /// Through the dispatcher ([`super::super::eval`]): the ops the tests name are
     /// `sem`'s.
     fn run(op: Op, args: &[V<'static, f32>], ty: &Type, ctx: &ShadingContext) -> V<'static, f32> {
+        let args: Vec<&V<'static, f32>> = args.iter().collect();
         let cx = Cx {
-            args,
+            args: &args,
             ty,
             output: 0,
             ctx,
