@@ -155,31 +155,62 @@ pub fn channels(ty: &Type) -> Option<usize> {
 /// The channels of an output (`out`: [`channels`] values) from its words in a compiled
 /// material's layout ([`mxjit::codegen::OutputSlot`]); missing words read 0 (a shader with
 /// no value is the zero closure).
-#[inline]
 pub fn to_channels(ty: &Type, words: &[f32], out: &mut [f32]) {
-    let w = |i: usize| words.get(i).copied().unwrap_or(0.0);
-    let rgba = match ty {
-        Type::Integer => {
-            let x = w(0).to_bits() as i32 as f32;
+    to_channels_run(ty, words, words.len(), out);
+}
+
+/// [`to_channels`] of a run of pixels: pixel `i`'s words start at `words[i * stride..]`
+/// and its channels at `out[i * channels..]`, for as many pixels as `out` holds. The type
+/// is matched once per run.
+pub fn to_channels_run(ty: &Type, words: &[f32], stride: usize, out: &mut [f32]) {
+    /// Word `k` of a pixel's words `a` (0 if missing).
+    #[inline(always)]
+    fn w(a: &[f32], k: usize) -> f32 {
+        a.get(k).copied().unwrap_or(0.0)
+    }
+    /// Each pixel's `N` channels from its words by `f`.
+    #[inline(always)]
+    fn each<const N: usize>(
+        words: &[f32],
+        stride: usize,
+        out: &mut [f32],
+        f: impl Fn(&[f32]) -> [f32; N],
+    ) {
+        for (i, px) in out.chunks_exact_mut(N).enumerate() {
+            let a = words.get(i * stride..).unwrap_or(&[]);
+            // Element by element: `copy_from_slice` of a run-time length is a `memcpy` call.
+            for (o, x) in px.iter_mut().zip(f(a)) {
+                *o = x;
+            }
+        }
+    }
+    match ty {
+        Type::Integer => each(words, stride, out, |a| {
+            let x = w(a, 0).to_bits() as i32 as f32;
             [x, x, x, 1.0]
+        }),
+        Type::Boolean | Type::Float => {
+            each(words, stride, out, |a| [w(a, 0), w(a, 0), w(a, 0), 1.0])
         }
-        Type::Boolean | Type::Float => [w(0), w(0), w(0), 1.0],
-        Type::Vector2 => [w(0), w(1), 0.0, 1.0],
+        Type::Vector2 => each(words, stride, out, |a| [w(a, 0), w(a, 1), 0.0, 1.0]),
         Type::Vector3 | Type::Color3 | Type::SurfaceShader | Type::Material => {
-            [w(0), w(1), w(2), 1.0]
+            each(words, stride, out, |a| [w(a, 0), w(a, 1), w(a, 2), 1.0])
         }
-        Type::Vector4 | Type::Color4 => [w(0), w(1), w(2), w(3)],
+        Type::Vector4 | Type::Color4 => {
+            each(words, stride, out, |a| [w(a, 0), w(a, 1), w(a, 2), w(a, 3)])
+        }
+        Type::Matrix33 => each(words, stride, out, |a| {
+            core::array::from_fn::<_, 9, _>(|k| w(a, k))
+        }),
+        Type::Matrix44 => each(words, stride, out, |a| {
+            core::array::from_fn::<_, 16, _>(|k| w(a, k))
+        }),
+        // Not bakeable ([`channels`]): one pixel of `out.len()` channels, its words.
         _ => {
             for (k, o) in out.iter_mut().enumerate() {
-                *o = w(k);
+                *o = w(words, k);
             }
-            return;
         }
-    };
-    // Element by element: `copy_from_slice` of a run-time length is a `memcpy` call.
-    debug_assert_eq!(out.len(), 4, "{ty:?} has 4 channels");
-    for (o, x) in out.iter_mut().zip(rgba) {
-        *o = x;
     }
 }
 
@@ -219,12 +250,8 @@ pub fn bake_compiled(
                     // Only the fields the material reads change from pixel to pixel.
                     ShadingContext::set_bake_run(ctxs, start, row, width, height, quad, &reads);
                     cm.eval_batch(ctxs, &mut buf[..(end - start) * lanes]);
-                    for (i, px) in line[start * nch..end * nch]
-                        .chunks_exact_mut(nch)
-                        .enumerate()
-                    {
-                        to_channels(&s.ty, &buf[i * lanes + s.offset..], px);
-                    }
+                    let words = buf.get(s.offset..).unwrap_or(&[]);
+                    to_channels_run(&s.ty, words, lanes, &mut line[start * nch..end * nch]);
                 }
                 progress(1);
             },
