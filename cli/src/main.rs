@@ -187,6 +187,10 @@ enum Cmd {
         /// is the JIT's bit for bit).
         #[arg(long)]
         interp: bool,
+        /// Shade every hit alone; by default the first hits of a tile's camera rays are
+        /// shaded together, material by material (four points per call; the same image).
+        #[arg(long)]
+        per_hit_shading: bool,
         #[command(flatten)]
         lib: LibArgs,
     },
@@ -672,6 +676,7 @@ fn run(cli: Cli) -> Result<ExitCode, mxjit::diag::Error> {
             seed,
             threads,
             interp,
+            per_hit_shading,
             lib,
         } => {
             use mxjit_render::bind::{self, Engine, Materials};
@@ -699,6 +704,7 @@ fn run(cli: Cli) -> Result<ExitCode, mxjit::diag::Error> {
                 samples,
                 seed,
                 progress: Some(&progress),
+                per_hit_shading,
             };
             let (out, summary) = match bind::render_file(&scene, &mut materials, &ropts) {
                 Ok(x) => x,

@@ -601,6 +601,24 @@ impl MxShade {
 }
 
 impl Shade for MxShade {
+    fn shade_batch(&self, ctxs: &[ShadingContext], out: &mut [SurfaceInputs]) {
+        match &self.eval {
+            Eval::Jit(cm) if cm.has_batch_function() && cm.lanes() > 0 => {
+                let lanes = cm.lanes();
+                let mut buf = vec![0f32; ctxs.len() * lanes];
+                cm.eval_batch(ctxs, &mut buf);
+                for ((c, o), w) in ctxs.iter().zip(out).zip(buf.chunks_exact(lanes)) {
+                    *o = self.inputs(c, w);
+                }
+            }
+            _ => {
+                for (c, o) in ctxs.iter().zip(out) {
+                    *o = self.shade(c);
+                }
+            }
+        }
+    }
+
     fn shade(&self, ctx: &ShadingContext) -> SurfaceInputs {
         match &self.eval {
             // No allocation per hit for the usual result sizes.

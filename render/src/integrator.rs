@@ -124,6 +124,14 @@ struct LightSample {
     dist: f32,
 }
 
+/// A camera ray's first surface hit, shaded with the tile's other first hits of its
+/// material ([`Tracer::shade_first_hits`]).
+struct First {
+    hit: Hit,
+    sp: SurfacePoint,
+    si: SurfaceInputs,
+}
+
 impl<'a> Tracer<'a> {
     fn shade(&mut self, shader: &dyn Shade, ctx: &ShadingContext) -> SurfaceInputs {
         let t = Instant::now();
@@ -131,6 +139,68 @@ impl<'a> Tracer<'a> {
         self.shade_time += t.elapsed();
         self.shade_calls += 1;
         sanitize(si)
+    }
+
+    /// The object, surface point and shading context of `hit` of `ray` on a surface (`None`
+    /// for a light or a hit with no surface).
+    fn hit_context(
+        &self,
+        ray: &Ray,
+        hit: &Hit,
+        fp: &Footprint,
+    ) -> Option<(usize, SurfacePoint, ShadingContext)> {
+        let g = &self.scene.geometry;
+        if let Prim::Light(_) = hit.prim {
+            return None;
+        }
+        let (oi, sp) = g.surface(ray, hit)?;
+        let (dpdx, dpdy) = Self::position_derivs(fp, hit.t, &sp);
+        let ctx = Self::context(&g.objects[oi], &sp, dpdx, dpdy);
+        Some((oi, sp, ctx))
+    }
+
+    /// The first hits of camera rays `rays` (ray and footprint), each shaded: the hits of
+    /// one material go to its [`Shade::shade_batch`] together, in ray order. `None` where
+    /// a ray hits no surface ([`Tracer::trace`] then starts from the ray itself).
+    fn shade_first_hits(&mut self, rays: &[(Ray, Footprint)]) -> Vec<Option<First>> {
+        let scene = self.scene;
+        let g = &scene.geometry;
+        let mut firsts: Vec<Option<First>> = Vec::with_capacity(rays.len());
+        // Per shader: the contexts, and which ray each is.
+        let mut groups: Vec<(Vec<ShadingContext>, Vec<usize>)> =
+            (0..scene.shaders.len()).map(|_| (vec![], vec![])).collect();
+        for (k, (ray, fp)) in rays.iter().enumerate() {
+            let first = g.intersect(ray, f32::INFINITY).and_then(|hit| {
+                let (object, sp, ctx) = self.hit_context(ray, &hit, fp)?;
+                let group = &mut groups[g.objects[object].shader];
+                group.0.push(ctx);
+                group.1.push(k);
+                Some(First {
+                    hit,
+                    sp,
+                    si: SurfaceInputs::default(),
+                })
+            });
+            firsts.push(first);
+        }
+        let mut out = vec![];
+        for (shader, (ctxs, rays)) in scene.shaders.iter().zip(&groups) {
+            if ctxs.is_empty() {
+                continue;
+            }
+            out.clear();
+            out.resize(ctxs.len(), SurfaceInputs::default());
+            let t = Instant::now();
+            shader.shade_batch(ctxs, &mut out);
+            self.shade_time += t.elapsed();
+            self.shade_calls += ctxs.len() as u64;
+            for (&k, si) in rays.iter().zip(&out) {
+                if let Some(f) = &mut firsts[k] {
+                    f.si = sanitize(*si);
+                }
+            }
+        }
+        firsts
     }
 
     /// The shading context of a surface point with position derivatives `dpdx`, `dpdy`.
@@ -259,8 +329,15 @@ impl<'a> Tracer<'a> {
         }
     }
 
-    /// The radiance along one camera ray.
-    fn trace(&mut self, ray: Ray, mut fp: Footprint, rng: &mut Pcg32) -> Vec3 {
+    /// The radiance along one camera ray, whose first surface hit is `first` when it was
+    /// shaded already.
+    fn trace(
+        &mut self,
+        ray: Ray,
+        mut fp: Footprint,
+        rng: &mut Pcg32,
+        mut first: Option<First>,
+    ) -> Vec3 {
         let scene = self.scene;
         let g = &scene.geometry;
         let n_sources = self.light_sources() as f32;
@@ -272,41 +349,43 @@ impl<'a> Tracer<'a> {
         let mut depth = 0u32;
         let mut passes = 0usize;
         loop {
-            let hit: Option<Hit> = g.intersect(&ray, f32::INFINITY);
-            let Some(hit) = hit else {
-                let le = scene.env.radiance(ray.d);
-                if le != Vec3::ZERO {
-                    let w = match prev_pdf {
-                        Some(p) => power_heuristic(p, scene.env.pdf(ray.d) / n_sources),
-                        None => 1.0,
-                    };
-                    radiance += beta * le * w;
+            let (hit, sp, si) = if let Some(f) = first.take() {
+                (f.hit, f.sp, f.si)
+            } else {
+                let hit: Option<Hit> = g.intersect(&ray, f32::INFINITY);
+                let Some(hit) = hit else {
+                    let le = scene.env.radiance(ray.d);
+                    if le != Vec3::ZERO {
+                        let w = match prev_pdf {
+                            Some(p) => power_heuristic(p, scene.env.pdf(ray.d) / n_sources),
+                            None => 1.0,
+                        };
+                        radiance += beta * le * w;
+                    }
+                    break;
+                };
+                if let Prim::Light(li) = hit.prim {
+                    let l = &g.lights[li as usize];
+                    let le = l.emitted(ray.d);
+                    if le != Vec3::ZERO {
+                        let w = match prev_pdf {
+                            Some(p) => {
+                                let cos_l = l.n.dot(ray.d).abs();
+                                let pdf_l = hit.t * hit.t / (l.area * cos_l) / n_sources;
+                                power_heuristic(p, pdf_l)
+                            }
+                            None => 1.0,
+                        };
+                        radiance += beta * le * w;
+                    }
+                    break; // lights do not reflect
                 }
-                break;
+                let Some((oi, sp, ctx)) = self.hit_context(&ray, &hit, &fp) else {
+                    break;
+                };
+                let si = self.shade(&*scene.shaders[g.objects[oi].shader], &ctx);
+                (hit, sp, si)
             };
-            if let Prim::Light(li) = hit.prim {
-                let l = &g.lights[li as usize];
-                let le = l.emitted(ray.d);
-                if le != Vec3::ZERO {
-                    let w = match prev_pdf {
-                        Some(p) => {
-                            let cos_l = l.n.dot(ray.d).abs();
-                            let pdf_l = hit.t * hit.t / (l.area * cos_l) / n_sources;
-                            power_heuristic(p, pdf_l)
-                        }
-                        None => 1.0,
-                    };
-                    radiance += beta * le * w;
-                }
-                break; // lights do not reflect
-            }
-            let Some((oi, sp)) = g.surface(&ray, &hit) else {
-                break;
-            };
-            let obj = &g.objects[oi];
-            let (dpdx, dpdy) = Self::position_derivs(&fp, hit.t, &sp);
-            let ctx = Self::context(obj, &sp, dpdx, dpdy);
-            let si = self.shade(&*scene.shaders[obj.shader], &ctx);
             let wo = -ray.d;
             let front = sp.ng.dot(wo) >= 0.0;
             let ng = if front { sp.ng } else { -sp.ng };
@@ -418,38 +497,57 @@ pub(crate) fn render(scene: &Scene, opts: &RenderOptions) -> RenderOutput {
         let (x1, y1) = ((x0 + TILE).min(w), (y0 + TILE).min(h));
         let mut out = Vec::with_capacity((x1 - x0) * (y1 - y0));
         let mut bad = 0u64;
-        for y in y0..y1 {
-            for x in x0..x1 {
+        // Sample by sample over the tile's pixels: the camera rays of one sample are shaded
+        // at their first hits together ([`Tracer::shade_first_hits`]). Each sample has its
+        // own generator and each pixel sums its samples in order, as one pixel at a time.
+        let pixels: Vec<(usize, usize)> = (y0..y1)
+            .flat_map(|y| (x0..x1).map(move |x| (x, y)))
+            .collect();
+        let mut sums = vec![[0f64; 3]; pixels.len()];
+        for s in 0..spp {
+            let mut rngs = Vec::with_capacity(pixels.len());
+            let mut rays = Vec::with_capacity(pixels.len());
+            for &(x, y) in &pixels {
                 let pixel = (y * w + x) as u64;
-                let mut sum = [0f64; 3];
-                for s in 0..spp {
-                    let mut rng = Pcg32::for_sample(seed, pixel, s as u64);
-                    let (jx, jy) = rng.next_2d();
-                    let (fx, fy) = (x as f32 + jx, y as f32 + jy);
-                    let d = cam.dir(fx, fy, w, h);
-                    let dx = cam.dir(fx + 1.0, fy, w, h);
-                    let dy = cam.dir(fx, fy + 1.0, w, h);
-                    let fp = Footprint {
-                        diff: Some((cam.pos, dx, cam.pos, dy)),
-                        width: 0.0,
-                        spread: spread0,
-                    };
-                    let l = tracer.trace(Ray::new(cam.pos, d), fp, &mut rng);
-                    if l.is_finite() {
-                        sum[0] += l.x as f64;
-                        sum[1] += l.y as f64;
-                        sum[2] += l.z as f64;
-                    } else {
-                        bad += 1;
-                    }
-                }
-                let n = spp as f64;
-                out.push([
-                    (sum[0] / n) as f32,
-                    (sum[1] / n) as f32,
-                    (sum[2] / n) as f32,
-                ]);
+                let mut rng = Pcg32::for_sample(seed, pixel, s as u64);
+                let (jx, jy) = rng.next_2d();
+                let (fx, fy) = (x as f32 + jx, y as f32 + jy);
+                let d = cam.dir(fx, fy, w, h);
+                let dx = cam.dir(fx + 1.0, fy, w, h);
+                let dy = cam.dir(fx, fy + 1.0, w, h);
+                let fp = Footprint {
+                    diff: Some((cam.pos, dx, cam.pos, dy)),
+                    width: 0.0,
+                    spread: spread0,
+                };
+                rngs.push(rng);
+                rays.push((Ray::new(cam.pos, d), fp));
             }
+            let firsts: Vec<Option<First>> = if opts.per_hit_shading {
+                rays.iter().map(|_| None).collect()
+            } else {
+                tracer.shade_first_hits(&rays)
+            };
+            for (((sum, rng), (ray, fp)), first) in
+                sums.iter_mut().zip(&mut rngs).zip(rays).zip(firsts)
+            {
+                let l = tracer.trace(ray, fp, rng, first);
+                if l.is_finite() {
+                    sum[0] += l.x as f64;
+                    sum[1] += l.y as f64;
+                    sum[2] += l.z as f64;
+                } else {
+                    bad += 1;
+                }
+            }
+        }
+        let n = spp as f64;
+        for sum in &sums {
+            out.push([
+                (sum[0] / n) as f32,
+                (sum[1] / n) as f32,
+                (sum[2] / n) as f32,
+            ]);
         }
         shade_ns.fetch_add(tracer.shade_time.as_nanos() as u64, Ordering::Relaxed);
         shade_calls.fetch_add(tracer.shade_calls, Ordering::Relaxed);

@@ -144,6 +144,16 @@ impl Default for SurfaceInputs {
 pub trait Shade: Send + Sync {
     /// The BSDF inputs at the shading point `ctx`.
     fn shade(&self, ctx: &mxjit::ShadingContext) -> SurfaceInputs;
+
+    /// The BSDF inputs at every point of `ctxs` into `out` (as long): what the renderer
+    /// calls for the camera rays' first hits of a tile. It must give each point
+    /// [`Shade::shade`]'s result; the default calls it point by point, a compiled material
+    /// evaluates four points per call (`CompiledMaterial::eval_batch`).
+    fn shade_batch(&self, ctxs: &[mxjit::ShadingContext], out: &mut [SurfaceInputs]) {
+        for (c, o) in ctxs.iter().zip(out) {
+            *o = self.shade(c);
+        }
+    }
 }
 
 /// How to render (every field optional).
@@ -158,6 +168,10 @@ pub struct RenderOptions<'a> {
     /// Called after each finished tile with (tiles done, tiles in all), from the worker
     /// threads.
     pub progress: Option<&'a (dyn Fn(usize, usize) + Sync)>,
+    /// Shade every hit alone ([`Shade::shade`]). By default the first hits of a tile's
+    /// camera rays of one sample are shaded together, material by material
+    /// ([`Shade::shade_batch`]); the image is the same bits either way.
+    pub per_hit_shading: bool,
 }
 
 impl std::fmt::Debug for RenderOptions<'_> {
@@ -167,6 +181,7 @@ impl std::fmt::Debug for RenderOptions<'_> {
             .field("samples", &self.samples)
             .field("seed", &self.seed)
             .field("progress", &self.progress.is_some())
+            .field("per_hit_shading", &self.per_hit_shading)
             .finish()
     }
 }

@@ -33,6 +33,14 @@ fn scene_text(size: usize, samples: u32, materials: &[(&str, &str)], objects: &s
 }
 
 fn render_with(text: &str, engine: Engine) -> (RenderOutput, mxjit_render::bind::Summary) {
+    render_opts(text, engine, false)
+}
+
+fn render_opts(
+    text: &str,
+    engine: Engine,
+    per_hit_shading: bool,
+) -> (RenderOutput, mxjit_render::bind::Summary) {
     let path = root().join("examples/scenes/test.scene");
     let mut mats = Materials::new(Library::stdlib(), engine, vec![]);
     let scene = load_scene_str(text, &path, &mut |doc: &Path, name: &str| {
@@ -43,6 +51,7 @@ fn render_with(text: &str, engine: Engine) -> (RenderOutput, mxjit_render::bind:
         &scene,
         &RenderOptions {
             threads: Some(2),
+            per_hit_shading,
             ..Default::default()
         },
     );
@@ -116,6 +125,24 @@ fn the_jit_and_the_interpreter_render_the_same_image() {
         .all(|(a, b)| a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits()));
     assert!(same, "the JIT's and the interpreter's renders differ");
     assert_eq!(jit.stats.shade_calls, interp.stats.shade_calls);
+}
+
+/// A tile's first hits shaded together (`Shade::shade_batch`, the compiled materials' batch
+/// function) give the image of every hit shaded alone, bit for bit, with as many shading
+/// calls.
+#[test]
+fn batched_first_hits_render_the_per_hit_image() {
+    let text = small(24, 2);
+    let (batched, _) = render_opts(&text, Engine::Jit, false);
+    let (per_hit, _) = render_opts(&text, Engine::Jit, true);
+    let same = batched
+        .pixels
+        .iter()
+        .zip(&per_hit.pixels)
+        .all(|(a, b)| a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits()));
+    assert!(same, "batched and per-hit shading render different images");
+    assert_eq!(batched.stats.shade_calls, per_hit.stats.shade_calls);
+    assert_eq!(batched.pixels.len(), 24 * 24);
 }
 
 #[test]
