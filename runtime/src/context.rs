@@ -349,37 +349,42 @@ impl ShadingContext {
     ) {
         let (w, h) = (width.max(1) as f32, height.max(1) as f32);
         let v = 1.0 - (row as f32 + 0.5) / h;
+        let u = |k: usize| ((col + k) as f32 + 0.5) / w;
         let at = ContextReads::field;
+        // Field by field, each a loop over the run without branches.
         let pos_object = reads.any(at(offset_of!(ShadingContext, position_object), 3));
         let pos_world = reads.any(at(offset_of!(ShadingContext, position_world), 3));
-        let sets: [bool; MAX_TEXCOORDS] = core::array::from_fn(|i| {
-            reads.any(at(offset_of!(ShadingContext, texcoord) + 12 * i, 3))
-        });
-        let footprint = reads.any(at(offset_of!(ShadingContext, footprint), 4));
-        let derivs = reads.any(at(offset_of!(ShadingContext, position_derivs), 12));
-        // The quad's partner is the pixel to the left (above) for odd columns (rows).
-        let sy = if quad && row % 2 == 1 { -1.0 } else { 1.0 };
-        let dy = [0.0, -2.0 / h, 0.0].map(|x| x * sy);
-        for (k, c) in ctxs.iter_mut().enumerate() {
-            let col = col + k;
-            let u = (col as f32 + 0.5) / w;
-            let p = [2.0 * u - 1.0, 2.0 * v - 1.0, 0.0];
-            if pos_object {
-                c.position_object = p;
-            }
-            if pos_world {
-                c.position_world = p;
-            }
-            for (t, &set) in c.texcoord.iter_mut().zip(&sets) {
-                if set {
-                    *t = [u, v, 0.0];
+        if pos_object || pos_world {
+            for (k, c) in ctxs.iter_mut().enumerate() {
+                let p = [2.0 * u(k) - 1.0, 2.0 * v - 1.0, 0.0];
+                if pos_object {
+                    c.position_object = p;
+                }
+                if pos_world {
+                    c.position_world = p;
                 }
             }
-            let sx = if quad && col % 2 == 1 { -1.0 } else { 1.0 };
-            if footprint {
+        }
+        for i in 0..MAX_TEXCOORDS {
+            if reads.any(at(offset_of!(ShadingContext, texcoord) + 12 * i, 3)) {
+                for (k, c) in ctxs.iter_mut().enumerate() {
+                    c.texcoord[i] = [u(k), v, 0.0];
+                }
+            }
+        }
+        // The quad's partner is the pixel to the left (above) for odd columns (rows).
+        let sign = |odd: bool| if quad && odd { -1.0 } else { 1.0 };
+        let sy = sign(row % 2 == 1);
+        if reads.any(at(offset_of!(ShadingContext, footprint), 4)) {
+            for (k, c) in ctxs.iter_mut().enumerate() {
+                let sx = sign((col + k) % 2 == 1);
                 c.footprint = [1.0 / w * sx, 0.0 * sx, 0.0 * sy, -1.0 / h * sy];
             }
-            if derivs {
+        }
+        if reads.any(at(offset_of!(ShadingContext, position_derivs), 12)) {
+            let dy = [0.0, -2.0 / h, 0.0].map(|x| x * sy);
+            for (k, c) in ctxs.iter_mut().enumerate() {
+                let sx = sign((col + k) % 2 == 1);
                 let dx = [2.0 / w, 0.0, 0.0].map(|x| x * sx);
                 c.position_derivs = [dx, dy, dx, dy];
             }
