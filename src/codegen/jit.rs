@@ -1817,6 +1817,14 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
             .collect()
     }
 
+    /// The values of `args` with their slots, to restore after lowering them lane by lane
+    /// ([`FunctionCx::per_point`], [`FunctionCx::per_point_calls`]).
+    fn saved_args(&self, args: &[Handle]) -> Vec<(usize, Lanes)> {
+        args.iter()
+            .map(|a| (a.0 as usize, self.vals[a.0 as usize].clone()))
+            .collect()
+    }
+
     /// [`FunctionCx::per_point`] for code that calls the runtime: in the batch function `f`
     /// is lowered once, in a loop over the four points ([`FunctionCx::lane_loop_begin`]),
     /// with the values of `args` as that point's lanes. One call site instead of four: less
@@ -1829,10 +1837,7 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
         if !self.batch {
             return f(self);
         }
-        let saved: Vec<(usize, Lanes)> = args
-            .iter()
-            .map(|a| (a.0 as usize, self.vals[a.0 as usize].clone()))
-            .collect();
+        let saved = self.saved_args(args);
         // The arguments' vectors, flat, and where each value's lanes are among them.
         let mut flat: Vec<(Value, LaneKind)> = vec![];
         for (_, v) in &saved {
@@ -1897,10 +1902,7 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
         if !self.batch {
             return f(self);
         }
-        let saved: Vec<(usize, Lanes)> = args
-            .iter()
-            .map(|a| (a.0 as usize, self.vals[a.0 as usize].clone()))
-            .collect();
+        let saved = self.saved_args(args);
         let ctx = self.ctx_ptr;
         let mut out: Vec<Lanes> = Vec::with_capacity(4);
         self.batch = false;
