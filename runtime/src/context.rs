@@ -115,20 +115,6 @@ impl ContextReads {
         geomprops: true,
     };
 
-    /// The `n` words of a field at byte offset `offset` (as `offset_of!` gives it).
-    pub const fn field(offset: usize, n: usize) -> ContextReads {
-        let first = offset / 4;
-        let mask = if n >= 128 {
-            u128::MAX
-        } else {
-            (1u128 << n) - 1
-        };
-        ContextReads {
-            words: mask << first,
-            geomprops: false,
-        }
-    }
-
     /// Adds the f32 word at byte offset `offset` of the fixed part.
     pub fn insert(&mut self, offset: usize) {
         assert!(
@@ -144,11 +130,6 @@ impl ContextReads {
             words: self.words | other.words,
             geomprops: self.geomprops || other.geomprops,
         }
-    }
-
-    /// Whether any part of `other` is in this set.
-    pub fn any(&self, other: ContextReads) -> bool {
-        self.words & other.words != 0 || (self.geomprops && other.geomprops)
     }
 
     /// Whether the word at byte offset `offset` is in this set.
@@ -309,21 +290,6 @@ impl ShadingContext {
         height: usize,
         quad: bool,
     ) {
-        self.set_bake_pixel_read(col, row, width, height, quad, &ContextReads::ALL);
-    }
-
-    /// [`ShadingContext::set_bake_pixel`] of only the fields in `reads` (a compiled
-    /// material's `context_reads`): those get exactly the values `set_bake_pixel` gives them,
-    /// the others are left as they are.
-    pub fn set_bake_pixel_read(
-        &mut self,
-        col: usize,
-        row: usize,
-        width: usize,
-        height: usize,
-        quad: bool,
-        reads: &ContextReads,
-    ) {
         Self::set_bake_run(
             core::slice::from_mut(self),
             col,
@@ -331,13 +297,15 @@ impl ShadingContext {
             width,
             height,
             quad,
-            reads,
+            &ContextReads::ALL,
         );
     }
 
-    /// [`ShadingContext::set_bake_pixel_read`] of a run of pixels of one row: `ctxs[k]` is
-    /// pixel (`col + k`, `row`). What depends on the row alone is computed once, and only
-    /// the fields in `reads` are written: what a bake pays per pixel.
+    /// [`ShadingContext::set_bake_pixel`] of a run of pixels of one row, for only the fields
+    /// in `reads` (a compiled material's `context_reads`): `ctxs[k]` is pixel (`col + k`,
+    /// `row`), and those fields get exactly the values `set_bake_pixel` gives them, the
+    /// others are left as they are. What depends on the row alone is computed once: what a
+    /// bake pays per pixel.
     pub fn set_bake_run(
         ctxs: &mut [ShadingContext],
         col: usize,
@@ -350,10 +318,9 @@ impl ShadingContext {
         let (w, h) = (width.max(1) as f32, height.max(1) as f32);
         let v = 1.0 - (row as f32 + 0.5) / h;
         let u = |k: usize| ((col + k) as f32 + 0.5) / w;
-        let at = ContextReads::field;
         // Field by field, each a loop over the run without branches.
-        let pos_object = reads.any(at(offset_of!(ShadingContext, position_object), 3));
-        let pos_world = reads.any(at(offset_of!(ShadingContext, position_world), 3));
+        let pos_object = reads.reads_field(Field::PositionObject);
+        let pos_world = reads.reads_field(Field::PositionWorld);
         if pos_object || pos_world {
             for (k, c) in ctxs.iter_mut().enumerate() {
                 let p = [2.0 * u(k) - 1.0, 2.0 * v - 1.0, 0.0];
@@ -366,7 +333,7 @@ impl ShadingContext {
             }
         }
         for i in 0..MAX_TEXCOORDS {
-            if reads.any(at(offset_of!(ShadingContext, texcoord) + 12 * i, 3)) {
+            if reads.reads_field(Field::Texcoord(i)) {
                 for (k, c) in ctxs.iter_mut().enumerate() {
                     c.texcoord[i] = [u(k), v, 0.0];
                 }
@@ -375,13 +342,13 @@ impl ShadingContext {
         // The quad's partner is the pixel to the left (above) for odd columns (rows).
         let sign = |odd: bool| if quad && odd { -1.0 } else { 1.0 };
         let sy = sign(row % 2 == 1);
-        if reads.any(at(offset_of!(ShadingContext, footprint), 4)) {
+        if reads.reads_field(Field::Footprint) {
             for (k, c) in ctxs.iter_mut().enumerate() {
                 let sx = sign((col + k) % 2 == 1);
                 c.footprint = [1.0 / w * sx, 0.0 * sx, 0.0 * sy, -1.0 / h * sy];
             }
         }
-        if reads.any(at(offset_of!(ShadingContext, position_derivs), 12)) {
+        if reads.reads_field(Field::PositionDerivs) {
             let dy = [0.0, -2.0 / h, 0.0].map(|x| x * sy);
             for (k, c) in ctxs.iter_mut().enumerate() {
                 let sx = sign((col + k) % 2 == 1);
@@ -565,6 +532,13 @@ impl Field {
 }
 
 impl ContextReads {
+    /// Whether any word of `field` is in this set.
+    pub fn reads_field(&self, field: Field) -> bool {
+        field
+            .offset()
+            .is_some_and(|at| (0..field.words()).any(|c| self.reads(at + 4 * c)))
+    }
+
     /// The fields and components (word index within the field) in this set, in memory
     /// order: the arrays a host must give a [`SoaPoints`] for the material that reads it.
     pub fn fields(&self) -> impl Iterator<Item = (Field, usize)> + '_ {
