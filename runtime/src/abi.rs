@@ -615,6 +615,37 @@ entries! {
         safe fn mxr_ln(x: R) -> R { crate::Real::ln(x) }
     }
     fixed {
+        // --- four-point noise entries of the batch function ----------------------
+        // `args`: word w of the `_f32` entry's parameters in lanes 4w..4w+4 (integers as
+        // bits); `out`: result word k in lanes 4k..4k+4 ([`crate::fast::x4`]).
+        /// `noise3d` float of four points ([`crate::fast::x4::noise3d_float`]).
+        unsafe fn mxr_noise3d_float_x4(args: *const f32, out: *mut f32) {
+            unsafe { crate::fast::x4::noise3d_float(args, out) }
+        }
+        /// `noise3d` vector3 of four points ([`crate::fast::x4::noise3d_vector3`]).
+        unsafe fn mxr_noise3d_vector3_x4(args: *const f32, out: *mut f32) {
+            unsafe { crate::fast::x4::noise3d_vector3(args, out) }
+        }
+        /// `fractal3d` float of four points ([`crate::fast::x4::fractal3d_float`]).
+        unsafe fn mxr_fractal3d_float_x4(args: *const f32, out: *mut f32) {
+            unsafe { crate::fast::x4::fractal3d_float(args, out) }
+        }
+        /// `fractal3d` vector3 of four points ([`crate::fast::x4::fractal3d_vector3`]).
+        unsafe fn mxr_fractal3d_vector3_x4(args: *const f32, out: *mut f32) {
+            unsafe { crate::fast::x4::fractal3d_vector3(args, out) }
+        }
+        /// `worleynoise3d` float of four points ([`crate::fast::x4::worleynoise3d`]).
+        unsafe fn mxr_worleynoise3d_float_x4(args: *const f32, out: *mut f32) {
+            unsafe { crate::fast::x4::worleynoise3d::<1>(args, out) }
+        }
+        /// `worleynoise3d` vector2 of four points ([`crate::fast::x4::worleynoise3d`]).
+        unsafe fn mxr_worleynoise3d_vector2_x4(args: *const f32, out: *mut f32) {
+            unsafe { crate::fast::x4::worleynoise3d::<2>(args, out) }
+        }
+        /// `worleynoise3d` vector3 of four points ([`crate::fast::x4::worleynoise3d`]).
+        unsafe fn mxr_worleynoise3d_vector3_x4(args: *const f32, out: *mut f32) {
+            unsafe { crate::fast::x4::worleynoise3d::<3>(args, out) }
+        }
         /// `geompropvalue` ([`ShadingContext::geomprop_words`]): property `name` (`len`
         /// UTF-8 bytes) of `ctx` as `kind` with `lanes`; writes 4 words and returns 1 when
         /// the context has it, else 0 (and zeros).

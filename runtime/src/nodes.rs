@@ -20,8 +20,10 @@ pub const NOISE2D_W_OFFSET: [f64; 2] = [19.0, 73.0];
 /// The offset of the `w` channel of the `noise3d` vector4 output.
 pub const NOISE3D_W_OFFSET: [f64; 3] = [19.0, 73.0, 29.0];
 
+/// `v * amplitude + pivot` per channel: the noise nodes' output mapping (also applied by
+/// the four-point entries of [`crate::fast::x4`]).
 #[inline(always)]
-fn mad<T: Real, const N: usize>(v: [T; N], amplitude: [T; N], pivot: T) -> [T; N] {
+pub(crate) fn mad<T: Real, const N: usize>(v: [T; N], amplitude: [T; N], pivot: T) -> [T; N] {
     let mut out = v;
     for (o, a) in out.iter_mut().zip(amplitude) {
         *o = *o * a + pivot;
@@ -29,8 +31,10 @@ fn mad<T: Real, const N: usize>(v: [T; N], amplitude: [T; N], pivot: T) -> [T; N
     out
 }
 
+/// `v * amplitude` per channel: the fractal nodes' output mapping (also applied by the
+/// four-point entries of [`crate::fast::x4`]).
 #[inline(always)]
-fn scale<T: Real, const N: usize>(v: [T; N], amplitude: [T; N]) -> [T; N] {
+pub(crate) fn scale<T: Real, const N: usize>(v: [T; N], amplitude: [T; N]) -> [T; N] {
     let mut out = v;
     for (o, a) in out.iter_mut().zip(amplitude) {
         *o = *o * a;

@@ -1103,6 +1103,59 @@ fn vector_slot(b: &mut FunctionBuilder, n: usize) -> StackSlot {
     ))
 }
 
+/// The scalar node entry of a noise op of type `ty` (`mxr_<node>_<variant>_f32`), the
+/// arguments it takes in order (from the node's arguments) and its number of results.
+fn noise_entry(op: Op, ty: &Type) -> Result<(String, Vec<Arg>, usize), CodegenError> {
+    let n = ty.lanes().ok_or_else(|| err("noise of a non-float type"))?;
+    let variant = match n {
+        1 => "float",
+        2 => "vector2",
+        3 => "vector3",
+        _ => "vector4",
+    };
+    let amp: Vec<Arg> = (0..n).map(|i| Arg::F(0, i)).collect();
+    let (cat, recipe): (&str, Vec<Arg>) = match op {
+        Op::Noise2d | Op::Noise3d => {
+            let d = if op == Op::Noise2d { 2 } else { 3 };
+            let mut r = amp;
+            r.push(Arg::F(1, 0));
+            r.extend((0..d).map(|i| Arg::F(2, i)));
+            (if d == 2 { "noise2d" } else { "noise3d" }, r)
+        }
+        Op::Fractal2d | Op::Fractal3d => {
+            let d = if op == Op::Fractal2d { 2 } else { 3 };
+            let mut r = amp;
+            r.extend([Arg::I(1), Arg::F(2, 0), Arg::F(3, 0)]);
+            r.extend((0..d).map(|i| Arg::F(4, i)));
+            (if d == 2 { "fractal2d" } else { "fractal3d" }, r)
+        }
+        Op::CellNoise2d => ("cellnoise2d", vec![Arg::F(0, 0), Arg::F(0, 1)]),
+        Op::CellNoise3d => (
+            "cellnoise3d",
+            vec![Arg::F(0, 0), Arg::F(0, 1), Arg::F(0, 2)],
+        ),
+        _ => {
+            let d = if op == Op::WorleyNoise2d { 2 } else { 3 };
+            let mut r: Vec<Arg> = (0..d).map(|i| Arg::F(0, i)).collect();
+            r.extend([Arg::F(1, 0), Arg::I(2)]);
+            (
+                if d == 2 {
+                    "worleynoise2d"
+                } else {
+                    "worleynoise3d"
+                },
+                r,
+            )
+        }
+    };
+    let variant = if matches!(op, Op::CellNoise2d | Op::CellNoise3d) {
+        "float"
+    } else {
+        variant
+    };
+    Ok((format!("mxr_{cat}_{variant}_f32"), recipe, n))
+}
+
 /// `c ? x : y`: [`scalar_select`] or [`vselect`].
 type Select = fn(&mut FunctionBuilder, Value, Value, Value) -> Value;
 
@@ -2235,6 +2288,64 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
         }
     }
 
+    /// In the batch function, the call of `op`'s four-point entry (`mxr_<node>_<variant>_x4`,
+    /// [`mxjit_runtime::fast::x4`]) where the runtime has one: the arguments' vectors are
+    /// stored in a frame slot in the scalar entry's order, one call evaluates the four
+    /// points, and its results are loaded as vectors. `None` when not in the batch function
+    /// or when there is no such entry (the op then runs per point).
+    fn four_point_entry(
+        &mut self,
+        op: Op,
+        ty: &Type,
+        args: &[Handle],
+    ) -> Result<Option<Lanes>, CodegenError> {
+        let noise = matches!(
+            op,
+            Op::Noise2d
+                | Op::Noise3d
+                | Op::Fractal2d
+                | Op::Fractal3d
+                | Op::CellNoise2d
+                | Op::CellNoise3d
+                | Op::WorleyNoise2d
+                | Op::WorleyNoise3d
+        );
+        if !self.batch || !noise {
+            return Ok(None);
+        }
+        let (sym, recipe, n) = noise_entry(op, ty)?;
+        let wide = format!("{}_x4", sym.strip_suffix("_f32").unwrap_or(&sym));
+        let Some(entry) = mxjit_runtime::lookup(&wide) else {
+            return Ok(None);
+        };
+        let ptr = self.module.target_config().pointer_type();
+        let in_slot = vector_slot(&mut self.b, recipe.len());
+        for (w, r) in recipe.iter().enumerate() {
+            let v = match (r, self.arg(args[r.index()]).clone()) {
+                (Arg::F(_, i), Lanes::F(l)) if l.len() == 1 || *i < l.len() => {
+                    self.lane(&Lanes::F(l), *i)
+                }
+                (Arg::I(_), Lanes::I(v)) => v,
+                _ => return Err(err(format!("{wide}: unexpected argument kinds"))),
+            };
+            self.b.ins().stack_store(ptr, v, in_slot, (16 * w) as i32);
+        }
+        let out_slot = vector_slot(&mut self.b, n);
+        let inp = self.b.ins().stack_addr(ptr, in_slot, 0);
+        let out = self.b.ins().stack_addr(ptr, out_slot, 0);
+        self.lib_call(entry.name, &[inp, out])?;
+        self.entry = Some(entry.name);
+        Ok(Some(Lanes::F(
+            (0..n)
+                .map(|k| {
+                    self.b
+                        .ins()
+                        .stack_load(ptr, types::F32X4, out_slot, (16 * k) as i32)
+                })
+                .collect(),
+        )))
+    }
+
     /// Calls the runtime node entry `sym` with the arguments `recipe` picks from `args`; a
     /// one-value result is returned, otherwise the entry writes `n` values through a final
     /// out pointer (the frame's result buffer).
@@ -2293,9 +2404,12 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
                 self.lowered.push((op, Lowering::Native(f)));
                 return Ok(v);
             }
-            Lowering::Runtime(_) => {
-                self.per_point_calls(args, |fx| fx.runtime_entry(op, ty, args, output, name))?
-            }
+            Lowering::Runtime(_) => match self.four_point_entry(op, ty, args)? {
+                Some(v) => v,
+                None => {
+                    self.per_point_calls(args, |fx| fx.runtime_entry(op, ty, args, output, name))?
+                }
+            },
             Lowering::Expanded => {
                 return Err(err(format!(
                     "{name}: {} is expanded by the IR builder and cannot be compiled",
@@ -2331,54 +2445,8 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
             | Op::CellNoise3d
             | Op::WorleyNoise2d
             | Op::WorleyNoise3d => {
-                let n = ty.lanes().ok_or_else(|| err("noise of a non-float type"))?;
-                let variant = match n {
-                    1 => "float",
-                    2 => "vector2",
-                    3 => "vector3",
-                    _ => "vector4",
-                };
-                let amp: Vec<Arg> = (0..n).map(|i| Arg::F(0, i)).collect();
-                let (cat, recipe): (&str, Vec<Arg>) = match op {
-                    Op::Noise2d | Op::Noise3d => {
-                        let d = if op == Op::Noise2d { 2 } else { 3 };
-                        let mut r = amp;
-                        r.push(Arg::F(1, 0));
-                        r.extend((0..d).map(|i| Arg::F(2, i)));
-                        (if d == 2 { "noise2d" } else { "noise3d" }, r)
-                    }
-                    Op::Fractal2d | Op::Fractal3d => {
-                        let d = if op == Op::Fractal2d { 2 } else { 3 };
-                        let mut r = amp;
-                        r.extend([Arg::I(1), Arg::F(2, 0), Arg::F(3, 0)]);
-                        r.extend((0..d).map(|i| Arg::F(4, i)));
-                        (if d == 2 { "fractal2d" } else { "fractal3d" }, r)
-                    }
-                    Op::CellNoise2d => ("cellnoise2d", vec![Arg::F(0, 0), Arg::F(0, 1)]),
-                    Op::CellNoise3d => (
-                        "cellnoise3d",
-                        vec![Arg::F(0, 0), Arg::F(0, 1), Arg::F(0, 2)],
-                    ),
-                    _ => {
-                        let d = if op == Op::WorleyNoise2d { 2 } else { 3 };
-                        let mut r: Vec<Arg> = (0..d).map(|i| Arg::F(0, i)).collect();
-                        r.extend([Arg::F(1, 0), Arg::I(2)]);
-                        (
-                            if d == 2 {
-                                "worleynoise2d"
-                            } else {
-                                "worleynoise3d"
-                            },
-                            r,
-                        )
-                    }
-                };
-                let variant = if matches!(op, Op::CellNoise2d | Op::CellNoise3d) {
-                    "float"
-                } else {
-                    variant
-                };
-                self.node_entry(&format!("mxr_{cat}_{variant}_f32"), args, &recipe, n)
+                let (sym, recipe, n) = noise_entry(op, ty)?;
+                self.node_entry(&sym, args, &recipe, n)
             }
             // randomfloat, randomcolor and unifiednoise call the runtime's node entries too
             // (the functions the interpreter calls), with the input's kind choosing the

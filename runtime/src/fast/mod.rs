@@ -3,11 +3,14 @@
 //! cells per instruction), AVX2 chosen at run time. Each is bit-identical to the
 //! scalar generic function it replaces (tested here over random and extreme inputs, and
 //! end to end by the JIT's differential tests). The JIT's node entries (abi.rs) use them
-//! through [`Fast`]; the interpreter keeps the scalar functions as the reference.
+//! through [`Fast`]; the interpreter keeps the scalar functions as the reference. [`x4`]
+//! has the four-point entries of the JIT's batch function for the 3D noise nodes, over the
+//! four-point Perlin and Worley functions.
 
 pub mod perlin;
 mod simd;
 pub mod worley;
+pub mod x4;
 
 use crate::noise::{self, Leaves};
 

@@ -90,6 +90,126 @@ pub fn fbm3_vec3_by_octave(p: [f32; 3], octaves: i32, lacunarity: f32, diminish:
     result
 }
 
+/// Four points in structure-of-arrays form: `[axis][point]` for positions, `[channel][point]`
+/// for results.
+pub type X4 = [f32; 4];
+
+/// Loads four f32 into an SSE register (x86_64 only).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn load4(v: &X4) -> core::arch::x86_64::__m128 {
+    // SAFETY: SSE2 is part of the x86_64 baseline; `v` holds four f32 (unaligned load).
+    unsafe { core::arch::x86_64::_mm_loadu_ps(v.as_ptr()) }
+}
+
+/// The four lanes of an SSE register (x86_64 only).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn store4(v: core::arch::x86_64::__m128) -> X4 {
+    let mut out = [0f32; 4];
+    // SAFETY: SSE2 is part of the x86_64 baseline; `out` holds four f32 (unaligned store).
+    unsafe { core::arch::x86_64::_mm_storeu_ps(out.as_mut_ptr(), v) };
+    out
+}
+
+/// Whether every lane of `x` has lane 0's bits.
+#[inline(always)]
+fn uniform<T: Copy + PartialEq>(x: [T; 4]) -> bool {
+    x.iter().all(|v| *v == x[0])
+}
+
+/// [`crate::noise::perlin3`] of four points, lane for lane (with AVX2 the corners of
+/// points that share a cell are hashed once).
+#[inline]
+pub fn perlin3_x4(p: [X4; 3]) -> X4 {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2 (checked above).
+            return store4(unsafe { avx2::perlin3_x4(load4(&p[0]), load4(&p[1]), load4(&p[2])) });
+        }
+    }
+    core::array::from_fn(|l| perlin3_f32([p[0][l], p[1][l], p[2][l]]))
+}
+
+/// [`crate::noise::perlin3_vec3`] of four points, lane for lane.
+#[inline]
+pub fn perlin3_vec3_x4(p: [X4; 3]) -> [X4; 3] {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2 (checked above).
+            let v = unsafe { avx2::perlin3_vec3_x4(load4(&p[0]), load4(&p[1]), load4(&p[2])) };
+            return v.map(store4);
+        }
+    }
+    let v: [[f32; 3]; 4] = core::array::from_fn(|l| perlin3_vec3_f32([p[0][l], p[1][l], p[2][l]]));
+    core::array::from_fn(|c| core::array::from_fn(|l| v[l][c]))
+}
+
+/// [`crate::noise::fbm3`] of four points, lane for lane: with AVX2 and the same `octaves`,
+/// `lacunarity` and `diminish` (bits) in every lane, the octaves run four points at a time
+/// through [`perlin3_x4`]'s kernel; otherwise point by point.
+#[inline]
+pub fn fbm3_x4(p: [X4; 3], octaves: [i32; 4], lacunarity: X4, diminish: X4) -> X4 {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::is_x86_feature_detected!("avx2")
+            && uniform(octaves)
+            && uniform(lacunarity.map(f32::to_bits))
+            && uniform(diminish.map(f32::to_bits))
+        {
+            let q = [load4(&p[0]), load4(&p[1]), load4(&p[2])];
+            // SAFETY: the CPU has AVX2 (checked above).
+            let [v] = unsafe {
+                avx2::fbm_x4(q, octaves[0], lacunarity[0], diminish[0], |x, y, z| {
+                    [avx2::perlin3_x4(x, y, z)]
+                })
+            };
+            return store4(v);
+        }
+    }
+    core::array::from_fn(|l| {
+        crate::noise::fbm3_with::<f32, super::Fast>(
+            [p[0][l], p[1][l], p[2][l]],
+            octaves[l],
+            lacunarity[l],
+            diminish[l],
+        )
+    })
+}
+
+/// [`crate::noise::fbm3_vec3`] of four points, lane for lane (as [`fbm3_x4`]).
+#[inline]
+pub fn fbm3_vec3_x4(p: [X4; 3], octaves: [i32; 4], lacunarity: X4, diminish: X4) -> [X4; 3] {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::is_x86_feature_detected!("avx2")
+            && uniform(octaves)
+            && uniform(lacunarity.map(f32::to_bits))
+            && uniform(diminish.map(f32::to_bits))
+        {
+            let q = [load4(&p[0]), load4(&p[1]), load4(&p[2])];
+            // SAFETY: the CPU has AVX2 (checked above).
+            let v = unsafe {
+                avx2::fbm_x4(q, octaves[0], lacunarity[0], diminish[0], |x, y, z| {
+                    avx2::perlin3_vec3_x4(x, y, z)
+                })
+            };
+            return v.map(store4);
+        }
+    }
+    let v: [[f32; 3]; 4] = core::array::from_fn(|l| {
+        fbm3_vec3_f32(
+            [p[0][l], p[1][l], p[2][l]],
+            octaves[l],
+            lacunarity[l],
+            diminish[l],
+        )
+    });
+    core::array::from_fn(|c| core::array::from_fn(|l| v[l][c]))
+}
+
 /// Eight octaves per AVX2 instruction: lane `k` of a batch is octave `i + k`.
 #[cfg(target_arch = "x86_64")]
 pub mod avx2 {
@@ -108,27 +228,28 @@ pub mod avx2 {
         _mm256_or_si256(_mm256_and_si256(mask, b), _mm256_andnot_si256(mask, a))
     }
 
-    /// [`crate::noise::gradient3`] per lane, on the float bits.
+    /// [`crate::noise::gradient3`] per lane, on the float bits, of the low four bits of
+    /// `hash` (the higher ones are ignored, as the scalar `hash & 15` does).
+    ///
+    /// Each bit is shifted to the sign position, which is all `blendv` reads: `u` is `y`
+    /// when bit 3 is set (h >= 8); `v` is `y` when bits 3 and 2 are clear (h < 4), else
+    /// `x` when bits 3 and 2 are set and bit 0 is clear (h is 12 or 14), else `z`; bits 0
+    /// and 1 flip the signs of `u` and `v`.
     #[inline]
     #[target_feature(enable = "avx2")]
-    fn gradient3(hash: __m256i, x: __m256i, y: __m256i, z: __m256i) -> __m256 {
-        let h = _mm256_and_si256(hash, _mm256_set1_epi32(15));
-        let lt8 = _mm256_cmpgt_epi32(_mm256_set1_epi32(8), h);
-        let lt4 = _mm256_cmpgt_epi32(_mm256_set1_epi32(4), h);
-        let is12or14 = _mm256_or_si256(
-            _mm256_cmpeq_epi32(h, _mm256_set1_epi32(12)),
-            _mm256_cmpeq_epi32(h, _mm256_set1_epi32(14)),
-        );
-        let u = blend(lt8, y, x);
-        let v = blend(lt4, blend(is12or14, z, x), y);
+    pub(crate) fn gradient3(hash: __m256i, x: __m256i, y: __m256i, z: __m256i) -> __m256 {
+        let f = _mm256_castsi256_ps;
+        let (b0, b1) = (_mm256_slli_epi32::<31>(hash), _mm256_slli_epi32::<30>(hash));
+        let (b2, b3) = (_mm256_slli_epi32::<29>(hash), _mm256_slli_epi32::<28>(hash));
+        let u = _mm256_blendv_ps(f(x), f(y), f(b3));
+        let is12or14 = _mm256_andnot_si256(b0, _mm256_and_si256(b3, b2));
+        let xz = _mm256_blendv_ps(f(z), f(x), f(is12or14));
+        let v = _mm256_blendv_ps(f(y), xz, f(_mm256_or_si256(b3, b2)));
         let sign = _mm256_set1_epi32(i32::MIN);
-        let one = _mm256_set1_epi32(1);
-        let two = _mm256_set1_epi32(2);
-        let neg_u = _mm256_cmpeq_epi32(_mm256_and_si256(h, one), one);
-        let neg_v = _mm256_cmpeq_epi32(_mm256_and_si256(h, two), two);
-        let u = _mm256_xor_si256(u, _mm256_and_si256(neg_u, sign));
-        let v = _mm256_xor_si256(v, _mm256_and_si256(neg_v, sign));
-        _mm256_add_ps(_mm256_castsi256_ps(u), _mm256_castsi256_ps(v))
+        // `b0` has bit 0 in the sign position and zeros below it.
+        let u = _mm256_xor_ps(u, f(b0));
+        let v = _mm256_xor_ps(v, f(_mm256_and_si256(b1, sign)));
+        _mm256_add_ps(u, v)
     }
 
     /// [`super::floorfrac_f32`] per lane.
@@ -206,20 +327,10 @@ pub mod avx2 {
                 _mm256_castps_si256(oy),
                 _mm256_castps_si256(oz),
             );
-            let byte = _mm256_set1_epi32(0xFF);
-            gk[0] = gradient3(_mm256_and_si256(h, byte), ox, oy, oz);
-            gk[1] = gradient3(
-                _mm256_and_si256(_mm256_srli_epi32::<8>(h), byte),
-                ox,
-                oy,
-                oz,
-            );
-            gk[2] = gradient3(
-                _mm256_and_si256(_mm256_srli_epi32::<16>(h), byte),
-                ox,
-                oy,
-                oz,
-            );
+            // Channel c's gradient reads bits 8c..8c+4 (its slice's low four bits).
+            gk[0] = gradient3(h, ox, oy, oz);
+            gk[1] = gradient3(_mm256_srli_epi32::<8>(h), ox, oy, oz);
+            gk[2] = gradient3(_mm256_srli_epi32::<16>(h), ox, oy, oz);
         }
         let (u, v, w) = (fade(fx), fade(fy), fade(fz));
         let (s1, t1, r1) = (
@@ -292,6 +403,221 @@ pub mod avx2 {
                     return result;
                 }
             }
+        }
+        result
+    }
+
+    /// The lattice of four points in the layout of the four-point functions: lane `l` is
+    /// point `l & 3` at z-layer `l >> 2` of its cell (layer 0 is the cell's lower z, layer
+    /// 1 its upper), so that four vectors hold the eight corners of all four points.
+    struct Cell4 {
+        /// Integer cell coordinates (`z` is the layer's: `z + 1` in lanes 4..8).
+        x: __m256i,
+        y: __m256i,
+        z: __m256i,
+        /// Fractional offsets from the lower corner and from the upper one (`f - 1`).
+        fx: __m256,
+        gx: __m256,
+        fy: __m256,
+        gy: __m256,
+        /// The layer's z offset (`fz` in lanes 0..4, `fz - 1` in lanes 4..8).
+        oz: __m256,
+        /// The fade weights of x and y, `1 - ` them, and the z weight of the layer's term
+        /// (`1 - w` in lanes 0..4, `w` in lanes 4..8).
+        u: __m256,
+        s1: __m256,
+        v: __m256,
+        t1: __m256,
+        r: __m256,
+        /// Whether all four points lie in one cell (then the corners are hashed once).
+        same: bool,
+    }
+
+    /// [`Cell4`] of the points `(px, py, pz)` (one per lane).
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn cell4(px: __m128, py: __m128, pz: __m128) -> Cell4 {
+        let dup = |v: __m128| _mm256_set_m128(v, v);
+        let (x, fx) = floorfrac(dup(px));
+        let (y, fy) = floorfrac(dup(py));
+        let (z, fz) = floorfrac(dup(pz));
+        let upper = _mm256_setr_epi32(0, 0, 0, 0, -1, -1, -1, -1);
+        let one = _mm256_set1_ps(1.0);
+        let (gx, gy, gz) = (
+            _mm256_sub_ps(fx, one),
+            _mm256_sub_ps(fy, one),
+            _mm256_sub_ps(fz, one),
+        );
+        let oz = _mm256_blendv_ps(fz, gz, _mm256_castsi256_ps(upper));
+        let (u, v, w) = (fade(fx), fade(fy), fade(fz));
+        let r1 = _mm256_sub_ps(one, w);
+        let r = _mm256_blendv_ps(r1, w, _mm256_castsi256_ps(upper));
+        // All lanes equal lane 0 in x, y and z.
+        let first = |k: __m256i| _mm256_permutevar8x32_epi32(k, _mm256_setzero_si256());
+        let eq = _mm256_and_si256(
+            _mm256_and_si256(
+                _mm256_cmpeq_epi32(x, first(x)),
+                _mm256_cmpeq_epi32(y, first(y)),
+            ),
+            _mm256_cmpeq_epi32(z, first(z)),
+        );
+        let same = _mm256_movemask_epi8(eq) == -1;
+        Cell4 {
+            x,
+            y,
+            // `z - (-1)` is the wrapping `z + 1` of the upper layer.
+            z: _mm256_sub_epi32(z, upper),
+            fx,
+            gx,
+            fy,
+            gy,
+            oz,
+            u,
+            s1: _mm256_sub_ps(one, u),
+            v,
+            t1: _mm256_sub_ps(one, v),
+            r,
+            same,
+        }
+    }
+
+    /// The `hash3` of the corners of [`Cell4`]: vector `j` holds corner `j` (x bit 0, y bit
+    /// 1) of each point's layer. When the points share a cell its eight corners are hashed
+    /// in one vector and spread to the layout.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn corner_hashes(c: &Cell4) -> [__m256i; 4] {
+        let s = _mm256_set1_epi32(hash_seed(3) as i32);
+        let mut h = [_mm256_setzero_si256(); 4];
+        if c.same {
+            // Lane k is corner k of the one cell (z here is lane 0's lower layer).
+            let zero = _mm256_setzero_si256();
+            let bx = _mm256_permutevar8x32_epi32(c.x, zero);
+            let by = _mm256_permutevar8x32_epi32(c.y, zero);
+            let bz = _mm256_permutevar8x32_epi32(c.z, zero);
+            let kx = _mm256_add_epi32(bx, _mm256_setr_epi32(0, 1, 0, 1, 0, 1, 0, 1));
+            let ky = _mm256_add_epi32(by, _mm256_setr_epi32(0, 0, 1, 1, 0, 0, 1, 1));
+            let kz = _mm256_add_epi32(bz, _mm256_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1));
+            let h8 = bjfinal(
+                _mm256_add_epi32(s, kx),
+                _mm256_add_epi32(s, ky),
+                _mm256_add_epi32(s, kz),
+            );
+            for (j, hj) in h.iter_mut().enumerate() {
+                let (lo, hi) = (j as i32, j as i32 + 4);
+                *hj = _mm256_permutevar8x32_epi32(
+                    h8,
+                    _mm256_setr_epi32(lo, lo, lo, lo, hi, hi, hi, hi),
+                );
+            }
+        } else {
+            let one = _mm256_set1_epi32(1);
+            let (x1, y1) = (_mm256_add_epi32(c.x, one), _mm256_add_epi32(c.y, one));
+            let kz = _mm256_add_epi32(s, c.z);
+            for (j, hj) in h.iter_mut().enumerate() {
+                let kx = if j & 1 == 0 { c.x } else { x1 };
+                let ky = if j & 2 == 0 { c.y } else { y1 };
+                *hj = bjfinal(_mm256_add_epi32(s, kx), _mm256_add_epi32(s, ky), kz);
+            }
+        }
+        h
+    }
+
+    /// The trilinear interpolation of the four corner gradients `g` of [`Cell4`]'s layout,
+    /// in [`crate::noise::trilerp`]'s order, scaled: one value per point.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn trilerp4(c: &Cell4, g: [__m256; 4]) -> __m128 {
+        let l = |a: __m256, b: __m256| _mm256_add_ps(_mm256_mul_ps(a, c.s1), _mm256_mul_ps(b, c.u));
+        // Lanes 0..4: t1 * l01 + t * l23 of the lower layer; lanes 4..8: of the upper.
+        let layer = _mm256_add_ps(
+            _mm256_mul_ps(c.t1, l(g[0], g[1])),
+            _mm256_mul_ps(c.v, l(g[2], g[3])),
+        );
+        // r1 * lower + r * upper.
+        let m = _mm256_mul_ps(c.r, layer);
+        let tri = _mm_add_ps(_mm256_castps256_ps128(m), _mm256_extractf128_ps::<1>(m));
+        _mm_mul_ps(_mm_set1_ps(SCALE3D), tri)
+    }
+
+    /// The offsets of corner `j` of [`Cell4`]'s layout, as float bits.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn corner_offsets(c: &Cell4, j: usize) -> (__m256i, __m256i, __m256i) {
+        let ox = if j & 1 == 0 { c.fx } else { c.gx };
+        let oy = if j & 2 == 0 { c.fy } else { c.gy };
+        (
+            _mm256_castps_si256(ox),
+            _mm256_castps_si256(oy),
+            _mm256_castps_si256(c.oz),
+        )
+    }
+
+    /// [`crate::noise::perlin3`] of four points, lane for lane.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub(crate) fn perlin3_x4(px: __m128, py: __m128, pz: __m128) -> __m128 {
+        let c = cell4(px, py, pz);
+        let h = corner_hashes(&c);
+        let mut g = [_mm256_setzero_ps(); 4];
+        for (j, gj) in g.iter_mut().enumerate() {
+            let (ox, oy, oz) = corner_offsets(&c, j);
+            *gj = gradient3(h[j], ox, oy, oz);
+        }
+        trilerp4(&c, g)
+    }
+
+    /// [`crate::noise::perlin3_vec3`] of four points, lane for lane; channel vectors.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub(crate) fn perlin3_vec3_x4(px: __m128, py: __m128, pz: __m128) -> [__m128; 3] {
+        let c = cell4(px, py, pz);
+        let h = corner_hashes(&c);
+        let mut g = [[_mm256_setzero_ps(); 4]; 3];
+        for j in 0..4 {
+            let (ox, oy, oz) = corner_offsets(&c, j);
+            // Channel c's gradient reads bits 8c..8c+4 (its slice's low four bits).
+            g[0][j] = gradient3(h[j], ox, oy, oz);
+            g[1][j] = gradient3(_mm256_srli_epi32::<8>(h[j]), ox, oy, oz);
+            g[2][j] = gradient3(_mm256_srli_epi32::<16>(h[j]), ox, oy, oz);
+        }
+        [trilerp4(&c, g[0]), trilerp4(&c, g[1]), trilerp4(&c, g[2])]
+    }
+
+    /// The fbm loop ([`crate::noise::fbm3_vec3`]'s) of four points with the same
+    /// `octaves`, `lacunarity` and `diminish`, over `noise`: lane for lane the scalar
+    /// loop's positions, amplitudes, skipped zero terms and early stop.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub(crate) fn fbm_x4<const C: usize>(
+        p: [__m128; 3],
+        octaves: i32,
+        lacunarity: f32,
+        diminish: f32,
+        noise: impl Fn(__m128, __m128, __m128) -> [__m128; C],
+    ) -> [__m128; C] {
+        let (mut p, mut result, mut amplitude, mut i) = (p, [_mm_setzero_ps(); C], 1f32, 0);
+        let octaves = octaves.min(crate::noise::MAX_OCTAVES);
+        let lac = _mm_set1_ps(lacunarity);
+        while i < octaves {
+            let n = noise(p[0], p[1], p[2]);
+            let amp = _mm_set1_ps(amplitude);
+            for c in 0..C {
+                // `n != 0` (true for NaN, as the scalar `!=`) selects the sum.
+                let add = _mm_add_ps(result[c], _mm_mul_ps(amp, n[c]));
+                let nonzero = _mm_cmpneq_ps(n[c], _mm_setzero_ps());
+                result[c] = _mm_blendv_ps(result[c], add, nonzero);
+            }
+            amplitude *= diminish;
+            p = [
+                _mm_mul_ps(p[0], lac),
+                _mm_mul_ps(p[1], lac),
+                _mm_mul_ps(p[2], lac),
+            ];
+            if amplitude == 0.0 {
+                break;
+            }
+            i += 1;
         }
         result
     }

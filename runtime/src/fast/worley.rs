@@ -39,6 +39,33 @@ pub fn worley3_f32<const N: usize>(p: [f32; 3], jitter: f32, style: i32, metric:
     }
 }
 
+/// [`worley3_f32`] of four points (`p[axis][point]`, results `[feature][point]`), lane for
+/// lane: with AVX2, points that share a cell and a jitter hash its 27 feature points once.
+#[inline]
+pub fn worley3_x4_f32<const N: usize>(
+    p: [[f32; 4]; 3],
+    jitter: [f32; 4],
+    style: [i32; 4],
+    metric: i32,
+) -> [[f32; 4]; N] {
+    const { assert!(N >= 1 && N <= 3) };
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2 (checked above).
+            return unsafe { avx2::worley3_x4::<N>(p, jitter, style, metric) };
+        }
+    }
+    let mut out = [[0f32; 4]; N];
+    for l in 0..4 {
+        let v = worley3_f32::<N>([p[0][l], p[1][l], p[2][l]], jitter[l], style[l], metric);
+        for k in 0..N {
+            out[k][l] = v[k];
+        }
+    }
+    out
+}
+
 #[cfg(target_arch = "x86_64")]
 mod sse {
     use core::arch::x86_64::*;
@@ -663,16 +690,47 @@ mod avx2 {
         _mm256_castsi128_si256(k)
     }
 
-    /// One axis of the feature-point offsets of eight cells from their hash `h`:
-    /// `jittered` (`(o - 0.5) * jitter + 0.5`), `cellpos = float(offset) + off` and
-    /// `diff = cellpos - local`, in the scalar order.
+    /// One axis of the feature points of eight cells from their hash `h`: `jittered`
+    /// (`(o - 0.5) * jitter + 0.5`) and `cellpos = float(offset) + off`, in the scalar
+    /// order (the scan then takes `diff = cellpos - local`).
     #[inline]
     #[target_feature(enable = "avx2")]
-    fn axis_diff(h: __m256i, offset: __m256, local: __m256, jitter: __m256) -> __m256 {
+    fn axis_point(h: __m256i, offset: __m256, jitter: __m256) -> __m256 {
         let half = _mm256_set1_ps(0.5);
         let o = bits_to_01(h);
         let off = _mm256_add_ps(_mm256_mul_ps(_mm256_sub_ps(o, half), jitter), half);
-        _mm256_sub_ps(_mm256_add_ps(offset, off), local)
+        _mm256_add_ps(offset, off)
+    }
+
+    /// The feature points (`cellpos`, relative to cell `c`) of the 27 cells around `c` in
+    /// scan order, eight per batch (`[batch][axis]`; lanes 27..32 pad).
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn cell_points(c: [i32; 3], jitter: f32) -> [[__m256; 3]; 4] {
+        let seed = hash_seed(4) as i32;
+        let (kx, ky, kz) = (
+            neighbour_keys(c[0], seed),
+            neighbour_keys(c[1], seed),
+            neighbour_keys(c[2], seed),
+        );
+        let jit = _mm256_set1_ps(jitter);
+        let mut pts = [[_mm256_setzero_ps(); 3]; 4];
+        for (batch, pt) in pts.iter_mut().enumerate() {
+            let (idx, off) = (&INDICES[batch], &OFFSETS[batch]);
+            // cell_vec3_3 of the float cell `float(offset + c)`: 4-key seed, one bjmix,
+            // then bjfinal(a + k, b, c) for the axes k = 0, 1, 2.
+            let mut a = _mm256_permutevar8x32_epi32(kx, load_i(&idx[0]));
+            let mut b = _mm256_permutevar8x32_epi32(ky, load_i(&idx[1]));
+            let mut cc = _mm256_permutevar8x32_epi32(kz, load_i(&idx[2]));
+            bjmix(&mut a, &mut b, &mut cc);
+            let [hx, hy, hz] = bjfinal3(a, b, cc);
+            *pt = [
+                axis_point(hx, load_f(&off[0]), jit),
+                axis_point(hy, load_f(&off[1]), jit),
+                axis_point(hz, load_f(&off[2]), jit),
+            ];
+        }
+        pts
     }
 
     /// The scan over the 27 cells with metric `M` (as the SSE2 `scan`).
@@ -683,13 +741,7 @@ mod avx2 {
         local: [f32; 3],
         jitter: f32,
     ) -> ([f32; N], [f32; 3]) {
-        let seed = hash_seed(4) as i32;
-        let (kx, ky, kz) = (
-            neighbour_keys(c[0], seed),
-            neighbour_keys(c[1], seed),
-            neighbour_keys(c[2], seed),
-        );
-        let jit = _mm256_set1_ps(jitter);
+        let pts = cell_points(c, jitter);
         let (lx, ly, lz) = (
             _mm256_set1_ps(local[0]),
             _mm256_set1_ps(local[1]),
@@ -702,18 +754,10 @@ mod avx2 {
         let mut small = [big; N];
         let mut dists = [big; 4];
         let mut diffs = [[[0f32; 8]; 3]; 4];
-        for batch in 0..4 {
-            let (idx, off) = (&INDICES[batch], &OFFSETS[batch]);
-            // cell_vec3_3 of the float cell `float(offset + c)`: 4-key seed, one bjmix,
-            // then bjfinal(a + k, b, c) for the axes k = 0, 1, 2.
-            let mut a = _mm256_permutevar8x32_epi32(kx, load_i(&idx[0]));
-            let mut b = _mm256_permutevar8x32_epi32(ky, load_i(&idx[1]));
-            let mut cc = _mm256_permutevar8x32_epi32(kz, load_i(&idx[2]));
-            bjmix(&mut a, &mut b, &mut cc);
-            let [hx, hy, hz] = bjfinal3(a, b, cc);
-            let dx = axis_diff(hx, load_f(&off[0]), lx, jit);
-            let dy = axis_diff(hy, load_f(&off[1]), ly, jit);
-            let dz = axis_diff(hz, load_f(&off[2]), lz, jit);
+        for (batch, pt) in pts.iter().enumerate() {
+            let dx = _mm256_sub_ps(pt[0], lx);
+            let dy = _mm256_sub_ps(pt[1], ly);
+            let dz = _mm256_sub_ps(pt[2], lz);
             let dist = match M {
                 WORLEY_MANHATTAN => _mm256_add_ps(_mm256_add_ps(abs(dx), abs(dy)), abs(dz)),
                 WORLEY_CHEBYSHEV => glsl_max(glsl_max(abs(dx), abs(dy)), abs(dz)),
@@ -772,6 +816,130 @@ mod avx2 {
             minpos = [diff[0][l], diff[1][l], diff[2][l]];
         }
         (sqdist, minpos)
+    }
+
+    /// [`crate::noise::worley3`] of four points (`p[axis][point]`), lane for lane. When
+    /// the four share a cell and a jitter, the 27 feature points are hashed once and each
+    /// point runs the scalar scan's strict-`<` insertion cascade on them, four points per
+    /// instruction; otherwise each point takes [`worley3`].
+    ///
+    /// # Safety
+    ///
+    /// The CPU must support AVX2.
+    #[target_feature(enable = "avx2")]
+    pub(super) unsafe fn worley3_x4<const N: usize>(
+        p: [[f32; 4]; 3],
+        jitter: [f32; 4],
+        style: [i32; 4],
+        metric: i32,
+    ) -> [[f32; 4]; N] {
+        let mut cells = [[0i32; 3]; 4];
+        let mut local = [[0f32; 4]; 3];
+        for l in 0..4 {
+            for a in 0..3 {
+                let (i, f) = floorfrac_f32(p[a][l]);
+                cells[l][a] = i;
+                local[a][l] = f;
+            }
+        }
+        let mut out = [[0f32; 4]; N];
+        let shared =
+            (1..4).all(|l| cells[l] == cells[0] && jitter[l].to_bits() == jitter[0].to_bits());
+        if !shared {
+            for l in 0..4 {
+                // SAFETY: the CPU has AVX2 (this function's contract).
+                let v = unsafe {
+                    worley3::<N>([p[0][l], p[1][l], p[2][l]], jitter[l], style[l], metric)
+                };
+                for k in 0..N {
+                    out[k][l] = v[k];
+                }
+            }
+            return out;
+        }
+        let pts = cell_points(cells[0], jitter[0]);
+        let (sqdist, minpos) = match metric {
+            WORLEY_MANHATTAN => scan_x4::<N, WORLEY_MANHATTAN>(&pts, &local),
+            WORLEY_CHEBYSHEV => scan_x4::<N, WORLEY_CHEBYSHEV>(&pts, &local),
+            _ => scan_x4::<N, WORLEY_EUCLIDEAN>(&pts, &local),
+        };
+        for l in 0..4 {
+            let d: [f32; N] = core::array::from_fn(|k| sqdist[k][l]);
+            let m = [minpos[0][l], minpos[1][l], minpos[2][l]];
+            let v: [f32; N] = sse::finish([p[0][l], p[1][l], p[2][l]], style[l], metric, d, m);
+            for k in 0..N {
+                out[k][l] = v[k];
+            }
+        }
+        out
+    }
+
+    /// The scalar scan of [`crate::noise::worley3`] over the feature points `pts` of one
+    /// cell, for four points' offsets `local` in it (`[axis][point]`), with metric `M`:
+    /// the `N` smallest distances and the offset of the nearest, per point.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn scan_x4<const N: usize, const M: i32>(
+        pts: &[[__m256; 3]; 4],
+        local: &[[f32; 4]; 3],
+    ) -> ([[f32; 4]; N], [[f32; 4]; 3]) {
+        let mut flat = [[[0f32; 8]; 3]; 4];
+        for (f, v) in flat.iter_mut().zip(pts) {
+            *f = [lanes(v[0]), lanes(v[1]), lanes(v[2])];
+        }
+        // SAFETY: each array holds four f32 (unaligned loads).
+        let (lx, ly, lz) = unsafe {
+            (
+                _mm_loadu_ps(local[0].as_ptr()),
+                _mm_loadu_ps(local[1].as_ptr()),
+                _mm_loadu_ps(local[2].as_ptr()),
+            )
+        };
+        let abs = |x: __m128| _mm_and_ps(x, _mm_castsi128_ps(_mm_set1_epi32(0x7fff_ffff)));
+        // `glsl_max(x, y)`: `y` when `x` is NaN or `x < y`.
+        let max = |x: __m128, y: __m128| {
+            let take_y = _mm_or_ps(_mm_cmpunord_ps(x, x), _mm_cmplt_ps(x, y));
+            _mm_blendv_ps(x, y, take_y)
+        };
+        let mut d = [_mm_set1_ps(1e6); N];
+        let mut minpos = [_mm_setzero_ps(); 3];
+        for i in 0..27 {
+            let (b, l) = (i / 8, i % 8);
+            let dx = _mm_sub_ps(_mm_set1_ps(flat[b][0][l]), lx);
+            let dy = _mm_sub_ps(_mm_set1_ps(flat[b][1][l]), ly);
+            let dz = _mm_sub_ps(_mm_set1_ps(flat[b][2][l]), lz);
+            let dist = match M {
+                WORLEY_MANHATTAN => _mm_add_ps(_mm_add_ps(abs(dx), abs(dy)), abs(dz)),
+                WORLEY_CHEBYSHEV => max(max(abs(dx), abs(dy)), abs(dz)),
+                _ => _mm_add_ps(
+                    _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)),
+                    _mm_mul_ps(dz, dz),
+                ),
+            };
+            // The cascade: `dist` goes before the first `d[k]` it is strictly below (an
+            // ordered `<`: never for NaN), the later ones move down. `d` stays sorted and
+            // free of NaN, so `lt[k - 1]` implies `lt[k]`.
+            let lt: [__m128; N] = core::array::from_fn(|k| _mm_cmplt_ps(dist, d[k]));
+            for k in (1..N).rev() {
+                d[k] = _mm_blendv_ps(d[k], _mm_blendv_ps(dist, d[k - 1], lt[k - 1]), lt[k]);
+            }
+            d[0] = _mm_blendv_ps(d[0], dist, lt[0]);
+            minpos = [
+                _mm_blendv_ps(minpos[0], dx, lt[0]),
+                _mm_blendv_ps(minpos[1], dy, lt[0]),
+                _mm_blendv_ps(minpos[2], dz, lt[0]),
+            ];
+        }
+        let four = |v: __m128| {
+            let mut o = [0f32; 4];
+            // SAFETY: `o` holds four f32 (unaligned store).
+            unsafe { _mm_storeu_ps(o.as_mut_ptr(), v) };
+            o
+        };
+        (
+            core::array::from_fn(|k| four(d[k])),
+            [four(minpos[0]), four(minpos[1]), four(minpos[2])],
+        )
     }
 
     /// The SSE2 `keep_smallest` for eight lanes.
@@ -931,7 +1099,7 @@ mod avx2 {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::noise;
 
