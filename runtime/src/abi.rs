@@ -618,6 +618,22 @@ entries! {
         // --- four-point noise entries of the batch function ----------------------
         // `args`: word w of the `_f32` entry's parameters in lanes 4w..4w+4 (integers as
         // bits); `out`: result word k in lanes 4k..4k+4 ([`crate::fast::x4`]).
+        /// `noise2d` float of four points ([`crate::fast::x4::noise2d_float`]).
+        unsafe fn mxr_noise2d_float_x4(args: *const f32, out: *mut f32) {
+            unsafe { crate::fast::x4::noise2d_float(args, out) }
+        }
+        /// `noise2d` vector3 of four points ([`crate::fast::x4::noise2d_vector3`]).
+        unsafe fn mxr_noise2d_vector3_x4(args: *const f32, out: *mut f32) {
+            unsafe { crate::fast::x4::noise2d_vector3(args, out) }
+        }
+        /// `fractal2d` float of four points ([`crate::fast::x4::fractal2d_float`]).
+        unsafe fn mxr_fractal2d_float_x4(args: *const f32, out: *mut f32) {
+            unsafe { crate::fast::x4::fractal2d_float(args, out) }
+        }
+        /// `fractal2d` vector3 of four points ([`crate::fast::x4::fractal2d_vector3`]).
+        unsafe fn mxr_fractal2d_vector3_x4(args: *const f32, out: *mut f32) {
+            unsafe { crate::fast::x4::fractal2d_vector3(args, out) }
+        }
         /// `noise3d` float of four points ([`crate::fast::x4::noise3d_float`]).
         unsafe fn mxr_noise3d_float_x4(args: *const f32, out: *mut f32) {
             unsafe { crate::fast::x4::noise3d_float(args, out) }

@@ -112,10 +112,50 @@ fn store4(v: core::arch::x86_64::__m128) -> X4 {
     out
 }
 
-/// Whether every lane of `x` has lane 0's bits.
+/// Whether `x` is one value (bits) in every lane.
 #[inline(always)]
 fn uniform<T: Copy + PartialEq>(x: [T; 4]) -> bool {
     x.iter().all(|v| *v == x[0])
+}
+
+/// Whether the fbm parameters are one value in every lane (then the fbm loop runs four
+/// points at a time).
+#[inline(always)]
+fn uniform_fbm(octaves: [i32; 4], lacunarity: X4, diminish: X4) -> bool {
+    uniform(octaves) && uniform(lacunarity.map(f32::to_bits)) && uniform(diminish.map(f32::to_bits))
+}
+
+/// `f(l, point l)` for the four points of `p`, as channel vectors.
+#[inline(always)]
+fn per_point<const D: usize, const C: usize>(
+    p: [X4; D],
+    f: impl Fn(usize, [f32; D]) -> [f32; C],
+) -> [X4; C] {
+    let v: [[f32; C]; 4] = core::array::from_fn(|l| f(l, core::array::from_fn(|a| p[a][l])));
+    core::array::from_fn(|c| core::array::from_fn(|l| v[l][c]))
+}
+
+/// Whether the four-point AVX2 kernels can run.
+#[inline(always)]
+fn wide() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// Runs an AVX2 kernel over the points `p` (x86_64 only; the callers check [`wide`]).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn kernel<const D: usize, const C: usize>(
+    p: [X4; D],
+    k: impl FnOnce([core::arch::x86_64::__m128; D]) -> [core::arch::x86_64::__m128; C],
+) -> [X4; C] {
+    k(core::array::from_fn(|a| load4(&p[a]))).map(store4)
 }
 
 /// [`crate::noise::perlin3`] of four points, lane for lane (with AVX2 the corners of
@@ -123,28 +163,44 @@ fn uniform<T: Copy + PartialEq>(x: [T; 4]) -> bool {
 #[inline]
 pub fn perlin3_x4(p: [X4; 3]) -> X4 {
     #[cfg(target_arch = "x86_64")]
-    {
-        if std::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU has AVX2 (checked above).
-            return store4(unsafe { avx2::perlin3_x4(load4(&p[0]), load4(&p[1]), load4(&p[2])) });
-        }
+    if wide() {
+        // SAFETY: the CPU has AVX2 (checked above).
+        return kernel(p, |[x, y, z]| [unsafe { avx2::perlin3_x4(x, y, z) }])[0];
     }
-    core::array::from_fn(|l| perlin3_f32([p[0][l], p[1][l], p[2][l]]))
+    per_point(p, |_, q| [perlin3_f32(q)])[0]
 }
 
 /// [`crate::noise::perlin3_vec3`] of four points, lane for lane.
 #[inline]
 pub fn perlin3_vec3_x4(p: [X4; 3]) -> [X4; 3] {
     #[cfg(target_arch = "x86_64")]
-    {
-        if std::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU has AVX2 (checked above).
-            let v = unsafe { avx2::perlin3_vec3_x4(load4(&p[0]), load4(&p[1]), load4(&p[2])) };
-            return v.map(store4);
-        }
+    if wide() {
+        // SAFETY: the CPU has AVX2 (checked above).
+        return kernel(p, |[x, y, z]| unsafe { avx2::perlin3_vec3_x4(x, y, z) });
     }
-    let v: [[f32; 3]; 4] = core::array::from_fn(|l| perlin3_vec3_f32([p[0][l], p[1][l], p[2][l]]));
-    core::array::from_fn(|c| core::array::from_fn(|l| v[l][c]))
+    per_point(p, |_, q| perlin3_vec3_f32(q))
+}
+
+/// [`crate::noise::perlin2`] of four points, lane for lane.
+#[inline]
+pub fn perlin2_x4(p: [X4; 2]) -> X4 {
+    #[cfg(target_arch = "x86_64")]
+    if wide() {
+        // SAFETY: the CPU has AVX2 (checked above).
+        return kernel(p, |[x, y]| [unsafe { avx2::perlin2_x4(x, y) }])[0];
+    }
+    per_point(p, |_, q| [crate::noise::perlin2(q)])[0]
+}
+
+/// [`crate::noise::perlin2_vec3`] of four points, lane for lane.
+#[inline]
+pub fn perlin2_vec3_x4(p: [X4; 2]) -> [X4; 3] {
+    #[cfg(target_arch = "x86_64")]
+    if wide() {
+        // SAFETY: the CPU has AVX2 (checked above).
+        return kernel(p, |[x, y]| unsafe { avx2::perlin2_vec3_x4(x, y) });
+    }
+    per_point(p, |_, q| crate::noise::perlin2_vec3(q))
 }
 
 /// [`crate::noise::fbm3`] of four points, lane for lane: with AVX2 and the same `octaves`,
@@ -153,61 +209,86 @@ pub fn perlin3_vec3_x4(p: [X4; 3]) -> [X4; 3] {
 #[inline]
 pub fn fbm3_x4(p: [X4; 3], octaves: [i32; 4], lacunarity: X4, diminish: X4) -> X4 {
     #[cfg(target_arch = "x86_64")]
-    {
-        if std::is_x86_feature_detected!("avx2")
-            && uniform(octaves)
-            && uniform(lacunarity.map(f32::to_bits))
-            && uniform(diminish.map(f32::to_bits))
-        {
-            let q = [load4(&p[0]), load4(&p[1]), load4(&p[2])];
+    if wide() && uniform_fbm(octaves, lacunarity, diminish) {
+        return kernel(p, |q| {
             // SAFETY: the CPU has AVX2 (checked above).
-            let [v] = unsafe {
-                avx2::fbm_x4(q, octaves[0], lacunarity[0], diminish[0], |x, y, z| {
+            unsafe {
+                avx2::fbm_x4(q, octaves[0], lacunarity[0], diminish[0], |[x, y, z]| {
                     [avx2::perlin3_x4(x, y, z)]
                 })
-            };
-            return store4(v);
-        }
+            }
+        })[0];
     }
-    core::array::from_fn(|l| {
-        crate::noise::fbm3_with::<f32, super::Fast>(
-            [p[0][l], p[1][l], p[2][l]],
+    per_point(p, |l, q| {
+        [crate::noise::fbm3_with::<f32, super::Fast>(
+            q,
             octaves[l],
             lacunarity[l],
             diminish[l],
-        )
-    })
+        )]
+    })[0]
 }
 
 /// [`crate::noise::fbm3_vec3`] of four points, lane for lane (as [`fbm3_x4`]).
 #[inline]
 pub fn fbm3_vec3_x4(p: [X4; 3], octaves: [i32; 4], lacunarity: X4, diminish: X4) -> [X4; 3] {
     #[cfg(target_arch = "x86_64")]
-    {
-        if std::is_x86_feature_detected!("avx2")
-            && uniform(octaves)
-            && uniform(lacunarity.map(f32::to_bits))
-            && uniform(diminish.map(f32::to_bits))
-        {
-            let q = [load4(&p[0]), load4(&p[1]), load4(&p[2])];
+    if wide() && uniform_fbm(octaves, lacunarity, diminish) {
+        return kernel(p, |q| {
             // SAFETY: the CPU has AVX2 (checked above).
-            let v = unsafe {
-                avx2::fbm_x4(q, octaves[0], lacunarity[0], diminish[0], |x, y, z| {
+            unsafe {
+                avx2::fbm_x4(q, octaves[0], lacunarity[0], diminish[0], |[x, y, z]| {
                     avx2::perlin3_vec3_x4(x, y, z)
                 })
-            };
-            return v.map(store4);
-        }
+            }
+        });
     }
-    let v: [[f32; 3]; 4] = core::array::from_fn(|l| {
-        fbm3_vec3_f32(
-            [p[0][l], p[1][l], p[2][l]],
+    per_point(p, |l, q| {
+        fbm3_vec3_f32(q, octaves[l], lacunarity[l], diminish[l])
+    })
+}
+
+/// [`crate::noise::fbm2`] of four points, lane for lane (as [`fbm3_x4`]).
+#[inline]
+pub fn fbm2_x4(p: [X4; 2], octaves: [i32; 4], lacunarity: X4, diminish: X4) -> X4 {
+    #[cfg(target_arch = "x86_64")]
+    if wide() && uniform_fbm(octaves, lacunarity, diminish) {
+        return kernel(p, |q| {
+            // SAFETY: the CPU has AVX2 (checked above).
+            unsafe {
+                avx2::fbm_x4(q, octaves[0], lacunarity[0], diminish[0], |[x, y]| {
+                    [avx2::perlin2_x4(x, y)]
+                })
+            }
+        })[0];
+    }
+    per_point(p, |l, q| {
+        [crate::noise::fbm2(
+            q,
             octaves[l],
             lacunarity[l],
             diminish[l],
-        )
-    });
-    core::array::from_fn(|c| core::array::from_fn(|l| v[l][c]))
+        )]
+    })[0]
+}
+
+/// [`crate::noise::fbm2_vec3`] of four points, lane for lane (as [`fbm3_x4`]).
+#[inline]
+pub fn fbm2_vec3_x4(p: [X4; 2], octaves: [i32; 4], lacunarity: X4, diminish: X4) -> [X4; 3] {
+    #[cfg(target_arch = "x86_64")]
+    if wide() && uniform_fbm(octaves, lacunarity, diminish) {
+        return kernel(p, |q| {
+            // SAFETY: the CPU has AVX2 (checked above).
+            unsafe {
+                avx2::fbm_x4(q, octaves[0], lacunarity[0], diminish[0], |[x, y]| {
+                    avx2::perlin2_vec3_x4(x, y)
+                })
+            }
+        });
+    }
+    per_point(p, |l, q| {
+        crate::noise::fbm2_vec3(q, octaves[l], lacunarity[l], diminish[l])
+    })
 }
 
 /// Eight octaves per AVX2 instruction: lane `k` of a batch is octave `i + k`.
@@ -589,18 +670,18 @@ pub mod avx2 {
     /// loop's positions, amplitudes, skipped zero terms and early stop.
     #[inline]
     #[target_feature(enable = "avx2")]
-    pub(crate) fn fbm_x4<const C: usize>(
-        p: [__m128; 3],
+    pub(crate) fn fbm_x4<const D: usize, const C: usize>(
+        p: [__m128; D],
         octaves: i32,
         lacunarity: f32,
         diminish: f32,
-        noise: impl Fn(__m128, __m128, __m128) -> [__m128; C],
+        noise: impl Fn([__m128; D]) -> [__m128; C],
     ) -> [__m128; C] {
         let (mut p, mut result, mut amplitude, mut i) = (p, [_mm_setzero_ps(); C], 1f32, 0);
         let octaves = octaves.min(crate::noise::MAX_OCTAVES);
         let lac = _mm_set1_ps(lacunarity);
         while i < octaves {
-            let n = noise(p[0], p[1], p[2]);
+            let n = noise(p);
             let amp = _mm_set1_ps(amplitude);
             for c in 0..C {
                 // `n != 0` (true for NaN, as the scalar `!=`) selects the sum.
@@ -609,17 +690,152 @@ pub mod avx2 {
                 result[c] = _mm_blendv_ps(result[c], add, nonzero);
             }
             amplitude *= diminish;
-            p = [
-                _mm_mul_ps(p[0], lac),
-                _mm_mul_ps(p[1], lac),
-                _mm_mul_ps(p[2], lac),
-            ];
+            for x in p.iter_mut() {
+                *x = _mm_mul_ps(*x, lac);
+            }
             if amplitude == 0.0 {
                 break;
             }
             i += 1;
         }
         result
+    }
+
+    /// The 2D normalisation factor exactly as the scalar code rounds it (`T::lit(0.6616)`).
+    const SCALE2D: f32 = 0.6616f64 as f32;
+
+    /// [`crate::noise::gradient2`] per lane of the low three bits of `hash` (as
+    /// [`gradient3`], through the sign bit): `u` is `y` and `v` is `2x` when bit 2 is set,
+    /// else `x` and `2y`; bits 0 and 1 flip their signs.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn gradient2(hash: __m256i, x: __m256, y: __m256) -> __m256 {
+        let f = _mm256_castsi256_ps;
+        let (b0, b1, b2) = (
+            _mm256_slli_epi32::<31>(hash),
+            _mm256_slli_epi32::<30>(hash),
+            _mm256_slli_epi32::<29>(hash),
+        );
+        let u = _mm256_blendv_ps(x, y, f(b2));
+        let v = _mm256_mul_ps(_mm256_set1_ps(2.0), _mm256_blendv_ps(y, x, f(b2)));
+        let u = _mm256_xor_ps(u, f(b0));
+        let v = _mm256_xor_ps(v, f(_mm256_and_si256(b1, _mm256_set1_epi32(i32::MIN))));
+        _mm256_add_ps(u, v)
+    }
+
+    /// The lattice of four 2D points: lane `l` is point `l & 3` at y-layer `l >> 2` (as
+    /// [`Cell4`] in z), so that two vectors hold the four corners of all four points.
+    struct Cell2 {
+        x: __m256i,
+        /// The layer's y (`y + 1` in lanes 4..8).
+        y: __m256i,
+        fx: __m256,
+        gx: __m256,
+        /// The layer's y offset (`fy` in lanes 0..4, `fy - 1` in lanes 4..8).
+        oy: __m256,
+        u: __m256,
+        s1: __m256,
+        /// The y weight of the layer's term (`1 - v` in lanes 0..4, `v` in lanes 4..8).
+        t: __m256,
+        same: bool,
+    }
+
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn cell2(px: __m128, py: __m128) -> Cell2 {
+        let dup = |v: __m128| _mm256_set_m128(v, v);
+        let (x, fx) = floorfrac(dup(px));
+        let (y, fy) = floorfrac(dup(py));
+        let upper = _mm256_setr_epi32(0, 0, 0, 0, -1, -1, -1, -1);
+        let one = _mm256_set1_ps(1.0);
+        let (gx, gy) = (_mm256_sub_ps(fx, one), _mm256_sub_ps(fy, one));
+        let (u, v) = (fade(fx), fade(fy));
+        let t1 = _mm256_sub_ps(one, v);
+        let first = |k: __m256i| _mm256_permutevar8x32_epi32(k, _mm256_setzero_si256());
+        let eq = _mm256_and_si256(
+            _mm256_cmpeq_epi32(x, first(x)),
+            _mm256_cmpeq_epi32(y, first(y)),
+        );
+        Cell2 {
+            x,
+            y: _mm256_sub_epi32(y, upper),
+            fx,
+            gx,
+            oy: _mm256_blendv_ps(fy, gy, _mm256_castsi256_ps(upper)),
+            u,
+            s1: _mm256_sub_ps(one, u),
+            t: _mm256_blendv_ps(t1, v, _mm256_castsi256_ps(upper)),
+            same: _mm256_movemask_epi8(eq) == -1,
+        }
+    }
+
+    /// The `hash2` of the corners of [`Cell2`]: vector `j` holds corner `j` (the x bit) of
+    /// each point's layer; points that share a cell hash its four corners once.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn corner_hashes2(c: &Cell2) -> [__m256i; 2] {
+        let s = _mm256_set1_epi32(hash_seed(2) as i32);
+        if c.same {
+            let zero = _mm256_setzero_si256();
+            let bx = _mm256_permutevar8x32_epi32(c.x, zero);
+            let by = _mm256_permutevar8x32_epi32(c.y, zero);
+            let kx = _mm256_add_epi32(bx, _mm256_setr_epi32(0, 1, 0, 1, 0, 1, 0, 1));
+            let ky = _mm256_add_epi32(by, _mm256_setr_epi32(0, 0, 1, 1, 0, 0, 1, 1));
+            let h4 = bjfinal(_mm256_add_epi32(s, kx), _mm256_add_epi32(s, ky), s);
+            [
+                _mm256_permutevar8x32_epi32(h4, _mm256_setr_epi32(0, 0, 0, 0, 2, 2, 2, 2)),
+                _mm256_permutevar8x32_epi32(h4, _mm256_setr_epi32(1, 1, 1, 1, 3, 3, 3, 3)),
+            ]
+        } else {
+            let x1 = _mm256_add_epi32(c.x, _mm256_set1_epi32(1));
+            let ky = _mm256_add_epi32(s, c.y);
+            [
+                bjfinal(_mm256_add_epi32(s, c.x), ky, s),
+                bjfinal(_mm256_add_epi32(s, x1), ky, s),
+            ]
+        }
+    }
+
+    /// [`crate::noise::bilerp`] of the two corner gradients of [`Cell2`]'s layout, scaled.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn bilerp4(c: &Cell2, g0: __m256, g1: __m256) -> __m128 {
+        // Lanes 0..4: v0 * s1 + v1 * s (layer 0); lanes 4..8: v2 * s1 + v3 * s.
+        let l = _mm256_add_ps(_mm256_mul_ps(g0, c.s1), _mm256_mul_ps(g1, c.u));
+        let m = _mm256_mul_ps(c.t, l);
+        let b = _mm_add_ps(_mm256_castps256_ps128(m), _mm256_extractf128_ps::<1>(m));
+        _mm_mul_ps(_mm_set1_ps(SCALE2D), b)
+    }
+
+    /// [`crate::noise::perlin2`] of four points, lane for lane.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub(crate) fn perlin2_x4(px: __m128, py: __m128) -> __m128 {
+        let c = cell2(px, py);
+        let h = corner_hashes2(&c);
+        bilerp4(&c, gradient2(h[0], c.fx, c.oy), gradient2(h[1], c.gx, c.oy))
+    }
+
+    /// [`crate::noise::perlin2_vec3`] of four points, lane for lane; channel vectors.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub(crate) fn perlin2_vec3_x4(px: __m128, py: __m128) -> [__m128; 3] {
+        let c = cell2(px, py);
+        let h = corner_hashes2(&c);
+        // Channel c's gradient reads bits 8c..8c+3 (its slice's low three bits).
+        let g = |h: __m256i, ox: __m256| {
+            [
+                gradient2(h, ox, c.oy),
+                gradient2(_mm256_srli_epi32::<8>(h), ox, c.oy),
+                gradient2(_mm256_srli_epi32::<16>(h), ox, c.oy),
+            ]
+        };
+        let (g0, g1) = (g(h[0], c.fx), g(h[1], c.gx));
+        [
+            bilerp4(&c, g0[0], g1[0]),
+            bilerp4(&c, g0[1], g1[1]),
+            bilerp4(&c, g0[2], g1[2]),
+        ]
     }
 }
 

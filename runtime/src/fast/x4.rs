@@ -1,6 +1,6 @@
-//! Four-point node entries for the JIT's batch function: the 3D noise nodes (`noise3d`,
-//! `fractal3d` and `worleynoise3d` in float and vector3, and `worleynoise3d` vector2) of
-//! four shading points per call, each lane the bits of the scalar node entry
+//! Four-point node entries for the JIT's batch function: `noise2d`, `noise3d`, `fractal2d`
+//! and `fractal3d` in float and vector3, and `worleynoise3d` in float, vector2 and vector3,
+//! of four shading points per call, each lane the bits of the scalar node entry
 //! ([`crate::abi`]) at that point.
 //!
 //! Layout (structure of arrays): word `w` of the scalar entry's parameter list is lanes
@@ -8,7 +8,10 @@
 //! `out[4k..4k + 4]`. The leaves are [`super::perlin`]'s and [`super::worley`]'s four-point
 //! functions; the output mappings are the nodes' own ([`crate::nodes`]).
 
-use super::perlin::{fbm3_vec3_x4, fbm3_x4, perlin3_vec3_x4, perlin3_x4, X4};
+use super::perlin::{
+    fbm2_vec3_x4, fbm2_x4, fbm3_vec3_x4, fbm3_x4, perlin2_vec3_x4, perlin2_x4, perlin3_vec3_x4,
+    perlin3_x4, X4,
+};
 use super::worley::worley3_x4_f32;
 use crate::nodes::{mad, scale};
 use crate::noise::WORLEY_EUCLIDEAN;
@@ -56,6 +59,72 @@ fn lane<const N: usize>(v: &[X4; N], l: usize) -> [f32; N] {
 #[inline(always)]
 fn channels<const N: usize>(v: [[f32; N]; 4]) -> [X4; N] {
     core::array::from_fn(|c| core::array::from_fn(|l| v[l][c]))
+}
+
+/// `noise2d` float (`mxr_noise2d_float_f32`: amplitude, pivot, texcoord).
+///
+/// # Safety
+///
+/// `args` must hold 4 words and `out` room for 1.
+pub unsafe fn noise2d_float(args: *const f32, out: *mut f32) {
+    // SAFETY: the caller's contract.
+    unsafe {
+        let (amp, pivot) = (word(args, 0), word(args, 1));
+        let n = perlin2_x4([word(args, 2), word(args, 3)]);
+        put(
+            out,
+            [core::array::from_fn(|l| mad([n[l]], [amp[l]], pivot[l])[0])],
+        );
+    }
+}
+
+/// `noise2d` vector3 (`mxr_noise2d_vector3_f32`: amplitude (3), pivot, texcoord).
+///
+/// # Safety
+///
+/// `args` must hold 6 words and `out` room for 3.
+pub unsafe fn noise2d_vector3(args: *const f32, out: *mut f32) {
+    // SAFETY: the caller's contract.
+    unsafe {
+        let amp = [word(args, 0), word(args, 1), word(args, 2)];
+        let pivot = word(args, 3);
+        let n = perlin2_vec3_x4([word(args, 4), word(args, 5)]);
+        let v = core::array::from_fn(|l| mad(lane(&n, l), lane(&amp, l), pivot[l]));
+        put(out, channels(v));
+    }
+}
+
+/// `fractal2d` float (`mxr_fractal2d_float_f32`: amplitude, octaves, lacunarity,
+/// diminish, texcoord).
+///
+/// # Safety
+///
+/// `args` must hold 6 words and `out` room for 1.
+pub unsafe fn fractal2d_float(args: *const f32, out: *mut f32) {
+    // SAFETY: the caller's contract.
+    unsafe {
+        let amp = word(args, 0);
+        let (octaves, lac, dim) = (int_word(args, 1), word(args, 2), word(args, 3));
+        let n = fbm2_x4([word(args, 4), word(args, 5)], octaves, lac, dim);
+        put(out, [core::array::from_fn(|l| scale([n[l]], [amp[l]])[0])]);
+    }
+}
+
+/// `fractal2d` vector3 (`mxr_fractal2d_vector3_f32`: amplitude (3), octaves, lacunarity,
+/// diminish, texcoord).
+///
+/// # Safety
+///
+/// `args` must hold 8 words and `out` room for 3.
+pub unsafe fn fractal2d_vector3(args: *const f32, out: *mut f32) {
+    // SAFETY: the caller's contract.
+    unsafe {
+        let amp = [word(args, 0), word(args, 1), word(args, 2)];
+        let (octaves, lac, dim) = (int_word(args, 3), word(args, 4), word(args, 5));
+        let n = fbm2_vec3_x4([word(args, 6), word(args, 7)], octaves, lac, dim);
+        let v = core::array::from_fn(|l| scale(lane(&n, l), lane(&amp, l)));
+        put(out, channels(v));
+    }
 }
 
 /// `noise3d` float (`mxr_noise3d_float_f32`: amplitude, pivot, position).
@@ -221,7 +290,7 @@ mod tests {
     }
 
     #[test]
-    fn noise3d_and_fractal3d_entries_give_the_scalar_entries_bits() {
+    fn noise_and_fractal_entries_give_the_scalar_entries_bits() {
         let mut rng = Rng(0x5eed_0004_0003_0002);
         let amps = [1.0f32, 0.5, -2.0, 0.0, 1e30, f32::NAN];
         let lacs = [2.0f32, 2.1, 0.5, -1.0, 0.0, 1e6, f32::NAN, f32::INFINITY];
@@ -265,6 +334,37 @@ mod tests {
                 },
                 &inp,
             );
+            let inp = [a[0], pivot, x, y];
+            unsafe { four::mxr_noise2d_float_x4(args(&inp).as_ptr(), out.as_mut_ptr()) };
+            check(
+                "noise2d float",
+                &out,
+                |l| vec![one::mxr_noise2d_float(a[0][l], pivot[l], x[l], y[l])],
+                &inp,
+            );
+            let inp = [a[0], a[1], a[2], pivot, x, y];
+            unsafe { four::mxr_noise2d_vector3_x4(args(&inp).as_ptr(), out.as_mut_ptr()) };
+            check(
+                "noise2d vector3",
+                &out,
+                |l| {
+                    let mut r = [0f32; 3];
+                    // SAFETY: `r` holds the three values the entry writes.
+                    unsafe {
+                        one::mxr_noise2d_vector3(
+                            a[0][l],
+                            a[1][l],
+                            a[2][l],
+                            pivot[l],
+                            x[l],
+                            y[l],
+                            r.as_mut_ptr(),
+                        )
+                    };
+                    r.to_vec()
+                },
+                &inp,
+            );
             let oct: [i32; 4] = if rng.next() % 4 == 0 {
                 core::array::from_fn(|_| octs[(rng.next() >> 33) as usize % octs.len()])
             } else {
@@ -280,6 +380,43 @@ mod tests {
                     vec![one::mxr_fractal3d_float(
                         a[0][l], oct[l], lac[l], dim[l], x[l], y[l], z[l],
                     )]
+                },
+                &inp,
+            );
+            let inp = [a[0], bits(oct), lac, dim, x, y];
+            unsafe { four::mxr_fractal2d_float_x4(args(&inp).as_ptr(), out.as_mut_ptr()) };
+            check(
+                "fractal2d float",
+                &out,
+                |l| {
+                    vec![one::mxr_fractal2d_float(
+                        a[0][l], oct[l], lac[l], dim[l], x[l], y[l],
+                    )]
+                },
+                &inp,
+            );
+            let inp = [a[0], a[1], a[2], bits(oct), lac, dim, x, y];
+            unsafe { four::mxr_fractal2d_vector3_x4(args(&inp).as_ptr(), out.as_mut_ptr()) };
+            check(
+                "fractal2d vector3",
+                &out,
+                |l| {
+                    let mut r = [0f32; 3];
+                    // SAFETY: `r` holds the three values the entry writes.
+                    unsafe {
+                        one::mxr_fractal2d_vector3(
+                            a[0][l],
+                            a[1][l],
+                            a[2][l],
+                            oct[l],
+                            lac[l],
+                            dim[l],
+                            x[l],
+                            y[l],
+                            r.as_mut_ptr(),
+                        )
+                    };
+                    r.to_vec()
                 },
                 &inp,
             );
