@@ -618,6 +618,32 @@ entries! {
         // --- four-point noise entries of the batch function ----------------------
         // `args`: word w of the `_f32` entry's parameters in lanes 4w..4w+4 (integers as
         // bits); `out`: result word k in lanes 4k..4k+4 ([`crate::fast::x4`]).
+        /// `randomfloat` (float input) of four points ([`crate::fast::x4::randomfloat_float`]).
+        unsafe fn mxr_randomfloat_float_x4(args: *const f32, out: *mut f32) {
+            unsafe { crate::fast::x4::randomfloat_float(args, out) }
+        }
+        /// `randomfloat` (integer input) of four points
+        /// ([`crate::fast::x4::randomfloat_integer`]).
+        unsafe fn mxr_randomfloat_integer_x4(args: *const f32, out: *mut f32) {
+            unsafe { crate::fast::x4::randomfloat_integer(args, out) }
+        }
+        /// `randomcolor` (float input) of four points ([`crate::fast::x4::randomcolor_float`]).
+        unsafe fn mxr_randomcolor_float_x4(args: *const f32, out: *mut f32) {
+            unsafe { crate::fast::x4::randomcolor_float(args, out) }
+        }
+        /// `randomcolor` (integer input) of four points
+        /// ([`crate::fast::x4::randomcolor_integer`]).
+        unsafe fn mxr_randomcolor_integer_x4(args: *const f32, out: *mut f32) {
+            unsafe { crate::fast::x4::randomcolor_integer(args, out) }
+        }
+        /// `cellnoise2d` of four points ([`crate::fast::x4::cellnoise2d_float`]).
+        unsafe fn mxr_cellnoise2d_float_x4(args: *const f32, out: *mut f32) {
+            unsafe { crate::fast::x4::cellnoise2d_float(args, out) }
+        }
+        /// `cellnoise3d` of four points ([`crate::fast::x4::cellnoise3d_float`]).
+        unsafe fn mxr_cellnoise3d_float_x4(args: *const f32, out: *mut f32) {
+            unsafe { crate::fast::x4::cellnoise3d_float(args, out) }
+        }
         /// `noise2d` float of four points ([`crate::fast::x4::noise2d_float`]).
         unsafe fn mxr_noise2d_float_x4(args: *const f32, out: *mut f32) {
             unsafe { crate::fast::x4::noise2d_float(args, out) }

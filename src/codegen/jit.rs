@@ -485,6 +485,23 @@ impl ClifSem<'_, '_, '_> {
         self.call(sym, &args)
     }
 
+    /// `f` of the value of `a` as a constant, when `a` is a constant now: a subexpression
+    /// of constants (a rotation's sine, a turn count) is computed once, at compile time, by
+    /// the same IEEE operation or runtime function the code would run, so the bits are
+    /// those of the code (the interpreter computes them so too).
+    fn fold1(&mut self, a: Value, f: impl FnOnce(f32) -> f32) -> Option<Value> {
+        let x = known_f32(&self.cx.b, a)?;
+        let v = self.cx.b.ins().f32const(f(x));
+        Some(self.cx.splat_if_batch(v))
+    }
+
+    /// [`ClifSem::fold1`] of two arguments.
+    fn fold2(&mut self, a: Value, b: Value, f: impl FnOnce(f32, f32) -> f32) -> Option<Value> {
+        let (x, y) = (known_f32(&self.cx.b, a)?, known_f32(&self.cx.b, b)?);
+        let v = self.cx.b.ins().f32const(f(x, y));
+        Some(self.cx.splat_if_batch(v))
+    }
+
     fn call(&mut self, sym: &str, args: &[Value]) -> Value {
         match self.cx.lib_call(sym, args) {
             Ok(v) => v[0],
@@ -525,37 +542,77 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
         known_i32(&self.cx.b, a)
     }
     fn add(&mut self, a: Value, b: Value) -> Value {
+        if let Some(v) = self.fold2(a, b, |x, y| x + y) {
+            return v;
+        }
         self.cx.b.ins().fadd(a, b)
     }
     fn sub(&mut self, a: Value, b: Value) -> Value {
+        if let Some(v) = self.fold2(a, b, |x, y| x - y) {
+            return v;
+        }
         self.cx.b.ins().fsub(a, b)
     }
     fn mul(&mut self, a: Value, b: Value) -> Value {
+        if let Some(v) = self.fold2(a, b, |x, y| x * y) {
+            return v;
+        }
         self.cx.b.ins().fmul(a, b)
     }
     fn div(&mut self, a: Value, b: Value) -> Value {
+        if let Some(v) = self.fold2(a, b, |x, y| x / y) {
+            return v;
+        }
         self.cx.b.ins().fdiv(a, b)
     }
     fn abs(&mut self, a: Value) -> Value {
+        if let Some(v) = self.fold1(a, f32::abs) {
+            return v;
+        }
         self.cx.b.ins().fabs(a)
     }
     fn sqrt(&mut self, a: Value) -> Value {
+        if let Some(v) = self.fold1(a, f32::sqrt) {
+            return v;
+        }
         self.cx.b.ins().sqrt(a)
     }
     fn floor(&mut self, a: Value) -> Value {
+        if let Some(v) = self.fold1(a, f32::floor) {
+            return v;
+        }
         self.cx.b.ins().floor(a)
     }
     fn atan2(&mut self, y: Value, x: Value) -> Value {
+        if !self.approx {
+            if let Some(v) = self.fold2(y, x, |y, x| {
+                mxjit_runtime::abi::f32_entries::mxr_atan2(y, x)
+            }) {
+                return v;
+            }
+        }
         self.transcendental([y, x], "mxr_atan2_f32", |o, [y, x]| {
             mxjit_runtime::approx::atan2(o, y, x)
         })
     }
     fn pow(&mut self, x: Value, y: Value) -> Value {
+        if !self.approx {
+            if let Some(v) = self.fold2(x, y, |x, y| mxjit_runtime::abi::f32_entries::mxr_pow(x, y))
+            {
+                return v;
+            }
+        }
         self.transcendental([x, y], "mxr_pow_f32", |o, [x, y]| {
             mxjit_runtime::approx::pow(o, x, y)
         })
     }
     fn pow_pos(&mut self, x: Value, y: Value) -> Value {
+        if !self.approx {
+            if let Some(v) = self.fold2(x, y, |x, y| mxjit_runtime::abi::f32_entries::mxr_pow(x, y))
+            {
+                return v;
+            }
+        }
         self.transcendental([x, y], "mxr_pow_f32", |o, [x, y]| {
             mxjit_runtime::approx::pow_abs(o, x, y)
         })
@@ -563,6 +620,21 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
     fn func(&mut self, f: crate::sem::Func, x: Value) -> Value {
         use crate::sem::Func;
         use mxjit_runtime::approx;
+        if !self.approx {
+            use mxjit_runtime::abi::f32_entries as e;
+            let g = match f {
+                Func::Sin => e::mxr_sin,
+                Func::Cos => e::mxr_cos,
+                Func::Tan => e::mxr_tan,
+                Func::Exp => e::mxr_exp,
+                Func::Ln => e::mxr_ln,
+                Func::Asin => e::mxr_asin,
+                Func::Acos => e::mxr_acos,
+            };
+            if let Some(v) = self.fold1(x, |x| g(x)) {
+                return v;
+            }
+        }
         let sym = match f {
             Func::Sin => "mxr_sin_f32",
             Func::Cos => "mxr_cos_f32",
@@ -583,15 +655,27 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
         })
     }
     fn neg(&mut self, a: Value) -> Value {
+        if let Some(v) = self.fold1(a, |x| -x) {
+            return v;
+        }
         self.cx.b.ins().fneg(a)
     }
     fn ceil(&mut self, a: Value) -> Value {
+        if let Some(v) = self.fold1(a, f32::ceil) {
+            return v;
+        }
         self.cx.b.ins().ceil(a)
     }
     fn trunc(&mut self, a: Value) -> Value {
+        if let Some(v) = self.fold1(a, f32::trunc) {
+            return v;
+        }
         self.cx.b.ins().trunc(a)
     }
     fn round_even(&mut self, a: Value) -> Value {
+        if let Some(v) = self.fold1(a, f32::round_ties_even) {
+            return v;
+        }
         self.cx.b.ins().nearest(a)
     }
     fn known_f(&self, a: Value) -> Option<f64> {
@@ -891,7 +975,22 @@ fn wide_ops(isa: &dyn cranelift_codegen::isa::TargetIsa) -> bool {
 
 /// Lane-wise `c ? x : y` of f32x4 values for an i32x4 compare mask `c`.
 fn vselect(b: &mut FunctionBuilder, c: Value, x: Value, y: Value) -> Value {
-    let m = b.ins().bitcast(types::F32X4, MemFlagsData::new(), c);
+    use cranelift_codegen::ir::{Opcode, ValueDef};
+    let flags = MemFlagsData::new();
+    // Cranelift's x64 backend selects with one `blendv` when the mask is visibly a compare
+    // (`icmp`, `fcmp` or a bitcast `fcmp`), and with three logic instructions otherwise; an
+    // integer compare's mask is used as it is, on the operands' bits (bitcasts are free).
+    let icmp = match b.func.dfg.value_def(c) {
+        ValueDef::Result(inst, _) => b.func.dfg.insts[inst].opcode() == Opcode::Icmp,
+        _ => false,
+    };
+    if icmp && b.func.dfg.value_type(x) == types::F32X4 {
+        let xi = b.ins().bitcast(types::I32X4, flags, x);
+        let yi = b.ins().bitcast(types::I32X4, flags, y);
+        let r = b.ins().bitselect(c, xi, yi);
+        return b.ins().bitcast(types::F32X4, flags, r);
+    }
+    let m = b.ins().bitcast(types::F32X4, flags, c);
     b.ins().bitselect(m, x, y)
 }
 
@@ -1101,6 +1200,31 @@ fn vector_slot(b: &mut FunctionBuilder, n: usize) -> StackSlot {
         (16 * n.max(1)) as u32,
         4,
     ))
+}
+
+/// The scalar node entry of `randomfloat` or `randomcolor` (`mxr_<node>_<input>_f32`, the
+/// input's kind choosing the float or integer entry), its arguments in order and its
+/// number of results.
+fn random_entry(op: Op, int_input: bool) -> (String, Vec<Arg>, usize) {
+    let input = if int_input {
+        ("integer", Arg::I(0))
+    } else {
+        ("float", Arg::F(0, 0))
+    };
+    let (cat, rest, n) = if op == Op::RandomFloat {
+        (
+            "randomfloat",
+            vec![Arg::F(1, 0), Arg::F(2, 0), Arg::I(3)],
+            1,
+        )
+    } else {
+        let mut r: Vec<Arg> = (1..=6).map(|k| Arg::F(k, 0)).collect();
+        r.push(Arg::I(7));
+        ("randomcolor", r, 3)
+    };
+    let mut recipe = vec![input.1];
+    recipe.extend(rest);
+    (format!("mxr_{cat}_{}_f32", input.0), recipe, n)
 }
 
 /// The scalar node entry of a noise op of type `ty` (`mxr_<node>_<variant>_f32`), the
@@ -2289,7 +2413,7 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
     }
 
     /// In the batch function, the call of `op`'s four-point entry (`mxr_<node>_<variant>_x4`,
-    /// [`mxjit_runtime::fast::x4`]) where the runtime has one: the arguments' vectors are
+    /// [`mxjit_runtime::fast::x4`]; noise and random nodes) where the runtime has one: the arguments' vectors are
     /// stored in a frame slot in the scalar entry's order, one call evaluates the four
     /// points, and its results are loaded as vectors. `None` when not in the batch function
     /// or when there is no such entry (the op then runs per point).
@@ -2299,21 +2423,23 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
         ty: &Type,
         args: &[Handle],
     ) -> Result<Option<Lanes>, CodegenError> {
-        let noise = matches!(
-            op,
-            Op::Noise2d
-                | Op::Noise3d
-                | Op::Fractal2d
-                | Op::Fractal3d
-                | Op::CellNoise2d
-                | Op::CellNoise3d
-                | Op::WorleyNoise2d
-                | Op::WorleyNoise3d
-        );
-        if !self.batch || !noise {
+        if !self.batch {
             return Ok(None);
         }
-        let (sym, recipe, n) = noise_entry(op, ty)?;
+        let (sym, recipe, n) = match op {
+            Op::Noise2d
+            | Op::Noise3d
+            | Op::Fractal2d
+            | Op::Fractal3d
+            | Op::CellNoise2d
+            | Op::CellNoise3d
+            | Op::WorleyNoise2d
+            | Op::WorleyNoise3d => noise_entry(op, ty)?,
+            Op::RandomFloat | Op::RandomColor => {
+                random_entry(op, matches!(self.arg(args[0]), Lanes::I(_)))
+            }
+            _ => return Ok(None),
+        };
         let wide = format!("{}_x4", sym.strip_suffix("_f32").unwrap_or(&sym));
         let Some(entry) = mxjit_runtime::lookup(&wide) else {
             return Ok(None);
@@ -2452,24 +2578,9 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
             // (the functions the interpreter calls), with the input's kind choosing the
             // float or integer entry.
             Op::RandomFloat | Op::RandomColor => {
-                let input = match self.arg(args[0]) {
-                    Lanes::I(_) => ("integer", Arg::I(0)),
-                    _ => ("float", Arg::F(0, 0)),
-                };
-                let (cat, rest, n) = if op == Op::RandomFloat {
-                    (
-                        "randomfloat",
-                        vec![Arg::F(1, 0), Arg::F(2, 0), Arg::I(3)],
-                        1,
-                    )
-                } else {
-                    let mut r: Vec<Arg> = (1..=6).map(|k| Arg::F(k, 0)).collect();
-                    r.push(Arg::I(7));
-                    ("randomcolor", r, 3)
-                };
-                let mut recipe = vec![input.1];
-                recipe.extend(rest);
-                self.node_entry(&format!("mxr_{cat}_{}_f32", input.0), args, &recipe, n)
+                let int_input = matches!(self.arg(args[0]), Lanes::I(_));
+                let (sym, recipe, n) = random_entry(op, int_input);
+                self.node_entry(&sym, args, &recipe, n)
             }
             // flake2d/flake3d call the runtime's node entry (the function the interpreter
             // calls), which writes id, rand, presence and flakenormal to the frame's result

@@ -205,34 +205,42 @@ fn ramp<O: Ops>(o: &mut O, a: &Args<'_, O>) -> Option<[O::F; 4]> {
     let (zero, half, two) = (o.c(0.0), o.c(0.5), o.c(2.0));
     let sh = [o.sub(tc[0], half), o.sub(tc[1], half)];
     // ramp_type_selector: switch(type; texcoord.x, radial, circular, box) (0 beyond)
-    let radial = {
+    let radial = |o: &mut O| {
         let at = safe_atan2(o, sh[0], sh[1]);
         let k = o.c(6.28319);
         let q = o.div(at, k);
         o.add(q, half)
     };
-    let circular = {
+    let circular = |o: &mut O| {
         let k = o.c(1.414);
         let v = scale2(o, sh, k);
         length2(o, v)
     };
-    let boxed = {
+    let boxed = |o: &mut O| {
         let ab = [o.abs(sh[0]), o.abs(sh[1])];
         let m = [o.mul(ab[0], two), o.mul(ab[1], two)];
         let wider = o.gt(ab[0], ab[1]);
         o.select(wider, m[0], m[1])
     };
-    let x = {
-        let (i0, i1, i2, i3) = (o.ic(0), o.ic(1), o.ic(2), o.ic(3));
-        let is3 = o.ieq(ty, i3);
-        let r = o.select(is3, boxed, zero);
-        let is2 = o.ieq(ty, i2);
-        let r = o.select(is2, circular, r);
-        let is1 = o.ieq(ty, i1);
-        let r = o.select(is1, radial, r);
-        let le0 = o.ilt(ty, i1);
-        let _ = i0;
-        o.select(le0, tc[0], r)
+    // A type known now computes its coordinate alone (no arc tangent for the others).
+    let x = match o.known_int(ty) {
+        Some(t) if t < 1 => tc[0],
+        Some(1) => radial(o),
+        Some(2) => circular(o),
+        Some(3) => boxed(o),
+        Some(_) => zero,
+        None => {
+            let (radial, circular, boxed) = (radial(o), circular(o), boxed(o));
+            let (i1, i2, i3) = (o.ic(1), o.ic(2), o.ic(3));
+            let is3 = o.ieq(ty, i3);
+            let r = o.select(is3, boxed, zero);
+            let is2 = o.ieq(ty, i2);
+            let r = o.select(is2, circular, r);
+            let is1 = o.ieq(ty, i1);
+            let r = o.select(is1, radial, r);
+            let le0 = o.ilt(ty, i1);
+            o.select(le0, tc[0], r)
+        }
     };
     let mut prev: [O::F; 4] = a.v(5)?;
     for k in 1..=9usize {

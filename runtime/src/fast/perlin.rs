@@ -562,9 +562,9 @@ pub mod avx2 {
         }
     }
 
-    /// The `hash3` of the corners of [`Cell4`]: vector `j` holds corner `j` (x bit 0, y bit
-    /// 1) of each point's layer. When the points share a cell its eight corners are hashed
-    /// in one vector and spread to the layout.
+    /// The `hash3` of the corners of [`Cell4`]: vector `j` holds corner `j` (the x bit is
+    /// bit 0 of `j`, the y bit bit 1) of each point's layer. When the points share a cell its
+    /// eight corners are hashed in one vector and spread to the layout.
     #[inline]
     #[target_feature(enable = "avx2")]
     fn corner_hashes(c: &Cell4) -> [__m256i; 4] {
