@@ -16,6 +16,11 @@
 //! | surfaceshader, material | `(r, g, b, 1)`: the shader's unlit color |
 //! | matrix33, matrix44 | 9 or 16 channels `m00` .. `m33` (row-major) |
 //!
+//! In memory ([`Baked::pixels`]) a pixel holds only the type's own values ([`channels`]:
+//! 1 for float, boolean and integer, 2, 3 or 4 for vectors and colors, 3 for shaders); the
+//! image writers expand them to RGBA as above ([`rgba`]). A float output at 1024 x 1024
+//! takes 4 MB instead of 16.
+//!
 //! A shader's unlit color is what mxjit evaluates for it: `surface_unlit`'s emitted color;
 //! a shader node mxjit does not implement but was given an interface for (for instance the
 //! pbr nodes loaded with `--library`) is handed to the host, and bakes as the zero closure,
@@ -116,7 +121,7 @@ pub struct Baked {
     pub ty: Type,
     /// `ok`, or why it was not baked.
     pub status: String,
-    /// Channels per pixel (4, or 9 and 16 for matrices; see the module docs).
+    /// Values per pixel ([`channels`] of the type; see the module docs).
     pub channels: usize,
     /// Pixels, rows top to bottom, `channels` values each (empty unless `status` is `ok`).
     pub pixels: Vec<f32>,
@@ -133,22 +138,30 @@ impl Baked {
     }
 }
 
-/// Channels per pixel of an output type (`None`: not bakeable).
+/// Values per pixel of an output type in [`Baked::pixels`] (`None`: not bakeable): the
+/// type's own lanes (a boolean or integer as one float, a shader or material as its
+/// color).
 pub fn channels(ty: &Type) -> Option<usize> {
     match ty {
         Type::Matrix33 => Some(9),
         Type::Matrix44 => Some(16),
-        Type::Integer
-        | Type::Boolean
-        | Type::Float
-        | Type::Vector2
-        | Type::Vector3
-        | Type::Color3
-        | Type::Vector4
-        | Type::Color4
-        | Type::SurfaceShader
-        | Type::Material => Some(4),
+        Type::Integer | Type::Boolean | Type::Float => Some(1),
+        Type::Vector2 => Some(2),
+        Type::Vector3 | Type::Color3 | Type::SurfaceShader | Type::Material => Some(3),
+        Type::Vector4 | Type::Color4 => Some(4),
         _ => None,
+    }
+}
+
+/// The RGBA channels of a pixel's values `p` ([`channels`] of them, 1 to 4), as the module
+/// docs map them: `(x, x, x, 1)`, `(x, y, 0, 1)`, `(x, y, z, 1)` or `(x, y, z, w)`.
+pub fn rgba(p: &[f32]) -> [f32; 4] {
+    match *p {
+        [x] => [x, x, x, 1.0],
+        [x, y] => [x, y, 0.0, 1.0],
+        [x, y, z] => [x, y, z, 1.0],
+        [x, y, z, w, ..] => [x, y, z, w],
+        [] => [0.0, 0.0, 0.0, 1.0],
     }
 }
 
@@ -185,16 +198,11 @@ pub fn to_channels_run(ty: &Type, words: &[f32], stride: usize, out: &mut [f32])
         }
     }
     match ty {
-        Type::Integer => each(words, stride, out, |a| {
-            let x = w(a, 0).to_bits() as i32 as f32;
-            [x, x, x, 1.0]
-        }),
-        Type::Boolean | Type::Float => {
-            each(words, stride, out, |a| [w(a, 0), w(a, 0), w(a, 0), 1.0])
-        }
-        Type::Vector2 => each(words, stride, out, |a| [w(a, 0), w(a, 1), 0.0, 1.0]),
+        Type::Integer => each(words, stride, out, |a| [w(a, 0).to_bits() as i32 as f32]),
+        Type::Boolean | Type::Float => each(words, stride, out, |a| [w(a, 0)]),
+        Type::Vector2 => each(words, stride, out, |a| [w(a, 0), w(a, 1)]),
         Type::Vector3 | Type::Color3 | Type::SurfaceShader | Type::Material => {
-            each(words, stride, out, |a| [w(a, 0), w(a, 1), w(a, 2), 1.0])
+            each(words, stride, out, |a| [w(a, 0), w(a, 1), w(a, 2)])
         }
         Type::Vector4 | Type::Color4 => {
             each(words, stride, out, |a| [w(a, 0), w(a, 1), w(a, 2), w(a, 3)])
@@ -230,6 +238,14 @@ pub fn bake_compiled(
     let s = &cm.outputs()[slot];
     let nch = channels(&s.ty).unwrap_or(4);
     let reads = cm.context_reads();
+    // A material of this one output, whose words are its channels (floats, booleans as 0
+    // or 1, vectors and colors), writes straight into the image.
+    let direct = cm.lanes() == nch
+        && s.offset == 0
+        && !matches!(
+            s.ty,
+            Type::Integer | Type::SurfaceShader | Type::Material | Type::Matrix33 | Type::Matrix44
+        );
     let mut pixels = image_buffer(width * height * nch);
     pixels
         .par_chunks_mut(width * nch)
@@ -249,9 +265,14 @@ pub fn bake_compiled(
                     let ctxs = &mut ctxs[..end - start];
                     // Only the fields the material reads change from pixel to pixel.
                     ShadingContext::set_bake_run(ctxs, start, row, width, height, quad, &reads);
+                    let px = &mut line[start * nch..end * nch];
+                    if direct {
+                        cm.eval_batch(ctxs, px);
+                        continue;
+                    }
                     cm.eval_batch(ctxs, &mut buf[..(end - start) * lanes]);
                     let words = buf.get(s.offset..).unwrap_or(&[]);
-                    to_channels_run(&s.ty, words, lanes, &mut line[start * nch..end * nch]);
+                    to_channels_run(&s.ty, words, lanes, px);
                 }
                 progress(1);
             },
@@ -261,9 +282,10 @@ pub fn bake_compiled(
 
 /// A zeroed buffer for an image of `len` floats. On Linux its 2 MiB-aligned interior is
 /// advised to be backed by transparent huge pages (it is where the kernel's setting is
-/// `madvise` or `always`): written for the first time, a fresh 16 MB image otherwise takes
-/// 4096 page faults, measured at about 8 ns per pixel of a 1024 x 1024 bake on one thread
-/// (56.7 against 48.2 ns per pixel for benches/graphs/arithmetic.mtlx).
+/// `madvise` or `always`): written for the first time, a fresh 16 MB image (four values a
+/// pixel at 1024 x 1024) otherwise takes 4096 page faults, measured at about 8 ns per pixel
+/// of a bake on one thread (56.7 against 48.2 ns per pixel for
+/// benches/graphs/arithmetic.mtlx, when images held RGBA).
 pub fn image_buffer(len: usize) -> Vec<f32> {
     let v = vec![0.0f32; len];
     #[cfg(target_os = "linux")]
@@ -489,7 +511,7 @@ pub fn srgb_encode(x: f32) -> f32 {
 /// materials) sRGB-encoded, every other type's values as they are; each clamped to [0, 1]
 /// (NaN gives 0) and rounded. Alpha is never encoded. `None` for matrices.
 pub fn rgba8(b: &Baked) -> Option<Vec<u8>> {
-    if b.channels != 4 {
+    if !(1..=4).contains(&b.channels) {
         return None;
     }
     let color = matches!(
@@ -499,8 +521,9 @@ pub fn rgba8(b: &Baked) -> Option<Vec<u8>> {
     let q = |x: f32| (x.clamp(0.0, 1.0) * 255.0).round() as u8; // NaN clamps to NaN, casts to 0
     Some(
         b.pixels
-            .chunks_exact(4)
+            .chunks_exact(b.channels)
             .flat_map(|p| {
+                let p = rgba(p);
                 let e = |x: f32| {
                     if color {
                         srgb_encode(x.clamp(0.0, 1.0))

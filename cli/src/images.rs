@@ -74,10 +74,11 @@ pub fn write_image(
                 )
                 .map_err(|e| err(&e))
         }
-        Format::Exr if b.channels == 4 => {
+        Format::Exr if b.channels <= 4 => {
+            let n = b.channels;
             exr::prelude::write_rgba_file(path, width, height, |x, y| {
-                let p = &b.pixels[(y * width + x) * 4..][..4];
-                (p[0], p[1], p[2], p[3])
+                let [r, g, bl, a] = bake::rgba(&b.pixels[(y * width + x) * n..][..n]);
+                (r, g, bl, a)
             })
             .map_err(|e| err(&e))
         }
