@@ -1368,10 +1368,13 @@ fn lower(
     fast: bool,
     batch: bool,
     sites: &mut Sites,
+    mut part: Option<Part<'_>>,
 ) -> Result<Lowered, CodegenError> {
     let ptr = module.target_config().pointer_type();
     let mut ctx = module.make_context();
-    for _ in 0..4 {
+    // A part of a large graph also receives the buffer of values crossing parts.
+    let params = if part.is_some() { 5 } else { 4 };
+    for _ in 0..params {
         ctx.func.signature.params.push(AbiParam::new(ptr));
     }
     let mut fbc = FunctionBuilderContext::new();
@@ -1438,20 +1441,27 @@ fn lower(
     // together, four lanes per vector ([`FunctionCx::lower_approx_group`]), in an order by
     // depth that makes them adjacent. Every other mode lowers in node order.
     let n = graph.nodes.len();
-    let plan = if fast && wide && !batch {
+    let plan = if fast && wide && !batch && part.is_none() {
         ApproxPlan::of(graph)
     } else {
         None
     };
-    let order: Vec<usize> = match &plan {
-        Some(p) => p.order.clone(),
-        None => (0..n).collect(),
+    let order: Vec<usize> = match (&plan, &part) {
+        (Some(p), _) => p.order.clone(),
+        (None, Some(pt)) => (pt.start..pt.end).collect(),
+        (None, None) => (0..n).collect(),
     };
+    let buf = part.as_ref().map(|_| p[4]);
     fx.vals = vec![Lanes::Null; n];
     let mut done = vec![false; n];
     for (pos, &i) in order.iter().enumerate() {
         if done[i] {
             continue;
+        }
+        if let (Some(pt), Some(buf)) = (part.as_mut(), buf) {
+            for &a in graph.nodes[i].expr.args() {
+                pt.load(&mut fx, buf, a.0 as usize);
+            }
         }
         fx.b.set_srcloc(cranelift_codegen::ir::SourceLoc::new(i as u32));
         if let Some(p) = &plan {
@@ -1472,11 +1482,27 @@ fn lower(
         }
         fx.vals[i] = fx.lower_node(Handle(i as u32))?;
         done[i] = true;
+        if let (Some(pt), Some(buf)) = (part.as_mut(), buf) {
+            pt.store(&mut fx, buf, i);
+        }
     }
     fx.b.set_srcloc(cranelift_codegen::ir::SourceLoc::default());
+    // Only the last part of a large graph writes the outputs.
+    let write_outputs = match part.as_mut() {
+        Some(pt) if pt.end < n => false,
+        Some(pt) => {
+            if let Some(buf) = buf {
+                for o in &graph.outputs {
+                    pt.load(&mut fx, buf, o.value.0 as usize);
+                }
+            }
+            true
+        }
+        None => true,
+    };
     // The batch function stores each point's words at its own result pointer.
-    let points = out_ptrs.len();
-    for (point, &out_ptr) in out_ptrs.iter().enumerate() {
+    let points = if write_outputs { out_ptrs.len() } else { 0 };
+    for (point, &out_ptr) in out_ptrs.iter().take(points).enumerate() {
         for (o, slot) in graph.outputs.iter().zip(slots) {
             let v = fx.vals[o.value.0 as usize].clone();
             let v = if points > 1 { fx.lane_of(&v, point) } else { v };
@@ -1504,6 +1530,136 @@ fn lower(
     })
 }
 
+/// Graphs of more nodes than this are compiled as several functions ([`Part`]).
+const PART_NODES: usize = 4096;
+/// The nodes of one part, about.
+const PART_SIZE: usize = 1024;
+
+/// How a value crossing parts was lowered: its lanes' kind and each word's CLIF type (or a
+/// compile-time string, which needs no buffer).
+#[derive(Clone)]
+enum Crossing {
+    Words(u8, Vec<types::Type>, usize),
+    Str(String),
+}
+
+/// The values that cross the parts of a large graph: per node, where its words are in the
+/// buffer the parts share (16 bytes a word, a frame slot of the calling function).
+struct Boundary {
+    /// Per node: the last node that uses it (`usize::MAX` for an output).
+    last_use: Vec<usize>,
+    crossing: Vec<Option<Crossing>>,
+    /// Bytes used.
+    size: usize,
+}
+
+impl Boundary {
+    fn new(graph: &Graph) -> Boundary {
+        let n = graph.nodes.len();
+        let mut last_use = vec![0; n];
+        for (i, node) in graph.nodes.iter().enumerate() {
+            for a in node.expr.args() {
+                let j = a.0 as usize;
+                last_use[j] = last_use[j].max(i);
+            }
+        }
+        for o in &graph.outputs {
+            last_use[o.value.0 as usize] = usize::MAX;
+        }
+        Boundary {
+            last_use,
+            crossing: vec![None; n],
+            size: 0,
+        }
+    }
+}
+
+/// Nodes `start..end` of a graph of more than [`PART_NODES`] nodes, lowered as a function of
+/// their own: `fn(ctx, params, out, sites, buf)`. Cranelift's register allocator takes
+/// superlinear time in the size of one function (a 100k-node random graph took 47 ms per
+/// 1k nodes against 21 at 1k), so [`compile`] calls the parts in order from a small
+/// function of the usual signature. A value a later part uses is stored to `buf` when it is
+/// computed and loaded where a later part first uses it; the last part writes the
+/// outputs. The values, and so the results, are the same.
+struct Part<'b> {
+    start: usize,
+    end: usize,
+    boundary: &'b mut Boundary,
+}
+
+impl Part<'_> {
+    /// After node `i` is lowered: stores its words to `buf` if a later part uses it.
+    fn store(&mut self, fx: &mut FunctionCx, buf: Value, i: usize) {
+        if self.boundary.last_use[i] < self.end {
+            return;
+        }
+        let (tag, words) = match &fx.vals[i] {
+            Lanes::F(l) => (0, l.clone()),
+            Lanes::Shader(l) => (1, l.clone()),
+            Lanes::I(v) => (2, vec![*v]),
+            Lanes::B(v) => (3, vec![*v]),
+            Lanes::Str(t) => {
+                self.boundary.crossing[i] = Some(Crossing::Str(t.clone()));
+                return;
+            }
+            Lanes::Null => return,
+        };
+        let at = self.boundary.size;
+        let mut tys = Vec::with_capacity(words.len());
+        for (k, w) in words.iter().enumerate() {
+            tys.push(fx.b.func.dfg.value_type(*w));
+            fx.b.ins()
+                .store(MemFlagsData::trusted(), *w, buf, (at + 16 * k) as i32);
+        }
+        self.boundary.size += 16 * words.len();
+        self.boundary.crossing[i] = Some(Crossing::Words(tag, tys, at));
+    }
+
+    /// Before node `j` of an earlier part is used here: loads its words from `buf` (once
+    /// per part).
+    fn load(&mut self, fx: &mut FunctionCx, buf: Value, j: usize) {
+        if j >= self.start || !matches!(fx.vals[j], Lanes::Null) {
+            return;
+        }
+        fx.vals[j] = match &self.boundary.crossing[j] {
+            Some(Crossing::Str(t)) => Lanes::Str(t.clone()),
+            Some(Crossing::Words(tag, tys, at)) => {
+                let w: Vec<Value> = tys
+                    .iter()
+                    .enumerate()
+                    .map(|(k, ty)| {
+                        fx.b.ins()
+                            .load(*ty, MemFlagsData::trusted(), buf, (at + 16 * k) as i32)
+                    })
+                    .collect();
+                match tag {
+                    0 => Lanes::F(w),
+                    1 => Lanes::Shader(w),
+                    2 => Lanes::I(w[0]),
+                    _ => Lanes::B(w[0]),
+                }
+            }
+            None => Lanes::Null,
+        };
+    }
+}
+
+/// The parts of `graph` ([`Part`]): `None` for a graph of at most [`PART_NODES`] nodes,
+/// else consecutive ranges of about [`PART_SIZE`] nodes.
+fn parts_of(graph: &Graph) -> Option<Vec<(usize, usize)>> {
+    let n = graph.nodes.len();
+    if n <= PART_NODES {
+        return None;
+    }
+    let k = n.div_ceil(PART_SIZE);
+    let size = n.div_ceil(k);
+    Some(
+        (0..k)
+            .map(|p| (p * size, ((p + 1) * size).min(n)))
+            .collect(),
+    )
+}
+
 /// Compiles `graph` (see [`lower`]) into native code.
 pub(super) fn compile(
     graph: &Graph,
@@ -1516,27 +1672,99 @@ pub(super) fn compile(
     let mut module = new_module(opt)?;
     let mut sites = Sites::default();
     let fast = opt == OptLevel::Fast;
+    let parts = parts_of(graph);
     let define = |module: &mut JITModule,
                   sites: &mut Sites,
                   name: &str,
                   batch: bool|
      -> Result<_, CodegenError> {
-        let Lowered {
-            mut ctx,
-            lowered,
-            reads,
-            ..
-        } = lower(
-            module,
-            graph,
-            slots,
-            param_offsets,
-            layout,
-            textures,
-            fast,
-            batch,
-            sites,
-        )?;
+        let Some(parts) = &parts else {
+            let Lowered {
+                mut ctx,
+                lowered,
+                reads,
+                ..
+            } = lower(
+                module,
+                graph,
+                slots,
+                param_offsets,
+                layout,
+                textures,
+                fast,
+                batch,
+                sites,
+                None,
+            )?;
+            let id = module
+                .declare_function(name, Linkage::Export, &ctx.func.signature)
+                .map_err(|e| err(e.to_string()))?;
+            module
+                .define_function(id, &mut ctx)
+                .map_err(|e| err(format!("{e:?}")))?;
+            module.clear_context(&mut ctx);
+            return Ok((id, lowered, reads));
+        };
+        // A large graph: each part its own function, then one that calls them in order.
+        let mut boundary = Boundary::new(graph);
+        let (mut lowered, mut reads, mut ids) = (vec![], ContextReads::default(), vec![]);
+        for (k, &(start, end)) in parts.iter().enumerate() {
+            let part = Part {
+                start,
+                end,
+                boundary: &mut boundary,
+            };
+            let mut l = lower(
+                module,
+                graph,
+                slots,
+                param_offsets,
+                layout,
+                textures,
+                fast,
+                batch,
+                sites,
+                Some(part),
+            )?;
+            let id = module
+                .declare_function(
+                    &format!("{name}_part{k}"),
+                    Linkage::Local,
+                    &l.ctx.func.signature,
+                )
+                .map_err(|e| err(e.to_string()))?;
+            module
+                .define_function(id, &mut l.ctx)
+                .map_err(|e| err(format!("{e:?}")))?;
+            module.clear_context(&mut l.ctx);
+            lowered.extend(l.lowered);
+            reads = reads.union(l.reads);
+            ids.push(id);
+        }
+        let ptr = module.target_config().pointer_type();
+        let mut ctx = module.make_context();
+        for _ in 0..4 {
+            ctx.func.signature.params.push(AbiParam::new(ptr));
+        }
+        let mut fbc = FunctionBuilderContext::new();
+        let mut b = FunctionBuilder::new(&mut ctx.func, &mut fbc);
+        let block = b.create_block();
+        b.append_block_params_for_function_params(block);
+        b.switch_to_block(block);
+        b.seal_block(block);
+        let mut args = b.block_params(block).to_vec();
+        let buf = b.create_sized_stack_slot(StackSlotData::new(
+            StackSlotKind::ExplicitSlot,
+            boundary.size.max(16) as u32,
+            4,
+        ));
+        args.push(b.ins().stack_addr(ptr, buf, 0));
+        for id in ids {
+            let f = module.declare_func_in_func(id, b.func);
+            b.ins().call(f, &args);
+        }
+        b.ins().return_(&[]);
+        b.finalize(module.isa().frontend_config());
         let id = module
             .declare_function(name, Linkage::Export, &ctx.func.signature)
             .map_err(|e| err(e.to_string()))?;
@@ -1592,6 +1820,7 @@ pub(super) fn clif_text(
         false,
         batch,
         &mut Sites::default(),
+        None,
     )?;
     let mut w = NodeComments {
         graph,

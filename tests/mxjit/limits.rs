@@ -405,3 +405,69 @@ fn xml_nested_100k_deep_loads_on_a_small_stack() {
         assert!(msg.starts_with("deep.mtlx:"), "{msg}");
     }
 }
+
+/// A graph of more nodes than one function takes (the JIT compiles it as parts, values
+/// crossing parts through a buffer): a boolean, an integer, a vector3 and a float defined
+/// first and used only by the outputs, after a 6000-node chain. Scalar and batch results
+/// equal the f32 interpreter's bits at 17 points (a partial batch at the end).
+#[test]
+fn a_graph_compiled_in_parts_gives_the_interpreter_bits() {
+    let mut s = String::from("<?xml version=\"1.0\"?>\n<materialx version=\"1.39\">\n");
+    s.push_str("  <texcoord name=\"tc\" type=\"vector2\" />\n");
+    for (n, i) in [("x", 0), ("y", 1)] {
+        s.push_str(&format!("  <extract name=\"{n}\" type=\"float\"><input name=\"in\" type=\"vector2\" nodename=\"tc\" /><input name=\"index\" type=\"integer\" value=\"{i}\" /></extract>\n"));
+    }
+    s.push_str("  <ifgreater name=\"b\" type=\"boolean\" nodedef=\"ND_ifgreater_boolean\"><input name=\"value1\" type=\"float\" nodename=\"x\" /><input name=\"value2\" type=\"float\" nodename=\"y\" /></ifgreater>\n");
+    s.push_str("  <multiply name=\"m\" type=\"float\"><input name=\"in1\" type=\"float\" nodename=\"x\" /><input name=\"in2\" type=\"float\" value=\"37.5\" /></multiply>\n");
+    s.push_str("  <floor name=\"i\" type=\"integer\" nodedef=\"ND_floor_integer\"><input name=\"in\" type=\"float\" nodename=\"m\" /></floor>\n");
+    s.push_str("  <combine3 name=\"v\" type=\"vector3\"><input name=\"in1\" type=\"float\" nodename=\"x\" /><input name=\"in2\" type=\"float\" nodename=\"y\" /><input name=\"in3\" type=\"float\" nodename=\"m\" /></combine3>\n");
+    let n = 6000;
+    for k in 0..n {
+        let prev = if k == 0 {
+            "m".to_string()
+        } else {
+            format!("c{}", k - 1)
+        };
+        let (cat, other) = [("add", "x"), ("multiply", "y"), ("subtract", "m")][k % 3];
+        s.push_str(&format!("  <{cat} name=\"c{k}\" type=\"float\"><input name=\"in1\" type=\"float\" nodename=\"{prev}\" /><input name=\"in2\" type=\"float\" nodename=\"{other}\" /></{cat}>\n"));
+    }
+    s.push_str(&format!(
+        "  <output name=\"f\" type=\"float\" nodename=\"c{}\" />\n",
+        n - 1
+    ));
+    s.push_str("  <add name=\"ii\" type=\"integer\" nodedef=\"ND_add_integer\"><input name=\"in1\" type=\"integer\" nodename=\"i\" /><input name=\"in2\" type=\"integer\" nodename=\"i\" /></add>\n");
+    s.push_str("  <output name=\"oi\" type=\"integer\" nodename=\"ii\" />\n");
+    s.push_str("  <output name=\"ob\" type=\"boolean\" nodename=\"b\" />\n");
+    s.push_str("  <output name=\"ov\" type=\"vector3\" nodename=\"v\" />\n");
+    s.push_str("</materialx>\n");
+    let doc = Arc::new(load_str(&s, "gen.mtlx", &LoadOptions::default()).unwrap());
+    let lib = Library::stdlib().for_document(&doc).unwrap();
+    let g = ir::build(&lib, &doc, &Request::All, &BuildOptions::default()).unwrap();
+    assert!(g.nodes.len() > 6000, "{}", g.nodes.len());
+    assert_eq!(g.outputs.len(), 4);
+    let cm = CompiledMaterial::compile(&g, OptLevel::Speed).unwrap();
+    let lanes = cm.lanes();
+    let ctxs: Vec<ShadingContext> = (0..17)
+        .map(|k| ShadingContext::bake(0.03 + 0.057 * k as f32, 0.91 - 0.05 * k as f32))
+        .collect();
+    let mut batch = vec![0f32; 17 * lanes];
+    cm.eval_batch(&ctxs, &mut batch);
+    let mut it = Interp::<f32>::new(&g).unwrap();
+    for (k, ctx) in ctxs.iter().enumerate() {
+        let mut one = vec![0f32; lanes];
+        cm.eval_into(ctx, &mut one);
+        let want: Vec<u32> = it
+            .eval(ctx)
+            .iter()
+            .flat_map(|v| v.output_words().unwrap())
+            .map(f32::to_bits)
+            .collect();
+        let got: Vec<u32> = one.iter().map(|x| x.to_bits()).collect();
+        let got4: Vec<u32> = batch[k * lanes..][..lanes]
+            .iter()
+            .map(|x| x.to_bits())
+            .collect();
+        assert_eq!(got, want, "point {k}: scalar");
+        assert_eq!(got4, want, "point {k}: batch");
+    }
+}
