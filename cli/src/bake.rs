@@ -224,8 +224,7 @@ pub fn to_channels_run(ty: &Type, words: &[f32], stride: usize, out: &mut [f32])
 
 /// The pixels of output `slot` of a compiled material at `width` x `height` ([`channels`]
 /// values each, rows top to bottom), shaded on the current rayon pool a row per task (in
-/// runs of 64 pixels through `CompiledMaterial::eval_batch`, four points per call where
-/// the ISA allows), with quad or forward derivatives (the module docs). `progress` is
+/// runs of 64 pixels through `CompiledMaterial::eval_batch`, four points per call), with quad or forward derivatives (the module docs). `progress` is
 /// called with 1 after each row.
 pub fn bake_compiled(
     cm: &CompiledMaterial,

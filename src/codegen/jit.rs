@@ -1049,9 +1049,9 @@ impl ApproxPlan {
 pub(super) struct Code {
     module: Option<JITModule>,
     pub(super) entry: *const u8,
-    /// The batch function (four points per call), where the ISA has its instructions:
+    /// The batch function (four points per call, on every ISA):
     /// `fn(ctxs: *const *const ShadingContext, params, outs: *const *mut f32, sites)`.
-    pub(super) entry4: Option<*const u8>,
+    pub(super) entry4: *const u8,
     /// The host data the code reads; it receives a pointer to the table.
     pub(super) sites: Sites,
     /// How each op node was lowered, in node order.
@@ -1775,20 +1775,15 @@ pub(super) fn compile(
         Ok((id, lowered, reads))
     };
     let (id, lowered, mut reads) = define(&mut module, &mut sites, "mxjit_graph", false)?;
-    // The batch function needs the vector rounding and FMA instructions (`wide_ops`); on
-    // the baseline ISA batches run the scalar function per point.
-    let batch = if wide_ops(module.isa()) {
-        let (id4, _, reads4) = define(&mut module, &mut sites, "mxjit_graph4", true)?;
-        reads = reads.union(reads4);
-        Some(id4)
-    } else {
-        None
-    };
+    // The batch function, on every ISA: without SSE4.1 and FMA (the x86-64 baseline)
+    // Cranelift rounds and fuses vectors through libm per lane, the same bits.
+    let (id4, _, reads4) = define(&mut module, &mut sites, "mxjit_graph4", true)?;
+    reads = reads.union(reads4);
     module
         .finalize_definitions()
         .map_err(|e| err(e.to_string()))?;
     let entry = module.get_finalized_function(id);
-    let entry4 = batch.map(|id| module.get_finalized_function(id));
+    let entry4 = module.get_finalized_function(id4);
     Ok(Code {
         module: Some(module),
         entry,

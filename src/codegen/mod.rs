@@ -3,8 +3,7 @@
 //! Every op compiles as its registry entry declares (`crate::registry`): the `sem`
 //! family's function as native CLIF, or a call of the runtime's node entry; there is no
 //! other lowering, and an op without one is a [`CodegenError`] naming the node. Each graph
-//! gets a scalar function and, where the ISA allows, a batch function for four points per
-//! call. Results are bit-identical to the f32 interpreter (tests/mxjit/jit*.rs).
+//! gets a scalar function and a batch function for four points per call. Results are bit-identical to the f32 interpreter (tests/mxjit/jit*.rs).
 
 mod jit;
 
@@ -254,8 +253,9 @@ impl CompiledMaterial {
 
     /// Evaluates at every point of `ctxs`; the results of point `i` go to
     /// `out[i * lanes()..(i + 1) * lanes()]`. Does not allocate. Four points per call of
-    /// the batch function (f32x4 vectors) where the ISA has its instructions, else one
-    /// point per call; either way every point gets [`CompiledMaterial::eval_into`]'s bits.
+    /// the batch function (f32x4 vectors; on an ISA without vector rounding or FMA,
+    /// Cranelift calls libm for those per lane); every point gets
+    /// [`CompiledMaterial::eval_into`]'s bits.
     ///
     /// # Panics
     /// If `out` is shorter than `ctxs.len() * lanes()`.
@@ -264,12 +264,7 @@ impl CompiledMaterial {
             out.len() >= ctxs.len() * self.lanes,
             "result buffer too short"
         );
-        let Some(entry4) = self.code.entry4 else {
-            for (c, o) in ctxs.iter().zip(out.chunks_exact_mut(self.lanes.max(1))) {
-                self.eval_into(c, o);
-            }
-            return;
-        };
+        let entry4 = self.code.entry4;
         // Four points per call; a last partial group repeats its last point (its lanes
         // compute and store that point's values again, at the same place).
         let base = out.as_mut_ptr();
@@ -337,9 +332,9 @@ impl CompiledMaterial {
     }
 
     /// Whether the material has the batch function (four points per call) that
-    /// [`CompiledMaterial::eval_batch`] uses.
+    /// [`CompiledMaterial::eval_batch`] uses: every compiled material has, on every ISA.
     pub fn has_batch_function(&self) -> bool {
-        self.code.entry4.is_some()
+        !self.code.entry4.is_null()
     }
 
     /// How each op node of the graph was lowered, in node order: its `sem` family

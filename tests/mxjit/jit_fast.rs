@@ -300,7 +300,7 @@ fn every_probe_compiles_fast_and_agrees_where_nothing_is_approximated() {
 }
 
 /// Every probe compiled for the baseline ISA gives the host ISA's bits, precise and fast, at
-/// ordinary and extreme shading points.
+/// ordinary and extreme shading points, in its scalar and its batch function.
 #[test]
 fn the_baseline_isa_gives_the_host_isa_bits() {
     let files = crate::common::probe_documents();
@@ -323,14 +323,24 @@ fn the_baseline_isa_gives_the_host_isa_bits() {
             };
             let base = codegen::with_isa(Isa::Baseline, || CompiledMaterial::compile(&g, opt))
                 .unwrap_or_else(|e| panic!("{}: baseline {opt:?}: {e}", f.display()));
+            assert!(
+                base.has_batch_function(),
+                "{}: no baseline batch function",
+                f.display()
+            );
             let (mut a, mut b) = (vec![0f32; host.lanes()], vec![0f32; base.lanes()]);
-            for ctx in &points {
+            // The baseline batch function too, over every point at once (a partial batch
+            // at the end).
+            let mut batch = vec![0f32; points.len() * base.lanes()];
+            base.eval_batch(&points, &mut batch);
+            for (i, ctx) in points.iter().enumerate() {
                 host.eval_into(ctx, &mut a);
                 base.eval_into(ctx, &mut b);
-                for (k, (x, y)) in a.iter().zip(&b).enumerate() {
+                let c = &batch[i * base.lanes()..][..base.lanes()];
+                for (k, ((x, y), z)) in a.iter().zip(&b).zip(c).enumerate() {
                     assert!(
-                        same(*x, *y),
-                        "{} {opt:?} lane {k}: host {x:e}, baseline {y:e}",
+                        same(*x, *y) && same(*x, *z),
+                        "{} {opt:?} lane {k}: host {x:e}, baseline {y:e}, baseline batch {z:e}",
                         f.display()
                     );
                 }
