@@ -612,17 +612,21 @@ impl Texture {
         let table = weight_table();
         let mut acc = [T::lit(0.0); 4];
         let mut den = T::lit(0.0);
+        // The nearest fetch at (u / width, v / height), as llvmpipe computes it: the column
+        // of each u once per lookup, the row once per v (the same calls as per texel).
+        let mut xs = [None; 65];
+        for (x, u) in xs.iter_mut().zip(u0..=u1) {
+            *x = s.u.nearest(T::from_i32(u as i32) / wd, wd, wl);
+        }
         for v in v0..=v1 {
             let vf = T::from_i32(v as i32) - tex_v;
             let mut dq = vf * b + dq_base;
             let mut q = (c * vf + b * uf) * vf + q_base;
-            for u in u0..=u1 {
+            let y = s.v.nearest(T::from_i32(v as i32) / hd, hd, hl);
+            for &x in &xs[..(u1 - u0 + 1) as usize] {
                 let qi = q.to_i32_sat();
                 if qi <= (WEIGHT_LUT_SIZE - 1) as i32 {
                     let wgt = T::lit(table[qi.max(0) as usize] as f64);
-                    // The nearest fetch at (u / width, v / height), as llvmpipe computes it.
-                    let x = s.u.nearest(T::from_i32(u as i32) / wd, wd, wl);
-                    let y = s.v.nearest(T::from_i32(v as i32) / hd, hd, hl);
                     let t = self.texel(lvl, data, x, y, &border);
                     for k in 0..4 {
                         acc[k] = acc[k] + t[k] * wgt;
