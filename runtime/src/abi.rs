@@ -676,6 +676,18 @@ entries! {
         unsafe fn mxr_fractal3d_vector3_x4(args: *const f32, out: *mut f32) {
             unsafe { crate::fast::x4::fractal3d_vector3(args, out) }
         }
+        /// `worleynoise2d` float of four points ([`crate::fast::x4::worleynoise2d`]).
+        unsafe fn mxr_worleynoise2d_float_x4(args: *const f32, out: *mut f32) {
+            unsafe { crate::fast::x4::worleynoise2d::<1>(args, out) }
+        }
+        /// `worleynoise2d` vector2 of four points ([`crate::fast::x4::worleynoise2d`]).
+        unsafe fn mxr_worleynoise2d_vector2_x4(args: *const f32, out: *mut f32) {
+            unsafe { crate::fast::x4::worleynoise2d::<2>(args, out) }
+        }
+        /// `worleynoise2d` vector3 of four points ([`crate::fast::x4::worleynoise2d`]).
+        unsafe fn mxr_worleynoise2d_vector3_x4(args: *const f32, out: *mut f32) {
+            unsafe { crate::fast::x4::worleynoise2d::<3>(args, out) }
+        }
         /// `worleynoise3d` float of four points ([`crate::fast::x4::worleynoise3d`]).
         unsafe fn mxr_worleynoise3d_float_x4(args: *const f32, out: *mut f32) {
             unsafe { crate::fast::x4::worleynoise3d::<1>(args, out) }

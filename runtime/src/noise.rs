@@ -106,7 +106,7 @@ fn scale3d<T: Real>(v: T) -> T {
 
 /// Lattice cell and fractional offsets of a 2D point.
 #[inline(always)]
-fn lattice2<T: Real>(p: [T; 2]) -> ([i32; 2], [T; 2]) {
+pub(crate) fn lattice2<T: Real>(p: [T; 2]) -> ([i32; 2], [T; 2]) {
     let (x, fx) = floorfrac(p[0]);
     let (y, fy) = floorfrac(p[1]);
     ([x, y], [fx, fy])
@@ -535,29 +535,62 @@ fn finish_distances<T: Real, const N: usize>(d: [T; N], metric: i32) -> [T; N] {
 /// 3 Chebyshev (anything else behaves like 0/1 before the final `sqrt`).
 pub fn worley2<T: Real, const N: usize>(p: [T; 2], jitter: T, style: i32, metric: i32) -> [T; N] {
     const { assert!(N >= 1 && N <= 3) };
-    let ([cx, cy], local) = lattice2(p);
+    let (c, local) = lattice2(p);
+    let (sqdist, minpos) = worley2_scan(&worley2_points(c, jitter), local, metric);
+    worley2_finish(p, style, metric, sqdist, minpos)
+}
+
+/// The feature points of [`worley2`]'s 3×3 cells around lattice cell `c` (x outer, y
+/// inner), relative to `c`: `float(offset) + jittered(cell_vec3_2(float(c + offset)).xy)`.
+/// They depend on the cell and the jitter alone, so points that share both share them.
+pub fn worley2_points<T: Real>(c: [i32; 2], jitter: T) -> [[T; 2]; 9] {
+    let mut pts = [[T::ZERO; 2]; 9];
+    for (k, pt) in pts.iter_mut().enumerate() {
+        let (x, y) = (k as i32 / 3 - 1, k as i32 % 3 - 1);
+        let cell = [
+            T::from_i32(x.wrapping_add(c[0])),
+            T::from_i32(y.wrapping_add(c[1])),
+        ];
+        let tmp = cell_vec3_2(cell);
+        let off = jittered([tmp[0], tmp[1]], jitter);
+        *pt = [T::from_i32(x) + off[0], T::from_i32(y) + off[1]];
+    }
+    pts
+}
+
+/// [`worley2`]'s scan of the feature points `pts` from the offset `local` in the cell: the
+/// `N` smallest distances (the strict-`<` cascade from the sentinel `1e6`) and the offset
+/// of the nearest point.
+pub fn worley2_scan<T: Real, const N: usize>(
+    pts: &[[T; 2]; 9],
+    local: [T; 2],
+    metric: i32,
+) -> ([T; N], [T; 2]) {
     let mut sqdist = [T::lit(1e6); N];
     let mut minpos = [T::ZERO; 2];
-    for x in -1i32..=1 {
-        for y in -1i32..=1 {
-            let cell = [
-                T::from_i32(x.wrapping_add(cx)),
-                T::from_i32(y.wrapping_add(cy)),
-            ];
-            let tmp = cell_vec3_2(cell);
-            let off = jittered([tmp[0], tmp[1]], jitter);
-            let cellpos = [T::from_i32(x) + off[0], T::from_i32(y) + off[1]];
-            let diff = [cellpos[0] - local[0], cellpos[1] - local[1]];
-            let dist = match metric {
-                WORLEY_MANHATTAN => diff[0].abs() + diff[1].abs(),
-                WORLEY_CHEBYSHEV => glsl_max(diff[0].abs(), diff[1].abs()),
-                _ => diff[0] * diff[0] + diff[1] * diff[1],
-            };
-            if insert_sorted(&mut sqdist, dist) {
-                minpos = diff;
-            }
+    for pt in pts {
+        let diff = [pt[0] - local[0], pt[1] - local[1]];
+        let dist = match metric {
+            WORLEY_MANHATTAN => diff[0].abs() + diff[1].abs(),
+            WORLEY_CHEBYSHEV => glsl_max(diff[0].abs(), diff[1].abs()),
+            _ => diff[0] * diff[0] + diff[1] * diff[1],
+        };
+        if insert_sorted(&mut sqdist, dist) {
+            minpos = diff;
         }
     }
+    (sqdist, minpos)
+}
+
+/// The end of [`worley2`]: cell noise of the nearest feature point for the solid style,
+/// else the distances (square roots for the Euclidean metric).
+pub fn worley2_finish<T: Real, const N: usize>(
+    p: [T; 2],
+    style: i32,
+    metric: i32,
+    sqdist: [T; N],
+    minpos: [T; 2],
+) -> [T; N] {
     if style == WORLEY_STYLE_SOLID {
         let q = [minpos[0] + p[0], minpos[1] + p[1]];
         let mut out = [T::ZERO; N];

@@ -1,6 +1,7 @@
 //! Four-point node entries for the JIT's batch function: `noise2d`, `noise3d`, `fractal2d`
 //! and `fractal3d` in float and vector3, and `worleynoise3d` in float, vector2 and vector3,
-//! over four-point kernels; `randomfloat`, `randomcolor`, `cellnoise2d` and `cellnoise3d`
+//! over four-point kernels; `worleynoise2d` (float, vector2, vector3) with the feature
+//! points of a shared cell computed once; `randomfloat`, `randomcolor`, `cellnoise2d` and `cellnoise3d`
 //! point by point through the scalar entry ([`each`]). Each evaluates four shading points
 //! per call, each lane the bits of the scalar node entry ([`crate::abi`]) at that point.
 //!
@@ -217,6 +218,37 @@ pub unsafe fn worleynoise3d<const N: usize>(args: *const f32, out: *mut f32) {
         let v = worley3_x4_f32::<N>(p, word(args, 3), int_word(args, 4), WORLEY_EUCLIDEAN);
         put(out, v);
     }
+}
+
+/// `worleynoise2d` with `N` features (`mxr_worleynoise2d_{float,vector2,vector3}_f32`:
+/// texcoord, jitter, style): points that share a cell and a jitter share its feature
+/// points ([`crate::noise::worley2_points`], 27 hashes), then each point runs the scalar
+/// scan and finish on them.
+///
+/// # Safety
+///
+/// `args` must hold 4 words and `out` room for `N`.
+pub unsafe fn worleynoise2d<const N: usize>(args: *const f32, out: *mut f32) {
+    use crate::noise::{lattice2, worley2_finish, worley2_points, worley2_scan};
+    // SAFETY: the caller's contract.
+    let (x, y, jitter, style) = unsafe {
+        (
+            word(args, 0),
+            word(args, 1),
+            word(args, 2),
+            int_word(args, 3),
+        )
+    };
+    let lat: [([i32; 2], [f32; 2]); 4] = core::array::from_fn(|l| lattice2([x[l], y[l]]));
+    let shared = (1..4).all(|l| lat[l].0 == lat[0].0 && jitter[l].to_bits() == jitter[0].to_bits());
+    let pts0 = shared.then(|| worley2_points(lat[0].0, jitter[0]));
+    let v: [[f32; N]; 4] = core::array::from_fn(|l| {
+        let pts = pts0.unwrap_or_else(|| worley2_points(lat[l].0, jitter[l]));
+        let (d, m) = worley2_scan(&pts, lat[l].1, WORLEY_EUCLIDEAN);
+        worley2_finish([x[l], y[l]], style[l], WORLEY_EUCLIDEAN, d, m)
+    });
+    // SAFETY: the caller's contract.
+    unsafe { put(out, channels(v)) }
 }
 
 /// `f` of each of four points: point `l`'s argument words (lane `l` of each of `A` words;
@@ -667,7 +699,7 @@ mod tests {
     }
 
     #[test]
-    fn worleynoise3d_entries_give_the_scalar_entries_bits() {
+    fn worleynoise_entries_give_the_scalar_entries_bits() {
         let mut rng = Rng(0x5eed_0004_0003_0003);
         let jitters = [
             1.0f32,
@@ -691,6 +723,59 @@ mod tests {
             let inp = [x, y, z, jitter, bits(style)];
             let mut out = [0f32; 12];
             // SAFETY: the buffers hold the words the entries read and write.
+            let inp2 = [x, y, jitter, bits(style)];
+            // SAFETY: the buffers hold the words the entries read and write.
+            unsafe { four::mxr_worleynoise2d_float_x4(args(&inp2).as_ptr(), out.as_mut_ptr()) };
+            check(
+                "worleynoise2d float",
+                &out,
+                |l| {
+                    vec![one::mxr_worleynoise2d_float(
+                        x[l], y[l], jitter[l], style[l],
+                    )]
+                },
+                &inp2,
+            );
+            unsafe { four::mxr_worleynoise2d_vector2_x4(args(&inp2).as_ptr(), out.as_mut_ptr()) };
+            check(
+                "worleynoise2d vector2",
+                &out,
+                |l| {
+                    let mut r = [0f32; 2];
+                    // SAFETY: `r` holds the two values the entry writes.
+                    unsafe {
+                        one::mxr_worleynoise2d_vector2(
+                            x[l],
+                            y[l],
+                            jitter[l],
+                            style[l],
+                            r.as_mut_ptr(),
+                        )
+                    };
+                    r.to_vec()
+                },
+                &inp2,
+            );
+            unsafe { four::mxr_worleynoise2d_vector3_x4(args(&inp2).as_ptr(), out.as_mut_ptr()) };
+            check(
+                "worleynoise2d vector3",
+                &out,
+                |l| {
+                    let mut r = [0f32; 3];
+                    // SAFETY: `r` holds the three values the entry writes.
+                    unsafe {
+                        one::mxr_worleynoise2d_vector3(
+                            x[l],
+                            y[l],
+                            jitter[l],
+                            style[l],
+                            r.as_mut_ptr(),
+                        )
+                    };
+                    r.to_vec()
+                },
+                &inp2,
+            );
             unsafe { four::mxr_worleynoise3d_float_x4(args(&inp).as_ptr(), out.as_mut_ptr()) };
             check(
                 "worleynoise3d float",
