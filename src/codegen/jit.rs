@@ -1660,6 +1660,23 @@ fn parts_of(graph: &Graph) -> Option<Vec<(usize, usize)>> {
     )
 }
 
+/// Declares the function of `ctx` as `name` in `module`, compiles it and clears `ctx`.
+fn define_function(
+    module: &mut JITModule,
+    name: &str,
+    linkage: Linkage,
+    ctx: &mut cranelift_codegen::Context,
+) -> Result<cranelift_module::FuncId, CodegenError> {
+    let id = module
+        .declare_function(name, linkage, &ctx.func.signature)
+        .map_err(|e| err(e.to_string()))?;
+    module
+        .define_function(id, ctx)
+        .map_err(|e| err(format!("{e:?}")))?;
+    module.clear_context(ctx);
+    Ok(id)
+}
+
 /// Compiles `graph` (see [`lower`]) into native code.
 pub(super) fn compile(
     graph: &Graph,
@@ -1678,13 +1695,8 @@ pub(super) fn compile(
                   name: &str,
                   batch: bool|
      -> Result<_, CodegenError> {
-        let Some(parts) = &parts else {
-            let Lowered {
-                mut ctx,
-                lowered,
-                reads,
-                ..
-            } = lower(
+        let mut lower_part = |module: &mut JITModule, part: Option<Part<'_>>| {
+            lower(
                 module,
                 graph,
                 slots,
@@ -1694,16 +1706,13 @@ pub(super) fn compile(
                 fast,
                 batch,
                 sites,
-                None,
-            )?;
-            let id = module
-                .declare_function(name, Linkage::Export, &ctx.func.signature)
-                .map_err(|e| err(e.to_string()))?;
-            module
-                .define_function(id, &mut ctx)
-                .map_err(|e| err(format!("{e:?}")))?;
-            module.clear_context(&mut ctx);
-            return Ok((id, lowered, reads));
+                part,
+            )
+        };
+        let Some(parts) = &parts else {
+            let mut l = lower_part(module, None)?;
+            let id = define_function(module, name, Linkage::Export, &mut l.ctx)?;
+            return Ok((id, l.lowered, l.reads));
         };
         // A large graph: each part its own function, then one that calls them in order.
         let mut boundary = Boundary::new(graph);
@@ -1714,32 +1723,16 @@ pub(super) fn compile(
                 end,
                 boundary: &mut boundary,
             };
-            let mut l = lower(
+            let mut l = lower_part(module, Some(part))?;
+            let part_name = format!("{name}_part{k}");
+            ids.push(define_function(
                 module,
-                graph,
-                slots,
-                param_offsets,
-                layout,
-                textures,
-                fast,
-                batch,
-                sites,
-                Some(part),
-            )?;
-            let id = module
-                .declare_function(
-                    &format!("{name}_part{k}"),
-                    Linkage::Local,
-                    &l.ctx.func.signature,
-                )
-                .map_err(|e| err(e.to_string()))?;
-            module
-                .define_function(id, &mut l.ctx)
-                .map_err(|e| err(format!("{e:?}")))?;
-            module.clear_context(&mut l.ctx);
+                &part_name,
+                Linkage::Local,
+                &mut l.ctx,
+            )?);
             lowered.extend(l.lowered);
             reads = reads.union(l.reads);
-            ids.push(id);
         }
         let ptr = module.target_config().pointer_type();
         let mut ctx = module.make_context();
@@ -1765,13 +1758,7 @@ pub(super) fn compile(
         }
         b.ins().return_(&[]);
         b.finalize(module.isa().frontend_config());
-        let id = module
-            .declare_function(name, Linkage::Export, &ctx.func.signature)
-            .map_err(|e| err(e.to_string()))?;
-        module
-            .define_function(id, &mut ctx)
-            .map_err(|e| err(format!("{e:?}")))?;
-        module.clear_context(&mut ctx);
+        let id = define_function(module, name, Linkage::Export, &mut ctx)?;
         Ok((id, lowered, reads))
     };
     let (id, lowered, mut reads) = define(&mut module, &mut sites, "mxjit_graph", false)?;
