@@ -1371,19 +1371,11 @@ fn lower(
     mut part: Option<Part<'_>>,
 ) -> Result<Lowered, CodegenError> {
     let ptr = module.target_config().pointer_type();
-    let mut ctx = module.make_context();
     // A part of a large graph also receives the buffer of values crossing parts.
-    let params = if part.is_some() { 5 } else { 4 };
-    for _ in 0..params {
-        ctx.func.signature.params.push(AbiParam::new(ptr));
-    }
+    let mut ctx = pointer_function(module, if part.is_some() { 5 } else { 4 });
     let mut fbc = FunctionBuilderContext::new();
     let mut b = FunctionBuilder::new(&mut ctx.func, &mut fbc);
-    let block = b.create_block();
-    b.append_block_params_for_function_params(block);
-    b.switch_to_block(block);
-    b.seal_block(block);
-    let p = b.block_params(block).to_vec();
+    let p = enter(&mut b);
     let slot = |b: &mut FunctionBuilder, words: usize| {
         b.create_sized_stack_slot(StackSlotData::new(
             StackSlotKind::ExplicitSlot,
@@ -1660,6 +1652,25 @@ fn parts_of(graph: &Graph) -> Option<Vec<(usize, usize)>> {
     )
 }
 
+/// A context for a function of `n` pointer parameters and no results (the graph
+/// functions' signatures).
+fn pointer_function(module: &JITModule, n: usize) -> cranelift_codegen::Context {
+    let ptr = module.target_config().pointer_type();
+    let mut ctx = module.make_context();
+    ctx.func.signature.params = vec![AbiParam::new(ptr); n];
+    ctx
+}
+
+/// Creates the entry block of the function `b` builds, with its parameters, switches to
+/// it and returns the parameters.
+fn enter(b: &mut FunctionBuilder) -> Vec<Value> {
+    let block = b.create_block();
+    b.append_block_params_for_function_params(block);
+    b.switch_to_block(block);
+    b.seal_block(block);
+    b.block_params(block).to_vec()
+}
+
 /// Declares the function of `ctx` as `name` in `module`, compiles it and clears `ctx`.
 fn define_function(
     module: &mut JITModule,
@@ -1735,17 +1746,10 @@ pub(super) fn compile(
             reads = reads.union(l.reads);
         }
         let ptr = module.target_config().pointer_type();
-        let mut ctx = module.make_context();
-        for _ in 0..4 {
-            ctx.func.signature.params.push(AbiParam::new(ptr));
-        }
+        let mut ctx = pointer_function(module, 4);
         let mut fbc = FunctionBuilderContext::new();
         let mut b = FunctionBuilder::new(&mut ctx.func, &mut fbc);
-        let block = b.create_block();
-        b.append_block_params_for_function_params(block);
-        b.switch_to_block(block);
-        b.seal_block(block);
-        let mut args = b.block_params(block).to_vec();
+        let mut args = enter(&mut b);
         let buf = b.create_sized_stack_slot(StackSlotData::new(
             StackSlotKind::ExplicitSlot,
             boundary.size.max(16) as u32,
