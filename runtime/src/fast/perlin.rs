@@ -125,14 +125,25 @@ fn uniform_fbm(octaves: [i32; 4], lacunarity: X4, diminish: X4) -> bool {
     uniform(octaves) && uniform(lacunarity.map(f32::to_bits)) && uniform(diminish.map(f32::to_bits))
 }
 
+/// Lane `l` of channel vectors `v`: point `l`'s values.
+#[inline(always)]
+pub(crate) fn lane<const N: usize>(v: &[X4; N], l: usize) -> [f32; N] {
+    core::array::from_fn(|c| v[c][l])
+}
+
+/// Channel vectors of the four points' values `v`.
+#[inline(always)]
+pub(crate) fn channels<const N: usize>(v: [[f32; N]; 4]) -> [X4; N] {
+    core::array::from_fn(|c| core::array::from_fn(|l| v[l][c]))
+}
+
 /// `f(l, point l)` for the four points of `p`, as channel vectors.
 #[inline(always)]
-fn per_point<const D: usize, const C: usize>(
+pub(crate) fn per_point<const D: usize, const C: usize>(
     p: [X4; D],
     f: impl Fn(usize, [f32; D]) -> [f32; C],
 ) -> [X4; C] {
-    let v: [[f32; C]; 4] = core::array::from_fn(|l| f(l, core::array::from_fn(|a| p[a][l])));
-    core::array::from_fn(|c| core::array::from_fn(|l| v[l][c]))
+    channels(core::array::from_fn(|l| f(l, lane(&p, l))))
 }
 
 /// Whether the four-point AVX2 kernels can run.
@@ -318,7 +329,7 @@ pub mod avx2 {
     /// and 1 flip the signs of `u` and `v`.
     #[inline]
     #[target_feature(enable = "avx2")]
-    pub(crate) fn gradient3(hash: __m256i, x: __m256i, y: __m256i, z: __m256i) -> __m256 {
+    fn gradient3(hash: __m256i, x: __m256i, y: __m256i, z: __m256i) -> __m256 {
         let f = _mm256_castsi256_ps;
         let (b0, b1) = (_mm256_slli_epi32::<31>(hash), _mm256_slli_epi32::<30>(hash));
         let (b2, b3) = (_mm256_slli_epi32::<29>(hash), _mm256_slli_epi32::<28>(hash));

@@ -56,14 +56,7 @@ pub fn worley3_x4_f32<const N: usize>(
             return unsafe { avx2::worley3_x4::<N>(p, jitter, style, metric) };
         }
     }
-    let mut out = [[0f32; 4]; N];
-    for l in 0..4 {
-        let v = worley3_f32::<N>([p[0][l], p[1][l], p[2][l]], jitter[l], style[l], metric);
-        for k in 0..N {
-            out[k][l] = v[k];
-        }
-    }
-    out
+    crate::fast::perlin::per_point(p, |l, q| worley3_f32::<N>(q, jitter[l], style[l], metric))
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -527,6 +520,7 @@ mod avx2 {
     use core::arch::x86_64::*;
 
     use super::sse::{self, floorfrac_f32};
+    use crate::fast::perlin::{lane, per_point};
     use crate::fast::simd::avx2::{bjfinal_rest, rotl, rotl_bytes};
     use crate::hash::hash_seed;
     use crate::noise::{WORLEY_CHEBYSHEV, WORLEY_EUCLIDEAN, WORLEY_MANHATTAN};
@@ -842,20 +836,13 @@ mod avx2 {
                 local[a][l] = f;
             }
         }
-        let mut out = [[0f32; 4]; N];
         let shared =
             (1..4).all(|l| cells[l] == cells[0] && jitter[l].to_bits() == jitter[0].to_bits());
         if !shared {
-            for l in 0..4 {
-                // SAFETY: the CPU has AVX2 (this function's contract).
-                let v = unsafe {
-                    worley3::<N>([p[0][l], p[1][l], p[2][l]], jitter[l], style[l], metric)
-                };
-                for k in 0..N {
-                    out[k][l] = v[k];
-                }
-            }
-            return out;
+            // SAFETY: the CPU has AVX2 (this function's contract).
+            return per_point(p, |l, q| unsafe {
+                worley3::<N>(q, jitter[l], style[l], metric)
+            });
         }
         let pts = cell_points(cells[0], jitter[0]);
         let (sqdist, minpos) = match metric {
@@ -863,15 +850,9 @@ mod avx2 {
             WORLEY_CHEBYSHEV => scan_x4::<N, WORLEY_CHEBYSHEV>(&pts, &local),
             _ => scan_x4::<N, WORLEY_EUCLIDEAN>(&pts, &local),
         };
-        for l in 0..4 {
-            let d: [f32; N] = core::array::from_fn(|k| sqdist[k][l]);
-            let m = [minpos[0][l], minpos[1][l], minpos[2][l]];
-            let v: [f32; N] = sse::finish([p[0][l], p[1][l], p[2][l]], style[l], metric, d, m);
-            for k in 0..N {
-                out[k][l] = v[k];
-            }
-        }
-        out
+        per_point(p, |l, q| {
+            sse::finish(q, style[l], metric, lane(&sqdist, l), lane(&minpos, l))
+        })
     }
 
     /// The scalar scan of [`crate::noise::worley3`] over the feature points `pts` of one

@@ -11,8 +11,8 @@
 //! functions; the output mappings are the nodes' own ([`crate::nodes`]).
 
 use super::perlin::{
-    fbm2_vec3_x4, fbm2_x4, fbm3_vec3_x4, fbm3_x4, perlin2_vec3_x4, perlin2_x4, perlin3_vec3_x4,
-    perlin3_x4, X4,
+    channels, fbm2_vec3_x4, fbm2_x4, fbm3_vec3_x4, fbm3_x4, lane, per_point, perlin2_vec3_x4,
+    perlin2_x4, perlin3_vec3_x4, perlin3_x4, X4,
 };
 use super::worley::worley3_x4_f32;
 use crate::nodes::{mad, scale};
@@ -49,18 +49,6 @@ unsafe fn int_word(args: *const f32, w: usize) -> [i32; 4] {
 unsafe fn put<const N: usize>(out: *mut f32, v: [X4; N]) {
     // SAFETY: the caller's contract.
     unsafe { core::ptr::write_unaligned(out.cast::<[X4; N]>(), v) }
-}
-
-/// Lane `l` of channel vectors `v`.
-#[inline(always)]
-fn lane<const N: usize>(v: &[X4; N], l: usize) -> [f32; N] {
-    core::array::from_fn(|c| v[c][l])
-}
-
-/// Channel vectors of per-point values `v`.
-#[inline(always)]
-fn channels<const N: usize>(v: [[f32; N]; 4]) -> [X4; N] {
-    core::array::from_fn(|c| core::array::from_fn(|l| v[l][c]))
 }
 
 /// `noise2d` float (`mxr_noise2d_float_f32`: amplitude, pivot, texcoord).
@@ -242,13 +230,13 @@ pub unsafe fn worleynoise2d<const N: usize>(args: *const f32, out: *mut f32) {
     let lat: [([i32; 2], [f32; 2]); 4] = core::array::from_fn(|l| lattice2([x[l], y[l]]));
     let shared = (1..4).all(|l| lat[l].0 == lat[0].0 && jitter[l].to_bits() == jitter[0].to_bits());
     let pts0 = shared.then(|| worley2_points(lat[0].0, jitter[0]));
-    let v: [[f32; N]; 4] = core::array::from_fn(|l| {
+    let v: [X4; N] = per_point([x, y], |l, q| {
         let pts = pts0.unwrap_or_else(|| worley2_points(lat[l].0, jitter[l]));
         let (d, m) = worley2_scan(&pts, lat[l].1, WORLEY_EUCLIDEAN);
-        worley2_finish([x[l], y[l]], style[l], WORLEY_EUCLIDEAN, d, m)
+        worley2_finish(q, style[l], WORLEY_EUCLIDEAN, d, m)
     });
     // SAFETY: the caller's contract.
-    unsafe { put(out, channels(v)) }
+    unsafe { put(out, v) }
 }
 
 /// `f` of each of four points: point `l`'s argument words (lane `l` of each of `A` words;
@@ -268,8 +256,7 @@ unsafe fn each<const A: usize, const R: usize>(
     // SAFETY: the caller's contract.
     unsafe {
         let w: [X4; A] = core::array::from_fn(|k| word(args, k));
-        let v: [[f32; R]; 4] = core::array::from_fn(|l| f(lane(&w, l)));
-        put(out, channels(v));
+        put(out, per_point(w, |_, a| f(a)));
     }
 }
 
