@@ -281,10 +281,13 @@ pub fn bake_compiled(
 
 /// A zeroed buffer for an image of `len` floats. On Linux its 2 MiB-aligned interior is
 /// advised to be backed by transparent huge pages (it is where the kernel's setting is
-/// `madvise` or `always`): written for the first time, a fresh 16 MB image (four values a
-/// pixel at 1024 x 1024) otherwise takes 4096 page faults, measured at about 8 ns per pixel
-/// of a bake on one thread (56.7 against 48.2 ns per pixel for
-/// benches/graphs/arithmetic.mtlx, when images held RGBA).
+/// `madvise` or `always`), and a buffer of 2 MiB or more is then populated in one call
+/// (`MADV_POPULATE_WRITE`) instead of a page fault per page on its first write. Written
+/// for the first time, a fresh 16 MB image (four values a pixel at 1024 x 1024) otherwise
+/// took 4096 page faults, measured at about 8 ns per pixel of a bake on one thread (56.7
+/// against 48.2 ns per pixel for benches/graphs/arithmetic.mtlx, when images held RGBA);
+/// with the faults taken one by one, a one-thread bake of a float noise2d graph at 1024 x
+/// 1024 took 12.4 ms or, one run in two, 18 to 24 ms, and 11.3 to 12.1 ms populated.
 pub fn image_buffer(len: usize) -> Vec<f32> {
     let v = vec![0.0f32; len];
     #[cfg(target_os = "linux")]
@@ -300,6 +303,15 @@ pub fn image_buffer(len: usize) -> Vec<f32> {
             // MADV_HUGEPAGE is advice on how it is backed and changes no contents. Its
             // result is ignored: without huge pages the buffer works the same.
             unsafe { libc::madvise(a as *mut libc::c_void, b - a, libc::MADV_HUGEPAGE) };
+        }
+        // Every page is then backed at once (Linux 5.14 and later; older kernels refuse
+        // the advice and the pages fault in on first write, as before).
+        let (p0, end) = (start / 4096 * 4096, start + 4 * len);
+        if 4 * len >= HUGE {
+            // SAFETY: [p0, end) covers `v`'s elements and at most the rest of the first
+            // page, all mapped by this process's allocator; MADV_POPULATE_WRITE faults the
+            // pages in as a write of their current contents would, and changes no contents.
+            unsafe { libc::madvise(p0 as *mut libc::c_void, end - p0, libc::MADV_POPULATE_WRITE) };
         }
     }
     v

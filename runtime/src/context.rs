@@ -315,9 +315,43 @@ impl ShadingContext {
         quad: bool,
         reads: &ContextReads,
     ) {
+        // Runs of at most 64 pixels, whose u coordinates are computed first in a loop of
+        // divisions alone (which the compiler vectorizes).
+        const RUN: usize = 64;
+        for (i, run) in ctxs.chunks_mut(RUN).enumerate() {
+            let c0 = col + i * RUN;
+            let w = width.max(1) as f32;
+            let mut us = [0f32; RUN];
+            if let Ok(c) = i32::try_from(c0 + RUN) {
+                // i32 to f32 converts four at a time (the same values as from usize).
+                let c0 = c - RUN as i32;
+                for (k, u) in us.iter_mut().enumerate() {
+                    *u = ((c0 + k as i32) as f32 + 0.5) / w;
+                }
+            } else {
+                for (k, u) in us.iter_mut().enumerate() {
+                    *u = ((c0 + k) as f32 + 0.5) / w;
+                }
+            }
+            Self::set_bake_run_of(run, c0, &us, row, width, height, quad, reads);
+        }
+    }
+
+    /// [`ShadingContext::set_bake_run`] of at most 64 pixels whose u coordinates are `us`.
+    #[allow(clippy::too_many_arguments)]
+    fn set_bake_run_of(
+        ctxs: &mut [ShadingContext],
+        col: usize,
+        us: &[f32; 64],
+        row: usize,
+        width: usize,
+        height: usize,
+        quad: bool,
+        reads: &ContextReads,
+    ) {
         let (w, h) = (width.max(1) as f32, height.max(1) as f32);
         let v = 1.0 - (row as f32 + 0.5) / h;
-        let u = |k: usize| ((col + k) as f32 + 0.5) / w;
+        let u = |k: usize| us[k];
         // Field by field, each a loop over the run without branches.
         let pos_object = reads.reads_field(Field::PositionObject);
         let pos_world = reads.reads_field(Field::PositionWorld);
@@ -638,5 +672,43 @@ impl<'a> SoaPoints<'a> {
         let mut c = self.base.clone();
         self.write_point(i, &ContextReads::ALL, &mut c);
         c
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_bake_run_gives_each_pixel_its_coordinates() {
+        // Runs longer than one chunk of 64, starting mid-row, and columns beyond i32.
+        for (col, width, height) in [
+            (13usize, 1024usize, 512usize),
+            (0, 7, 3),
+            (1, 3000, 2),
+            (3_000_000_000, 4_000_000_000, 5),
+        ] {
+            let row = height / 2;
+            let mut ctxs = vec![ShadingContext::default(); 150];
+            ShadingContext::set_bake_run(
+                &mut ctxs,
+                col,
+                row,
+                width,
+                height,
+                false,
+                &ContextReads::ALL,
+            );
+            let v = 1.0 - (row as f32 + 0.5) / height as f32;
+            for (k, c) in ctxs.iter().enumerate() {
+                let u = ((col + k) as f32 + 0.5) / width as f32;
+                assert_eq!(
+                    c.texcoord[0].map(f32::to_bits),
+                    [u, v, 0.0].map(f32::to_bits)
+                );
+                let p = [2.0 * u - 1.0, 2.0 * v - 1.0, 0.0];
+                assert_eq!(c.position_object.map(f32::to_bits), p.map(f32::to_bits));
+            }
+        }
     }
 }
