@@ -502,6 +502,55 @@ impl ClifSem<'_, '_, '_> {
         Some(self.cx.splat_if_batch(v))
     }
 
+    /// A condition known now (a constant: an `i8` in the scalar function, a uniform i32x4
+    /// mask in the batch function).
+    fn known_b(&self, c: Value) -> Option<bool> {
+        known_i32(&self.cx.b, c).map(|x| x != 0)
+    }
+
+    /// The condition `x` as a constant.
+    fn bconst(&mut self, x: bool) -> Value {
+        if self.cx.batch {
+            let v = self.cx.b.ins().iconst(types::I32, if x { -1 } else { 0 });
+            return self.cx.splat_if_batch(v);
+        }
+        self.cx.b.ins().iconst(types::I8, i64::from(x))
+    }
+
+    /// `c ? a : b` when it is known now: `c` a constant, or `a` and `b` the same value.
+    /// Compile-time conditions (a ramp's or a shape's constant type, a compare of constants)
+    /// then leave no select: Cranelift folds those of scalars, not those of vectors.
+    fn known_select(&self, c: Value, a: Value, b: Value) -> Option<Value> {
+        let b_ = &self.cx.b;
+        let same_const = match (known_f32(b_, a), known_f32(b_, b)) {
+            (Some(x), Some(y)) => x.to_bits() == y.to_bits(),
+            _ => {
+                matches!((known_i32(b_, a), known_i32(b_, b)), (Some(x), Some(y)) if x == y)
+                    && b_.func.dfg.value_type(a) == b_.func.dfg.value_type(b)
+            }
+        };
+        if a == b || same_const {
+            return Some(a);
+        }
+        self.known_b(c).map(|x| if x { a } else { b })
+    }
+
+    /// A float compare, computed now when both operands are constants (IEEE: false with NaN).
+    fn fcmp(&mut self, cc: FloatCC, a: Value, b: Value, f: fn(f32, f32) -> bool) -> Value {
+        if let (Some(x), Some(y)) = (known_f32(&self.cx.b, a), known_f32(&self.cx.b, b)) {
+            return self.bconst(f(x, y));
+        }
+        self.cx.b.ins().fcmp(cc, a, b)
+    }
+
+    /// An integer compare, computed now when both operands are constants.
+    fn icmp(&mut self, cc: IntCC, a: Value, b: Value, f: fn(i32, i32) -> bool) -> Value {
+        if let (Some(x), Some(y)) = (known_i32(&self.cx.b, a), known_i32(&self.cx.b, b)) {
+            return self.bconst(f(x, y));
+        }
+        self.cx.b.ins().icmp(cc, a, b)
+    }
+
     fn call(&mut self, sym: &str, args: &[Value]) -> Value {
         match self.cx.lib_call(sym, args) {
             Ok(v) => v[0],
@@ -682,12 +731,24 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
         known_f32(&self.cx.b, a).map(f64::from)
     }
     fn or(&mut self, a: Value, b: Value) -> Value {
+        match (self.known_b(a), self.known_b(b)) {
+            (Some(x), Some(y)) => return self.bconst(x || y),
+            (Some(true), _) | (_, Some(false)) => return a,
+            (Some(false), _) | (_, Some(true)) => return b,
+            _ => {}
+        }
         self.cx.b.ins().bor(a, b)
     }
     fn xor(&mut self, a: Value, b: Value) -> Value {
+        if let (Some(x), Some(y)) = (self.known_b(a), self.known_b(b)) {
+            return self.bconst(x != y);
+        }
         self.cx.b.ins().bxor(a, b)
     }
     fn bselect(&mut self, c: Value, a: Value, b: Value) -> Value {
+        if let Some(v) = self.known_select(c, a, b) {
+            return v;
+        }
         if self.cx.batch {
             return self.cx.b.ins().bitselect(c, a, b);
         }
@@ -891,33 +952,36 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
         min_max_with(&mut self.cx.b, a, b, false, sel)
     }
     fn lt(&mut self, a: Value, b: Value) -> Value {
-        self.cx.b.ins().fcmp(FloatCC::LessThan, a, b)
+        self.fcmp(FloatCC::LessThan, a, b, |x, y| x < y)
     }
     fn le(&mut self, a: Value, b: Value) -> Value {
-        self.cx.b.ins().fcmp(FloatCC::LessThanOrEqual, a, b)
+        self.fcmp(FloatCC::LessThanOrEqual, a, b, |x, y| x <= y)
     }
     fn gt(&mut self, a: Value, b: Value) -> Value {
-        self.cx.b.ins().fcmp(FloatCC::GreaterThan, a, b)
+        self.fcmp(FloatCC::GreaterThan, a, b, |x, y| x > y)
     }
     fn ge(&mut self, a: Value, b: Value) -> Value {
-        self.cx.b.ins().fcmp(FloatCC::GreaterThanOrEqual, a, b)
+        self.fcmp(FloatCC::GreaterThanOrEqual, a, b, |x, y| x >= y)
     }
     fn eq(&mut self, a: Value, b: Value) -> Value {
-        self.cx.b.ins().fcmp(FloatCC::Equal, a, b)
+        self.fcmp(FloatCC::Equal, a, b, |x, y| x == y)
     }
     fn finite(&mut self, a: Value) -> Value {
+        if let Some(x) = known_f32(&self.cx.b, a) {
+            return self.bconst(x.is_finite());
+        }
         let m = self.cx.b.ins().fabs(a);
         let inf = self.c(f64::INFINITY);
         self.cx.b.ins().fcmp(FloatCC::LessThan, m, inf)
     }
     fn ieq(&mut self, a: Value, b: Value) -> Value {
-        self.cx.b.ins().icmp(IntCC::Equal, a, b)
+        self.icmp(IntCC::Equal, a, b, |x, y| x == y)
     }
     fn ilt(&mut self, a: Value, b: Value) -> Value {
-        self.cx.b.ins().icmp(IntCC::SignedLessThan, a, b)
+        self.icmp(IntCC::SignedLessThan, a, b, |x, y| x < y)
     }
     fn ige(&mut self, a: Value, b: Value) -> Value {
-        self.cx.b.ins().icmp(IntCC::SignedGreaterThanOrEqual, a, b)
+        self.icmp(IntCC::SignedGreaterThanOrEqual, a, b, |x, y| x >= y)
     }
     fn to_float(&mut self, a: Value) -> Value {
         let ty = if self.cx.batch {
@@ -936,15 +1000,27 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
         self.cx.b.ins().fcvt_to_sint_sat(ty, a)
     }
     fn iselect(&mut self, c: Value, a: Value, b: Value) -> Value {
+        if let Some(v) = self.known_select(c, a, b) {
+            return v;
+        }
         if self.cx.batch {
             return self.cx.b.ins().bitselect(c, a, b);
         }
         self.cx.b.ins().select(c, a, b)
     }
     fn and(&mut self, a: Value, b: Value) -> Value {
+        match (self.known_b(a), self.known_b(b)) {
+            (Some(x), Some(y)) => return self.bconst(x && y),
+            (Some(false), _) | (_, Some(true)) => return a,
+            (Some(true), _) | (_, Some(false)) => return b,
+            _ => {}
+        }
         self.cx.b.ins().band(a, b)
     }
     fn not(&mut self, a: Value) -> Value {
+        if let Some(x) = self.known_b(a) {
+            return self.bconst(!x);
+        }
         if self.cx.batch {
             // Conditions are i32x4 masks.
             return self.cx.b.ins().bnot(a);
@@ -953,6 +1029,9 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
         self.cx.b.ins().bxor_imm_u(a, 1)
     }
     fn select(&mut self, c: Value, a: Value, b: Value) -> Value {
+        if let Some(v) = self.known_select(c, a, b) {
+            return v;
+        }
         if self.cx.batch {
             return vselect(&mut self.cx.b, c, a, b);
         }
