@@ -25,14 +25,18 @@ pub fn hsvtorgb<T: Real>(hsv: [T; 3]) -> [T; 3] {
     let p = v * (T::ONE - s);
     let q = v * (T::ONE - s * f);
     let t = v * (T::ONE - s * (T::ONE - f));
-    match hi {
-        0 => [v, t, p],
-        1 => [q, v, p],
-        2 => [p, v, t],
-        3 => [p, q, v],
-        4 => [t, p, v],
-        _ => [v, p, q],
-    }
+    // The sextant's permutation, chosen by selects rather than a six-way branch (a hue
+    // that varies from point to point mispredicts it): per sextant 0..5 (any other `hi`
+    // as 5) `[v, t, p]`, `[q, v, p]`, `[p, v, t]`, `[p, q, v]`, `[t, p, v]`, `[v, p, q]`.
+    let pick = |c: bool, a: T, b: T| if c { a } else { b };
+    let r = pick(hi == 1, q, pick(hi == 2 || hi == 3, p, pick(hi == 4, t, v)));
+    let g = pick(hi == 0, t, pick(hi == 1 || hi == 2, v, pick(hi == 3, q, p)));
+    let b = pick(
+        hi == 0 || hi == 1,
+        p,
+        pick(hi == 2, t, pick(hi == 3 || hi == 4, v, q)),
+    );
+    [r, g, b]
 }
 
 /// `mx_rgbtohsv`: RGB to HSV (hue in turns, in `[0, 1)` for valid input).
@@ -65,4 +69,63 @@ pub fn rgbtohsv<T: Real>(c: [T; 3]) -> [T; 3] {
         }
     };
     [h, s, v]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The permutation as `mx_hsv.glsl` writes it, a branch per sextant.
+    fn sextant(hi: i32, v: f32, p: f32, q: f32, t: f32) -> [f32; 3] {
+        match hi {
+            0 => [v, t, p],
+            1 => [q, v, p],
+            2 => [p, v, t],
+            3 => [p, q, v],
+            4 => [t, p, v],
+            _ => [v, p, q],
+        }
+    }
+
+    #[test]
+    fn hsvtorgb_picks_the_sextants_permutation() {
+        let hues = [
+            -1.5f32,
+            -0.2,
+            0.0,
+            0.1,
+            0.2,
+            0.35,
+            0.5,
+            0.7,
+            0.9,
+            0.999_999_94,
+            1.0,
+            7.3,
+        ];
+        let hues = hues.into_iter().chain([f32::NAN, f32::INFINITY, 1e30]);
+        for h in hues {
+            for s in [0.0f32, 0.00005, 0.3, 1.0, 2.0] {
+                for v in [0.0f32, 0.5, 1.0, -1.0] {
+                    let got = hsvtorgb([h, s, v]);
+                    let want = if s < 0.0001 {
+                        [v, v, v]
+                    } else {
+                        let x = 6.0 * (h - h.floor());
+                        let x = if x >= 6.0 { x - 6.0 } else { x };
+                        let hi = x.trunc() as i32;
+                        let f = x - hi as f32;
+                        let (p, q, t) =
+                            (v * (1.0 - s), v * (1.0 - s * f), v * (1.0 - s * (1.0 - f)));
+                        sextant(hi, v, p, q, t)
+                    };
+                    assert_eq!(
+                        got.map(f32::to_bits),
+                        want.map(f32::to_bits),
+                        "hsvtorgb({h}, {s}, {v})"
+                    );
+                }
+            }
+        }
+    }
 }
