@@ -82,6 +82,7 @@ impl Address {
     /// (`nf` as a float), with llvmpipe's arithmetic (`lp_build_sample_wrap_nearest`):
     /// repeat takes the fraction of `c` for sizes that are not powers of two, clamp
     /// truncates, mirror folds with a round to even. `None` for the border.
+    #[inline(always)]
     fn nearest<T: Real>(self, c: T, nf: T, n: i64) -> Option<usize> {
         if c.is_nan() {
             return self.wrap(0, n);
@@ -111,6 +112,7 @@ impl Address {
     }
 
     /// Maps texel index `i` of an axis with `n` texels into `0..n`; `None` for the border.
+    #[inline(always)]
     fn wrap(self, i: i64, n: i64) -> Option<usize> {
         let r = match self {
             Address::Constant => {
@@ -431,6 +433,42 @@ impl Texture {
         sampler: &Sampler,
         border: [f32; 4],
     ) -> [f32; 4] {
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("sse4.1") {
+            // SAFETY: the CPU has SSE4.1 (checked just above).
+            return unsafe { self.sample_f32_sse41(st, dst_dx, dst_dy, sampler, border) };
+        }
+        self.sample_f32_any(st, dst_dx, dst_dy, sampler, border)
+    }
+
+    /// [`Texture::sample_f32`] compiled with SSE4.1, whose `roundss` makes the floors of
+    /// the coordinates one instruction each (without it they are calls); the same
+    /// operations, so the same bits.
+    ///
+    /// # Safety
+    /// The CPU must have SSE4.1.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "sse4.1")]
+    unsafe fn sample_f32_sse41(
+        &self,
+        st: [f32; 2],
+        dst_dx: [f32; 2],
+        dst_dy: [f32; 2],
+        sampler: &Sampler,
+        border: [f32; 4],
+    ) -> [f32; 4] {
+        self.sample_f32_any(st, dst_dx, dst_dy, sampler, border)
+    }
+
+    #[inline(always)]
+    fn sample_f32_any(
+        &self,
+        st: [f32; 2],
+        dst_dx: [f32; 2],
+        dst_dy: [f32; 2],
+        sampler: &Sampler,
+        border: [f32; 4],
+    ) -> [f32; 4] {
         type T = f32;
         let zero = T::lit(0.0);
         let footprint = [dst_dx[0], dst_dx[1], dst_dy[0], dst_dy[1]];
@@ -457,6 +495,7 @@ impl Texture {
     /// the longer screen axis of the footprint in level-0 texels, clamped to the chain;
     /// the filter at the levels below and above it is blended by its fraction (level 0
     /// alone when it is at most 0).
+    #[inline(always)]
     fn sample_trilinear(
         &self,
         st: [f32; 2],
@@ -494,6 +533,7 @@ impl Texture {
     /// `lod = 0.5 * log2(pmin2)` with the linear log2 approximation (exponent plus
     /// mantissa - 1, exact at powers of two), truncated toward zero and clamped to the
     /// chain.
+    #[inline(always)]
     fn footprint_level<T: Real>(&self, duv_dx: [T; 2], duv_dy: [T; 2]) -> usize {
         let (w, h) = (
             T::from_u32(self.base.width as u32),
@@ -532,6 +572,7 @@ impl Texture {
     /// with anisotropy on): the footprint's ellipse in the level's texels, widened by one
     /// texel in each direction (`A = vx^2 + vy^2 + 1`...), texels inside it weighted by
     /// the Gaussian `exp(-2 r^2)` from a 1024-entry table.
+    #[inline(always)]
     fn sample_ewa<T: Real>(
         &self,
         li: usize,
@@ -550,6 +591,7 @@ impl Texture {
     }
 
     #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
     fn sample_ewa_in<T: Real, S: Values + ?Sized>(
         &self,
         li: usize,
@@ -678,6 +720,7 @@ impl Texture {
         }
     }
 
+    #[inline(always)]
     fn sample_level<T: Real>(&self, li: usize, st: [T; 2], s: &Sampler, border: [T; 4]) -> [T; 4] {
         let lvl = self.level(li);
         match &lvl.texels {
@@ -687,6 +730,7 @@ impl Texture {
         }
     }
 
+    #[inline(always)]
     fn sample_level_in<T: Real, S: Values + ?Sized>(
         &self,
         lvl: &Level,
@@ -747,6 +791,7 @@ impl Texture {
 }
 
 /// Uniform cubic B-spline weights of the four texels around fraction `f`.
+#[inline(always)]
 fn bspline<T: Real>(f: T) -> [T; 4] {
     let one = T::lit(1.0);
     let sixth = T::lit(1.0 / 6.0);
@@ -763,6 +808,7 @@ fn bspline<T: Real>(f: T) -> [T; 4] {
 
 /// Floor and fraction of a texel coordinate, defined for every input: NaN gives (0, 0),
 /// values past the i32 range saturate with fraction 0.
+#[inline(always)]
 fn floor_frac<T: Real>(x: T) -> (i64, T) {
     if x.is_nan() {
         return (0, T::lit(0.0));
@@ -889,6 +935,66 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// The SSE4.1 build of the sampler gives the other build's bits: every filter,
+    /// address mode and the trilinear option, over coordinates and footprints that take
+    /// every path (level 0, EWA, its fallbacks, extreme values).
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn the_sse41_sampler_gives_the_same_bits() {
+        if !std::is_x86_feature_detected!("sse4.1") {
+            eprintln!("skipped: this CPU has no SSE4.1");
+            return;
+        }
+        let t = checker(37);
+        let mut x = 0x2545_f491_4f6c_dd1du64;
+        let mut next = move || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 40) as f32 / (1u64 << 24) as f32
+        };
+        let specials = [f32::NAN, f32::INFINITY, -1e30, 3e9, -0.0, 0.0];
+        let mut n = 0;
+        for filter in [Filter::Closest, Filter::Linear, Filter::Cubic] {
+            for a in [
+                Address::Constant,
+                Address::Clamp,
+                Address::Periodic,
+                Address::Mirror,
+            ] {
+                for trilinear in [false, true] {
+                    let s = Sampler {
+                        u: a,
+                        v: Address::Periodic,
+                        filter,
+                        trilinear,
+                    };
+                    for k in 0..2000 {
+                        let st = [next() * 3.0 - 1.0, next() * 3.0 - 1.0];
+                        let scale = [0.0, 1e-3, 0.02, 0.3, 2.0][k % 5];
+                        let dx = [(next() - 0.5) * scale, (next() - 0.5) * scale];
+                        let dy = [(next() - 0.5) * scale, (next() - 0.5) * scale];
+                        let (st, dx) = if k % 97 == 0 {
+                            ([specials[k % 6], st[1]], [dx[0], specials[(k / 6) % 6]])
+                        } else {
+                            (st, dx)
+                        };
+                        let any = t.sample_f32_any(st, dx, dy, &s, [0.25; 4]);
+                        // SAFETY: SSE4.1 is checked above.
+                        let fast = unsafe { t.sample_f32_sse41(st, dx, dy, &s, [0.25; 4]) };
+                        assert_eq!(
+                            any.map(f32::to_bits),
+                            fast.map(f32::to_bits),
+                            "{st:?} {dx:?} {dy:?} {s:?}"
+                        );
+                        n += 1;
+                    }
+                }
+            }
+        }
+        assert_eq!(n, 48_000);
     }
 
     #[test]
