@@ -1308,6 +1308,21 @@ fn random_entry(op: Op, int_input: bool) -> (String, Vec<Arg>, usize) {
 
 /// The scalar node entry of a noise op of type `ty` (`mxr_<node>_<variant>_f32`), the
 /// arguments it takes in order (from the node's arguments) and its number of results.
+/// The noise nodes: [`noise_entry`] gives their runtime node entries.
+fn is_noise_node(op: Op) -> bool {
+    matches!(
+        op,
+        Op::Noise2d
+            | Op::Noise3d
+            | Op::Fractal2d
+            | Op::Fractal3d
+            | Op::CellNoise2d
+            | Op::CellNoise3d
+            | Op::WorleyNoise2d
+            | Op::WorleyNoise3d
+    )
+}
+
 fn noise_entry(op: Op, ty: &Type) -> Result<(String, Vec<Arg>, usize), CodegenError> {
     let n = ty.lanes().ok_or_else(|| err("noise of a non-float type"))?;
     let variant = match n {
@@ -2721,14 +2736,7 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
             return Ok(None);
         }
         let (sym, recipe, n) = match op {
-            Op::Noise2d
-            | Op::Noise3d
-            | Op::Fractal2d
-            | Op::Fractal3d
-            | Op::CellNoise2d
-            | Op::CellNoise3d
-            | Op::WorleyNoise2d
-            | Op::WorleyNoise3d => noise_entry(op, ty)?,
+            op if is_noise_node(op) => noise_entry(op, ty)?,
             Op::RandomFloat | Op::RandomColor => {
                 random_entry(op, matches!(self.arg(args[0]), Lanes::I(_)))
             }
@@ -2857,14 +2865,7 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
         match op {
             // The noise nodes call the runtime's node entries, the functions the interpreter
             // calls (one source of semantics), with the arguments in the entry's order.
-            Op::Noise2d
-            | Op::Noise3d
-            | Op::Fractal2d
-            | Op::Fractal3d
-            | Op::CellNoise2d
-            | Op::CellNoise3d
-            | Op::WorleyNoise2d
-            | Op::WorleyNoise3d => {
+            op if is_noise_node(op) => {
                 let (sym, recipe, n) = noise_entry(op, ty)?;
                 self.node_entry(&sym, args, &recipe, n)
             }
