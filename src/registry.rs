@@ -183,8 +183,8 @@ registry! {
     RampGradient => Procedural, Native(Procedural), Arithmetic;
     SplitLr => Procedural, Native(Procedural), Arithmetic, reads_context;
     SplitTb => Procedural, Native(Procedural), Arithmetic, reads_context;
-    RandomFloat => Procedural, Runtime("mxr_randomfloat"), Noise;
-    RandomColor => Procedural, Runtime("mxr_randomcolor"), Noise;
+    RandomFloat => Procedural, Native(Procedural), Noise;
+    RandomColor => Procedural, Native(Procedural), Noise;
     // Noise
     Noise2d => Noise, Runtime("mxr_noise2d"), Noise;
     Noise3d => Noise, Runtime("mxr_noise3d"), Noise;

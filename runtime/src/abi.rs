@@ -21,7 +21,6 @@
 //! Rust function of the same meaning.
 
 use crate::cm::convert_indexed;
-use crate::color::{hsvtorgb, rgbtohsv};
 use crate::context::ShadingContext;
 use crate::fast::Fast;
 use crate::flake::{flake2d, flake3d, Flake};
@@ -475,16 +474,6 @@ entries! {
             unsafe { store_flake(f, out_id, out_rand, out_presence, out_normal) }
         }
 
-        // --- colour ------------------------------------------------------------------
-        /// [`hsvtorgb`]; writes 3 values.
-        unsafe fn mxr_hsvtorgb(h: R, s: R, v: R, out: *mut R) {
-            unsafe { store(out, hsvtorgb([h, s, v])) }
-        }
-        /// [`rgbtohsv`]; writes 3 values.
-        unsafe fn mxr_rgbtohsv(r: R, g: R, b: R, out: *mut R) {
-            unsafe { store(out, rgbtohsv([r, g, b])) }
-        }
-
         // --- textures and colour spaces -------------------------------------------------
         /// The `image` node ([`image`]): `tex` is the node's bound files (null: none),
         /// `frame` the context's frame, `args` its [`IMAGE_ARGS`] floats; writes 4 values.
@@ -515,39 +504,6 @@ entries! {
         /// The inserted colour-space transform ([`convert_indexed`]); writes 3 values.
         unsafe fn mxr_cm_convert(from: i32, to: i32, r: R, g: R, b: R, out: *mut R) {
             unsafe { store(out, convert_indexed(from, to, [r, g, b])) }
-        }
-
-        // --- random --------------------------------------------------------------------
-        /// The `randomfloat` node with a float input ([`randomfloat_float`]).
-        safe fn mxr_randomfloat_float(input: R, min: R, max: R, seed: i32) -> R {
-            randomfloat_float(input, min, max, seed)
-        }
-        /// The `randomfloat` node with an integer input ([`randomfloat_integer`]).
-        safe fn mxr_randomfloat_integer(input: i32, min: R, max: R, seed: i32) -> R {
-            randomfloat_integer(input, min, max, seed)
-        }
-        /// The `randomcolor` node with a float input ([`randomcolor_float`]); writes 3 values.
-        unsafe fn mxr_randomcolor_float(
-            input: R, huelow: R, huehigh: R, saturationlow: R, saturationhigh: R,
-            brightnesslow: R, brightnesshigh: R, seed: i32, out: *mut R
-        ) {
-            let c = randomcolor_float(
-                input, huelow, huehigh, saturationlow, saturationhigh, brightnesslow,
-                brightnesshigh, seed,
-            );
-            unsafe { store(out, c) }
-        }
-        /// The `randomcolor` node with an integer input ([`randomcolor_integer`]);
-        /// writes 3 values.
-        unsafe fn mxr_randomcolor_integer(
-            input: i32, huelow: R, huehigh: R, saturationlow: R, saturationhigh: R,
-            brightnesslow: R, brightnesshigh: R, seed: i32, out: *mut R
-        ) {
-            let c = randomcolor_integer(
-                input, huelow, huehigh, saturationlow, saturationhigh, brightnesslow,
-                brightnesshigh, seed,
-            );
-            unsafe { store(out, c) }
         }
 
         // --- unifiednoise --------------------------------------------------------------
@@ -618,24 +574,6 @@ entries! {
         // --- four-point noise entries of the batch function ----------------------
         // `args`: word w of the `_f32` entry's parameters in lanes 4w..4w+4 (integers as
         // bits); `out`: result word k in lanes 4k..4k+4 ([`crate::fast::x4`]).
-        /// `randomfloat` (float input) of four points ([`crate::fast::x4::randomfloat_float`]).
-        unsafe fn mxr_randomfloat_float_x4(args: *const f32, out: *mut f32) {
-            unsafe { crate::fast::x4::randomfloat_float(args, out) }
-        }
-        /// `randomfloat` (integer input) of four points
-        /// ([`crate::fast::x4::randomfloat_integer`]).
-        unsafe fn mxr_randomfloat_integer_x4(args: *const f32, out: *mut f32) {
-            unsafe { crate::fast::x4::randomfloat_integer(args, out) }
-        }
-        /// `randomcolor` (float input) of four points ([`crate::fast::x4::randomcolor_float`]).
-        unsafe fn mxr_randomcolor_float_x4(args: *const f32, out: *mut f32) {
-            unsafe { crate::fast::x4::randomcolor_float(args, out) }
-        }
-        /// `randomcolor` (integer input) of four points
-        /// ([`crate::fast::x4::randomcolor_integer`]).
-        unsafe fn mxr_randomcolor_integer_x4(args: *const f32, out: *mut f32) {
-            unsafe { crate::fast::x4::randomcolor_integer(args, out) }
-        }
         /// `cellnoise2d` of four points ([`crate::fast::x4::cellnoise2d_float`]).
         unsafe fn mxr_cellnoise2d_float_x4(args: *const f32, out: *mut f32) {
             unsafe { crate::fast::x4::cellnoise2d_float(args, out) }

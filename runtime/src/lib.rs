@@ -19,10 +19,9 @@
 //! * [`noise`]: Perlin (2D/3D, float and vec3), cell noise (float/vec3 over
 //!   1–4 dimensional inputs), fbm, and Worley noise.
 //! * [`flake`]: `mx_flake.glsl` (`flake2d` / `flake3d`).
-//! * [`color`]: `mx_hsv.glsl` (`hsvtorgb` / `rgbtohsv`).
 //! * [`nodes`]: node-level functions: the `noise2d/3d`, `fractal2d/3d`,
 //!   `cellnoise2d/3d` and `worleynoise2d/3d` nodes, and the node graphs
-//!   `unifiednoise2d/3d`, `randomfloat` and `randomcolor` as single functions.
+//!   `unifiednoise2d/3d` as single functions.
 //! * [`cm`]: the reference cmlib color spaces (to and from lin_rec709).
 //! * [`texture`]: image decoding, mip chains and lookups with the reference's GL sampling
 //!   semantics, the texture store shared by compiled materials, hex tiling, the blur kernel.
@@ -46,7 +45,6 @@
 pub mod abi;
 pub mod approx;
 pub mod cm;
-pub mod color;
 pub mod context;
 pub mod fast;
 pub mod flake;

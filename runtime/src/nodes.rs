@@ -1,13 +1,12 @@
 //! Node-level functions: the stdlib noise nodes (`mx_noise2d_*.glsl`,
 //! `mx_fractal*_*.glsl`, `mx_worleynoise*_*.glsl`, `mx_cellnoise*`), and the
-//! node graphs `NG_unifiednoise2d/3d`, `NG_randomfloat_*` and `NG_randomcolor_*`
-//! collapsed into one function each with the same semantics.
+//! node graphs `NG_unifiednoise2d/3d` collapsed into one function each with the same
+//! semantics.
 //!
 //! Amplitudes are per channel (the `FA` nodedef variants broadcast a float
 //! amplitude first). `value * amplitude + pivot` is a multiply followed by an
 //! add (never fused).
 
-use crate::color::hsvtorgb;
 use crate::noise::{
     cell_float2, cell_float3, fbm2, fbm2_vec2, fbm2_vec3, fbm2_vec4, perlin2, perlin2_vec3,
     worley2, WORLEY_EUCLIDEAN,
@@ -508,80 +507,4 @@ pub fn unifiednoise3d<T: Real>(position: [T; 3], params: &UnifiedNoiseParams<T, 
         _ => T::ZERO,
     };
     range_unit(v, p.outmin, p.outmax, p.clampoutput)
-}
-
-// --- randomfloat / randomcolor --------------------------------------------------
-
-/// `randomfloat` with a float input (`NG_randomfloat_float`):
-/// `range(cell_float2((in * 4096, float(seed))), min, max, clamp = true)`.
-pub fn randomfloat_float<T: Real>(input: T, min: T, max: T, seed: i32) -> T {
-    let c = cell_float2([input * T::lit(4096.0), T::from_i32(seed)]);
-    range_unit(c, min, max, true)
-}
-
-/// `randomfloat` with an integer input (`NG_randomfloat_integer`):
-/// `range(cell_float2((float(in), float(seed))), min, max, clamp = true)`.
-///
-/// `float(int)` rounds in `f32` for `|in| > 2^24`, as in the reference.
-pub fn randomfloat_integer<T: Real>(input: i32, min: T, max: T, seed: i32) -> T {
-    let c = cell_float2([T::from_i32(input), T::from_i32(seed)]);
-    range_unit(c, min, max, true)
-}
-
-/// `randomcolor` with a float input (`NG_randomcolor_float`).
-///
-/// The hue, saturation and brightness seeds are `int(ceil(float(seed) + k))`
-/// for `k = 413.3, 1522.4, 1813.8`; each channel is
-/// `range(randomfloat_float(in, 0, 1, seed_k), low, high, clamp = false)`, and the
-/// result is [`hsvtorgb`] of the three.
-#[allow(clippy::too_many_arguments)]
-pub fn randomcolor_float<T: Real>(
-    input: T,
-    huelow: T,
-    huehigh: T,
-    saturationlow: T,
-    saturationhigh: T,
-    brightnesslow: T,
-    brightnesshigh: T,
-    seed: i32,
-) -> [T; 3] {
-    let s = T::from_i32(seed);
-    let channel = |k: f64, low: T, high: T| {
-        let sk = (s + T::lit(k)).ceil().to_i32_sat();
-        range_unit(
-            randomfloat_float(input, T::ZERO, T::ONE, sk),
-            low,
-            high,
-            false,
-        )
-    };
-    let h = channel(413.3, huelow, huehigh);
-    let sat = channel(1522.4, saturationlow, saturationhigh);
-    let v = channel(1813.8, brightnesslow, brightnesshigh);
-    hsvtorgb([h, sat, v])
-}
-
-/// `randomcolor` with an integer input (`NG_randomcolor_integer`):
-/// [`randomcolor_float`] of `float(in)`.
-#[allow(clippy::too_many_arguments)]
-pub fn randomcolor_integer<T: Real>(
-    input: i32,
-    huelow: T,
-    huehigh: T,
-    saturationlow: T,
-    saturationhigh: T,
-    brightnesslow: T,
-    brightnesshigh: T,
-    seed: i32,
-) -> [T; 3] {
-    randomcolor_float(
-        T::from_i32(input),
-        huelow,
-        huehigh,
-        saturationlow,
-        saturationhigh,
-        brightnesslow,
-        brightnesshigh,
-        seed,
-    )
 }

@@ -927,13 +927,20 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
         let z = b.ins().fcmp(FloatCC::Equal, a, zero);
         b.ins().select(z, one, s)
     }
-    fn rgbtohsv(&mut self, c: [Value; 3]) -> [Value; 3] {
-        let r = self.lanewise_calls(&c, |o, a| o.call_out::<3>("mxr_rgbtohsv_f32", a).to_vec());
-        [r[0], r[1], r[2]]
-    }
-    fn hsvtorgb(&mut self, c: [Value; 3]) -> [Value; 3] {
-        let r = self.lanewise_calls(&c, |o, a| o.call_out::<3>("mxr_hsvtorgb_f32", a).to_vec());
-        [r[0], r[1], r[2]]
+    fn cell_noise2(&mut self, p: [Value; 2]) -> Value {
+        // The cellnoise2d node's entries: four points per call in the batch function.
+        let r = if self.cx.batch {
+            self.cx.wide_call("mxr_cellnoise2d_float_x4", &p, 1)
+        } else {
+            self.cx.lib_call("mxr_cellnoise2d_float_f32", &p)
+        };
+        match r {
+            Ok(v) => v[0],
+            Err(e) => {
+                self.error.get_or_insert(e);
+                self.c(0.0)
+            }
+        }
     }
     fn min(&mut self, a: Value, b: Value) -> Value {
         let sel = if self.cx.batch {
@@ -1281,33 +1288,6 @@ fn vector_slot(b: &mut FunctionBuilder, n: usize) -> StackSlot {
     ))
 }
 
-/// The scalar node entry of `randomfloat` or `randomcolor` (`mxr_<node>_<input>_f32`, the
-/// input's kind choosing the float or integer entry), its arguments in order and its
-/// number of results.
-fn random_entry(op: Op, int_input: bool) -> (String, Vec<Arg>, usize) {
-    let input = if int_input {
-        ("integer", Arg::I(0))
-    } else {
-        ("float", Arg::F(0, 0))
-    };
-    let (cat, rest, n) = if op == Op::RandomFloat {
-        (
-            "randomfloat",
-            vec![Arg::F(1, 0), Arg::F(2, 0), Arg::I(3)],
-            1,
-        )
-    } else {
-        let mut r: Vec<Arg> = (1..=6).map(|k| Arg::F(k, 0)).collect();
-        r.push(Arg::I(7));
-        ("randomcolor", r, 3)
-    };
-    let mut recipe = vec![input.1];
-    recipe.extend(rest);
-    (format!("mxr_{cat}_{}_f32", input.0), recipe, n)
-}
-
-/// The scalar node entry of a noise op of type `ty` (`mxr_<node>_<variant>_f32`), the
-/// arguments it takes in order (from the node's arguments) and its number of results.
 /// The noise nodes: [`noise_entry`] gives their runtime node entries.
 fn is_noise_node(op: Op) -> bool {
     matches!(
@@ -1323,6 +1303,8 @@ fn is_noise_node(op: Op) -> bool {
     )
 }
 
+/// The scalar node entry of a noise op of type `ty` (`mxr_<node>_<variant>_f32`), the
+/// arguments it takes in order (from the node's arguments) and its number of results.
 fn noise_entry(op: Op, ty: &Type) -> Result<(String, Vec<Arg>, usize), CodegenError> {
     let n = ty.lanes().ok_or_else(|| err("noise of a non-float type"))?;
     let variant = match n {
@@ -2722,9 +2704,8 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
     }
 
     /// In the batch function, the call of `op`'s four-point entry (`mxr_<node>_<variant>_x4`,
-    /// [`mxjit_runtime::fast::x4`]; noise and random nodes) where the runtime has one: the arguments' vectors are
-    /// stored in a frame slot in the scalar entry's order, one call evaluates the four
-    /// points, and its results are loaded as vectors. `None` when not in the batch function
+    /// [`mxjit_runtime::fast::x4`]; the noise nodes) where the runtime has one: the
+    /// arguments' vectors in the scalar entry's order go to [`FunctionCx::wide_call`]. `None` when not in the batch function
     /// or when there is no such entry (the op then runs per point).
     fn four_point_entry(
         &mut self,
@@ -2737,41 +2718,53 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
         }
         let (sym, recipe, n) = match op {
             op if is_noise_node(op) => noise_entry(op, ty)?,
-            Op::RandomFloat | Op::RandomColor => {
-                random_entry(op, matches!(self.arg(args[0]), Lanes::I(_)))
-            }
             _ => return Ok(None),
         };
         let wide = format!("{}_x4", sym.strip_suffix("_f32").unwrap_or(&sym));
         let Some(entry) = mxjit_runtime::lookup(&wide) else {
             return Ok(None);
         };
-        let ptr = self.module.target_config().pointer_type();
-        let in_slot = vector_slot(&mut self.b, recipe.len());
-        for (w, r) in recipe.iter().enumerate() {
-            let v = match (r, self.arg(args[r.index()]).clone()) {
+        let mut vals = Vec::with_capacity(recipe.len());
+        for r in &recipe {
+            vals.push(match (r, self.arg(args[r.index()]).clone()) {
                 (Arg::F(_, i), Lanes::F(l)) if l.len() == 1 || *i < l.len() => {
                     self.lane(&Lanes::F(l), *i)
                 }
                 (Arg::I(_), Lanes::I(v)) => v,
                 _ => return Err(err(format!("{wide}: unexpected argument kinds"))),
-            };
-            self.b.ins().stack_store(ptr, v, in_slot, (16 * w) as i32);
+            });
+        }
+        Ok(Some(Lanes::F(self.wide_call(entry.name, &vals, n)?)))
+    }
+
+    /// Calls the four-point entry `sym` (`mxjit_runtime::fast::x4`'s layout): the vectors
+    /// `args` are stored in a frame slot in order, one call evaluates the four points, and
+    /// its `n` result words are loaded as vectors.
+    fn wide_call(
+        &mut self,
+        sym: &str,
+        args: &[Value],
+        n: usize,
+    ) -> Result<Vec<Value>, CodegenError> {
+        let entry = mxjit_runtime::lookup(sym)
+            .ok_or_else(|| err(format!("runtime symbol {sym} does not exist")))?;
+        let ptr = self.module.target_config().pointer_type();
+        let in_slot = vector_slot(&mut self.b, args.len());
+        for (w, v) in args.iter().enumerate() {
+            self.b.ins().stack_store(ptr, *v, in_slot, (16 * w) as i32);
         }
         let out_slot = vector_slot(&mut self.b, n);
         let inp = self.b.ins().stack_addr(ptr, in_slot, 0);
         let out = self.b.ins().stack_addr(ptr, out_slot, 0);
         self.lib_call(entry.name, &[inp, out])?;
         self.entry = Some(entry.name);
-        Ok(Some(Lanes::F(
-            (0..n)
-                .map(|k| {
-                    self.b
-                        .ins()
-                        .stack_load(ptr, types::F32X4, out_slot, (16 * k) as i32)
-                })
-                .collect(),
-        )))
+        Ok((0..n)
+            .map(|k| {
+                self.b
+                    .ins()
+                    .stack_load(ptr, types::F32X4, out_slot, (16 * k) as i32)
+            })
+            .collect())
     }
 
     /// Calls the runtime node entry `sym` with the arguments `recipe` picks from `args`; a
@@ -2867,14 +2860,6 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
             // calls (one source of semantics), with the arguments in the entry's order.
             op if is_noise_node(op) => {
                 let (sym, recipe, n) = noise_entry(op, ty)?;
-                self.node_entry(&sym, args, &recipe, n)
-            }
-            // randomfloat, randomcolor and unifiednoise call the runtime's node entries too
-            // (the functions the interpreter calls), with the input's kind choosing the
-            // float or integer entry.
-            Op::RandomFloat | Op::RandomColor => {
-                let int_input = matches!(self.arg(args[0]), Lanes::I(_));
-                let (sym, recipe, n) = random_entry(op, int_input);
                 self.node_entry(&sym, args, &recipe, n)
             }
             // flake2d/flake3d call the runtime's node entry (the function the interpreter

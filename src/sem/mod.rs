@@ -10,10 +10,11 @@
 //! by zero on the side not taken is an IEEE value, dropped by the select).
 //!
 //! Families written here: [`math`], [`linalg`], [`conditional`], [`channel`],
-//! [`compositing`], [`adjust`], [`procedural`] (ramps, splits, shapes), [`shader`],
+//! [`compositing`], [`adjust`], [`procedural`] (ramps, splits, shapes, random), [`shader`],
 //! [`geometric`] and [`texture`]; which op belongs to which is its registry entry
-//! (`crate::registry`). The noise, random and flake nodes are the runtime's functions,
-//! called by the interpreter and, through their `abi.rs` entries, by the JIT. In the JIT's
+//! (`crate::registry`). The noise and flake nodes are the runtime's functions, called by
+//! the interpreter and, through their `abi.rs` entries, by the JIT; the random nodes are
+//! [`procedural`]'s over the runtime's cell hash ([`Ops::cell_noise2`]). In the JIT's
 //! batch function the same functions are emitted on f32x4 vectors of four points.
 
 pub mod adjust;
@@ -127,10 +128,9 @@ pub trait Ops: Sized {
     fn atan2(&mut self, y: Self::F, x: Self::F) -> Self::F;
     /// `x^y` (the runtime's libm function, `Real::powf`).
     fn pow(&mut self, x: Self::F, y: Self::F) -> Self::F;
-    /// The runtime's `color::rgbtohsv`.
-    fn rgbtohsv(&mut self, c: [Self::F; 3]) -> [Self::F; 3];
-    /// The runtime's `color::hsvtorgb`.
-    fn hsvtorgb(&mut self, c: [Self::F; 3]) -> [Self::F; 3];
+    /// The runtime's `noise::cell_float2` (the `cellnoise2d` node): the hash of the cell
+    /// of `p`, in `[0, 1]`.
+    fn cell_noise2(&mut self, p: [Self::F; 2]) -> Self::F;
     /// GLSL `min` as llvmpipe computes it (IEEE minNum: the non-NaN operand).
     fn min(&mut self, a: Self::F, b: Self::F) -> Self::F;
     /// GLSL `max` as llvmpipe computes it (IEEE maxNum: the non-NaN operand).
@@ -482,11 +482,8 @@ impl<R: Real> Ops for Scalar<'_, R> {
     fn pow(&mut self, x: R, y: R) -> R {
         x.powf(y)
     }
-    fn rgbtohsv(&mut self, c: [R; 3]) -> [R; 3] {
-        mxjit_runtime::color::rgbtohsv(c)
-    }
-    fn hsvtorgb(&mut self, c: [R; 3]) -> [R; 3] {
-        mxjit_runtime::color::hsvtorgb(c)
+    fn cell_noise2(&mut self, p: [R; 2]) -> R {
+        mxjit_runtime::noise::cell_float2(p)
     }
     fn min(&mut self, a: R, b: R) -> R {
         glsl_min(a, b)
@@ -818,8 +815,16 @@ pub fn sign<O: Ops>(o: &mut O, x: O::F) -> O::F {
 /// `x < 0` with a non-integer `y` gives 0; otherwise IEEE `pow`.
 ///
 /// With `y` a finite non-integer known now the guards reduce to `x <= 0` giving 0 (NaN
-/// `x` passes to `pow`), and the power is [`Ops::pow_pos`].
+/// `x` passes to `pow`), and the power is [`Ops::pow_pos`]; with `y = 1` known now, to
+/// `x == 0` giving 0.
 pub fn safe_pow<O: Ops>(o: &mut O, x: O::F, y: O::F) -> O::F {
+    if o.known_f(y) == Some(1.0) {
+        // `pow(x, 1)` is `x` for every `x` (a correctly rounded power of an exact
+        // result), so only the `x == 0` guard is left.
+        let zero = o.c(0.0);
+        let x0 = o.eq(x, zero);
+        return o.select(x0, zero, x);
+    }
     if o.known_f(y)
         .is_some_and(|e| e.is_finite() && e.floor() != e)
     {

@@ -1,7 +1,8 @@
 //! The procedural patterns: the ramps (`ramplr`, `ramptb`, `ramp4`, `ramp`,
-//! `ramp_gradient`), the splits (`splitlr`, `splittb`) and the shapes (`checkerboard`,
+//! `ramp_gradient`), the splits (`splitlr`, `splittb`), the shapes (`checkerboard`,
 //! `line`, `circle`, `cloverleaf`, `hexagon`, `grid`, `crosshatch`, `tiledcircles`,
-//! `tiledcloverleafs`, `tiledhexagons`).
+//! `tiledcloverleafs`, `tiledhexagons`) and the random nodes (`randomfloat`,
+//! `randomcolor`).
 //!
 //! The reference implements them as nodegraphs (stdlib_ng.mtlx); each function is its
 //! graph node by node, in the graph's operation order, with the graph's literal constants
@@ -14,6 +15,7 @@
 //! safe-math value is used (docs/semantics.md). The graphs' `ifgreater`/`switch` nodes
 //! are selects of both sides.
 
+use super::adjust::{hsvtorgb, range_unit};
 use super::{
     clamp, fmod, mix, safe_atan2, safe_div, safe_sqrt, select_n, smoothstep, Args, Lanes, Ops,
 };
@@ -85,8 +87,93 @@ pub fn eval<O: Ops>(o: &mut O, op: Op, n: usize, a: &Args<'_, O>) -> Option<Lane
         Op::TiledHexagons => {
             smallvec::smallvec![tiled(o, a, &TILED_CIRCLES, hexagon_at_origin)?; 3]
         }
+        Op::RandomFloat => {
+            let (min, max, seed) = (a.x(1, 0)?, a.x(2, 0)?, a.int(3)?);
+            smallvec::smallvec![match a.int(0) {
+                Some(i) => randomfloat_integer(o, i, min, max, seed),
+                None => randomfloat_float(o, a.x(0, 0)?, min, max, seed),
+            }]
+        }
+        Op::RandomColor => {
+            let mut r = [zero; 6];
+            for (k, x) in r.iter_mut().enumerate() {
+                *x = a.x(k + 1, 0)?;
+            }
+            let seed = a.int(7)?;
+            match a.int(0) {
+                Some(i) => randomcolor_integer(o, i, r, seed),
+                None => randomcolor_float(o, a.x(0, 0)?, r, seed),
+            }
+            .into_iter()
+            .collect()
+        }
         _ => return None,
     })
+}
+
+/// `randomfloat` with a float input (`NG_randomfloat_float`):
+/// `range(cellnoise2d((in * 4096, float(seed))), 0, 1 -> min, max, clamp = true)`.
+pub fn randomfloat_float<O: Ops>(o: &mut O, input: O::F, min: O::F, max: O::F, seed: O::I) -> O::F {
+    let k = o.c(4096.0);
+    let x = o.mul(input, k);
+    random_cell(o, x, min, max, seed)
+}
+
+/// `randomfloat` with an integer input (`NG_randomfloat_integer`):
+/// `range(cellnoise2d((float(in), float(seed))), 0, 1 -> min, max, clamp = true)`;
+/// `float(in)` rounds in f32 for `|in| > 2^24`, as in the reference.
+pub fn randomfloat_integer<O: Ops>(
+    o: &mut O,
+    input: O::I,
+    min: O::F,
+    max: O::F,
+    seed: O::I,
+) -> O::F {
+    let x = o.to_float(input);
+    random_cell(o, x, min, max, seed)
+}
+
+/// `range(cellnoise2d((x, float(seed))), 0, 1 -> min, max, clamp = true)`.
+fn random_cell<O: Ops>(o: &mut O, x: O::F, min: O::F, max: O::F, seed: O::I) -> O::F {
+    let s = o.to_float(seed);
+    let c = o.cell_noise2([x, s]);
+    range_unit(o, c, min, max, true)
+}
+
+/// `randomcolor` with a float input (`NG_randomcolor_float`): the hue, saturation and
+/// brightness seeds are `int(ceil(float(seed) + k))` for `k = 413.3, 1522.4, 1813.8`;
+/// each channel is `range(randomfloat(in, 0, 1, seed_k), 0, 1 -> low, high, clamp =
+/// false)`, and the result is `hsvtorgb` of the three. `ranges` are huelow, huehigh,
+/// saturationlow, saturationhigh, brightnesslow and brightnesshigh.
+pub fn randomcolor_float<O: Ops>(
+    o: &mut O,
+    input: O::F,
+    ranges: [O::F; 6],
+    seed: O::I,
+) -> [O::F; 3] {
+    let (zero, one) = (o.c(0.0), o.c(1.0));
+    let s = o.to_float(seed);
+    let hsv: [O::F; 3] = core::array::from_fn(|ch| {
+        let k = o.c([413.3, 1522.4, 1813.8][ch]);
+        let sk = o.add(s, k);
+        let sk = o.ceil(sk);
+        let sk = o.to_int(sk);
+        let r = randomfloat_float(o, input, zero, one, sk);
+        range_unit(o, r, ranges[2 * ch], ranges[2 * ch + 1], false)
+    });
+    hsvtorgb(o, hsv)
+}
+
+/// `randomcolor` with an integer input (`NG_randomcolor_integer`): [`randomcolor_float`]
+/// of `float(in)`.
+pub fn randomcolor_integer<O: Ops>(
+    o: &mut O,
+    input: O::I,
+    ranges: [O::F; 6],
+    seed: O::I,
+) -> [O::F; 3] {
+    let x = o.to_float(input);
+    randomcolor_float(o, x, ranges, seed)
 }
 
 /// `mx_smoothstep_float`: 1 at or above `high`, 0 at or below `low`, else the builtin.

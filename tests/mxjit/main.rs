@@ -34,6 +34,7 @@ mod probes;
 mod reference;
 mod registry;
 mod scale;
+mod sem_random_hsv;
 mod shader_inputs;
 mod snapshots;
 mod textures;

@@ -52,6 +52,78 @@ pub(crate) mod sse {
         }
         c
     }
+
+    /// [`crate::hash::floor_i32`] per lane: `floor(x)` as an integer, saturating (NaN
+    /// gives 0, values at or above 2^31 `i32::MAX`, below -2^31 `i32::MIN`), without a
+    /// libm `floor` call.
+    ///
+    /// In range the truncation is exact, and one less where it is above `x` (negative
+    /// non-integers), as [`crate::fast::perlin::floorfrac_f32`].
+    #[inline(always)]
+    pub(crate) fn floor_i32(x: __m128) -> __m128i {
+        // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
+        unsafe {
+            let hi = _mm_set1_ps(2_147_483_648.0);
+            let in_range = _mm_castps_si128(_mm_and_ps(
+                _mm_cmpge_ps(x, _mm_set1_ps(-2_147_483_648.0)),
+                _mm_cmplt_ps(x, hi),
+            ));
+            let t = _mm_cvttps_epi32(x);
+            // `t - 1` where the truncation is above x (the mask is -1).
+            let above = _mm_castps_si128(_mm_cmpgt_ps(_mm_cvtepi32_ps(t), x));
+            let i_in = _mm_add_epi32(t, above);
+            let big = _mm_castps_si128(_mm_cmpge_ps(x, hi));
+            let nan = _mm_castps_si128(_mm_cmpunord_ps(x, x));
+            let sat = _mm_or_si128(
+                _mm_and_si128(big, _mm_set1_epi32(i32::MAX)),
+                _mm_andnot_si128(big, _mm_set1_epi32(i32::MIN)),
+            );
+            let sat = _mm_andnot_si128(nan, sat);
+            _mm_or_si128(
+                _mm_and_si128(in_range, i_in),
+                _mm_andnot_si128(in_range, sat),
+            )
+        }
+    }
+
+    /// [`crate::hash::bits_to_01`] in f32 per lane: `f32(h) / 2^32`, with `f32(h)` the
+    /// nearest f32 to the unsigned `h` (its two 16-bit halves are exact in f32, and their
+    /// sum is rounded once).
+    #[inline(always)]
+    pub(crate) fn bits_to_01(h: __m128i) -> __m128 {
+        // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
+        unsafe {
+            let hi = _mm_cvtepi32_ps(_mm_srli_epi32::<16>(h));
+            let lo = _mm_cvtepi32_ps(_mm_and_si128(h, _mm_set1_epi32(0xffff)));
+            let f = _mm_add_ps(_mm_mul_ps(hi, _mm_set1_ps(65_536.0)), lo);
+            _mm_div_ps(f, _mm_set1_ps(4_294_967_296.0))
+        }
+    }
+
+    /// [`crate::noise::cell_float2`] per lane (the `cellnoise2d` node).
+    #[inline(always)]
+    pub(crate) fn cell_float2(x: __m128, y: __m128) -> __m128 {
+        // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
+        unsafe {
+            let s = _mm_set1_epi32(crate::hash::hash_seed(2) as i32);
+            let a = _mm_add_epi32(s, floor_i32(x));
+            let b = _mm_add_epi32(s, floor_i32(y));
+            bits_to_01(bjfinal(a, b, s))
+        }
+    }
+
+    /// [`crate::noise::cell_float3`] per lane (the `cellnoise3d` node).
+    #[inline(always)]
+    pub(crate) fn cell_float3(x: __m128, y: __m128, z: __m128) -> __m128 {
+        // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
+        unsafe {
+            let s = _mm_set1_epi32(crate::hash::hash_seed(3) as i32);
+            let a = _mm_add_epi32(s, floor_i32(x));
+            let b = _mm_add_epi32(s, floor_i32(y));
+            let c = _mm_add_epi32(s, floor_i32(z));
+            bits_to_01(bjfinal(a, b, c))
+        }
+    }
 }
 
 /// AVX2 (detected at run time by the callers).

@@ -1,8 +1,8 @@
 //! Four-point node entries for the JIT's batch function: `noise2d`, `noise3d`, `fractal2d`
 //! and `fractal3d` in float and vector3, and `worleynoise3d` in float, vector2 and vector3,
 //! over four-point kernels; `worleynoise2d` (float, vector2, vector3) with the feature
-//! points of a shared cell computed once; `randomfloat`, `randomcolor`, `cellnoise2d` and `cellnoise3d`
-//! point by point through the scalar entry ([`each`]). Each evaluates four shading points
+//! points of a shared cell computed once; `cellnoise2d` and `cellnoise3d` hashing the four
+//! cells in SSE2 vectors. Each evaluates four shading points
 //! per call, each lane the bits of the scalar node entry ([`crate::abi`]) at that point.
 //!
 //! Layout (structure of arrays): word `w` of the scalar entry's parameter list is lanes
@@ -240,13 +240,13 @@ pub unsafe fn worleynoise2d<const N: usize>(args: *const f32, out: *mut f32) {
 }
 
 /// `f` of each of four points: point `l`'s argument words (lane `l` of each of `A` words;
-/// integers as their bits) in, its `R` result words out. The entries of the nodes that have
-/// no four-point kernel use it with the scalar node entry: one call from the batch function
-/// instead of a loop over the points there.
+/// integers as their bits) in, its `R` result words out: the cell noises' entries with the
+/// scalar node entry where there are no SSE2 vectors.
 ///
 /// # Safety
 ///
 /// `args` must hold `A` words and `out` room for `R`.
+#[cfg(not(target_arch = "x86_64"))]
 #[inline(always)]
 unsafe fn each<const A: usize, const R: usize>(
     args: *const f32,
@@ -260,92 +260,52 @@ unsafe fn each<const A: usize, const R: usize>(
     }
 }
 
-/// An integer argument word's lane.
-#[inline(always)]
-fn int(x: f32) -> i32 {
-    x.to_bits() as i32
-}
-
-/// `randomfloat` with a float input (`mxr_randomfloat_float_f32`: in, min, max, seed).
-///
-/// # Safety
-///
-/// `args` must hold 4 words and `out` room for 1.
-pub unsafe fn randomfloat_float(args: *const f32, out: *mut f32) {
-    use crate::abi::f32_entries::mxr_randomfloat_float as f;
-    // SAFETY: the caller's contract.
-    unsafe { each(args, out, |[i, lo, hi, seed]| [f(i, lo, hi, int(seed))]) }
-}
-
-/// `randomfloat` with an integer input (`mxr_randomfloat_integer_f32`).
-///
-/// # Safety
-///
-/// `args` must hold 4 words and `out` room for 1.
-pub unsafe fn randomfloat_integer(args: *const f32, out: *mut f32) {
-    use crate::abi::f32_entries::mxr_randomfloat_integer as f;
-    // SAFETY: the caller's contract.
-    unsafe {
-        each(args, out, |[i, lo, hi, seed]| {
-            [f(int(i), lo, hi, int(seed))]
-        })
-    }
-}
-
-/// `randomcolor` with a float input (`mxr_randomcolor_float_f32`: in, six ranges, seed).
-///
-/// # Safety
-///
-/// `args` must hold 8 words and `out` room for 3.
-pub unsafe fn randomcolor_float(args: *const f32, out: *mut f32) {
-    use crate::abi::f32_entries::mxr_randomcolor_float as f;
-    let point = |[i, a, b, c, d, e, g, seed]: [f32; 8]| {
-        let mut r = [0f32; 3];
-        // SAFETY: `r` holds the three values the entry writes.
-        unsafe { f(i, a, b, c, d, e, g, int(seed), r.as_mut_ptr()) };
-        r
-    };
-    // SAFETY: the caller's contract.
-    unsafe { each(args, out, point) }
-}
-
-/// `randomcolor` with an integer input (`mxr_randomcolor_integer_f32`).
-///
-/// # Safety
-///
-/// `args` must hold 8 words and `out` room for 3.
-pub unsafe fn randomcolor_integer(args: *const f32, out: *mut f32) {
-    use crate::abi::f32_entries::mxr_randomcolor_integer as f;
-    let point = |[i, a, b, c, d, e, g, seed]: [f32; 8]| {
-        let mut r = [0f32; 3];
-        // SAFETY: `r` holds the three values the entry writes.
-        unsafe { f(int(i), a, b, c, d, e, g, int(seed), r.as_mut_ptr()) };
-        r
-    };
-    // SAFETY: the caller's contract.
-    unsafe { each(args, out, point) }
-}
-
-/// `cellnoise2d` (`mxr_cellnoise2d_float_f32`: texcoord).
+/// `cellnoise2d` (`mxr_cellnoise2d_float_f32`: texcoord): the hash of the four cells in
+/// SSE2 vectors.
 ///
 /// # Safety
 ///
 /// `args` must hold 2 words and `out` room for 1.
 pub unsafe fn cellnoise2d_float(args: *const f32, out: *mut f32) {
-    use crate::abi::f32_entries::mxr_cellnoise2d_float as f;
+    #[cfg(target_arch = "x86_64")]
     // SAFETY: the caller's contract.
-    unsafe { each(args, out, |[x, y]| [f(x, y)]) }
+    unsafe {
+        use core::arch::x86_64::{_mm_loadu_ps, _mm_storeu_ps};
+        let v = super::simd::sse::cell_float2(_mm_loadu_ps(args), _mm_loadu_ps(args.add(4)));
+        _mm_storeu_ps(out, v);
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    // SAFETY: the caller's contract.
+    unsafe {
+        use crate::abi::f32_entries::mxr_cellnoise2d_float as f;
+        each(args, out, |[x, y]| [f(x, y)])
+    }
 }
 
-/// `cellnoise3d` (`mxr_cellnoise3d_float_f32`: position).
+/// `cellnoise3d` (`mxr_cellnoise3d_float_f32`: position): the hash of the four cells in
+/// SSE2 vectors.
 ///
 /// # Safety
 ///
 /// `args` must hold 3 words and `out` room for 1.
 pub unsafe fn cellnoise3d_float(args: *const f32, out: *mut f32) {
-    use crate::abi::f32_entries::mxr_cellnoise3d_float as f;
+    #[cfg(target_arch = "x86_64")]
     // SAFETY: the caller's contract.
-    unsafe { each(args, out, |[x, y, z]| [f(x, y, z)]) }
+    unsafe {
+        use core::arch::x86_64::{_mm_loadu_ps, _mm_storeu_ps};
+        let v = super::simd::sse::cell_float3(
+            _mm_loadu_ps(args),
+            _mm_loadu_ps(args.add(4)),
+            _mm_loadu_ps(args.add(8)),
+        );
+        _mm_storeu_ps(out, v);
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    // SAFETY: the caller's contract.
+    unsafe {
+        use crate::abi::f32_entries::mxr_cellnoise3d_float as f;
+        each(args, out, |[x, y, z]| [f(x, y, z)])
+    }
 }
 
 #[cfg(test)]
@@ -580,92 +540,13 @@ mod tests {
     }
 
     #[test]
-    fn random_and_cellnoise_entries_give_the_scalar_entries_bits() {
+    fn cellnoise_entries_give_the_scalar_entries_bits() {
         let mut rng = Rng(0x5eed_0004_0003_0004);
-        let ranges = [0.0f32, 1.0, -1.0, 0.5, 1e30, f32::NAN, f32::INFINITY];
         for n in 0..20_000 {
             let [x, y, z] = positions(&mut rng, n % 4);
-            let ints: [i32; 4] = core::array::from_fn(|_| rng.next() as i32 >> (rng.next() % 31));
-            let seed: [i32; 4] = if rng.next().is_multiple_of(4) {
-                core::array::from_fn(|_| rng.next() as i32 >> 8)
-            } else {
-                [rng.next() as i32 >> 8; 4]
-            };
-            let r: [X4; 6] = core::array::from_fn(|_| param(&mut rng, &ranges));
-            let mut out = [0f32; 12];
-            for int_input in [false, true] {
-                let input = if int_input { bits(ints) } else { x };
-                let inp = [input, r[0], r[1], bits(seed)];
-                // SAFETY: the buffers hold the words the entries read and write.
-                unsafe {
-                    if int_input {
-                        four::mxr_randomfloat_integer_x4(args(&inp).as_ptr(), out.as_mut_ptr())
-                    } else {
-                        four::mxr_randomfloat_float_x4(args(&inp).as_ptr(), out.as_mut_ptr())
-                    }
-                };
-                check(
-                    "randomfloat",
-                    &out,
-                    |l| {
-                        vec![if int_input {
-                            one::mxr_randomfloat_integer(ints[l], r[0][l], r[1][l], seed[l])
-                        } else {
-                            one::mxr_randomfloat_float(x[l], r[0][l], r[1][l], seed[l])
-                        }]
-                    },
-                    &inp,
-                );
-                let inp = [input, r[0], r[1], r[2], r[3], r[4], r[5], bits(seed)];
-                // SAFETY: as above.
-                unsafe {
-                    if int_input {
-                        four::mxr_randomcolor_integer_x4(args(&inp).as_ptr(), out.as_mut_ptr())
-                    } else {
-                        four::mxr_randomcolor_float_x4(args(&inp).as_ptr(), out.as_mut_ptr())
-                    }
-                };
-                check(
-                    "randomcolor",
-                    &out,
-                    |l| {
-                        let mut c = [0f32; 3];
-                        let a: [f32; 6] = core::array::from_fn(|k| r[k][l]);
-                        // SAFETY: `c` holds the three values the entry writes.
-                        unsafe {
-                            if int_input {
-                                one::mxr_randomcolor_integer(
-                                    ints[l],
-                                    a[0],
-                                    a[1],
-                                    a[2],
-                                    a[3],
-                                    a[4],
-                                    a[5],
-                                    seed[l],
-                                    c.as_mut_ptr(),
-                                )
-                            } else {
-                                one::mxr_randomcolor_float(
-                                    x[l],
-                                    a[0],
-                                    a[1],
-                                    a[2],
-                                    a[3],
-                                    a[4],
-                                    a[5],
-                                    seed[l],
-                                    c.as_mut_ptr(),
-                                )
-                            }
-                        };
-                        c.to_vec()
-                    },
-                    &inp,
-                );
-            }
+            let mut out = [0f32; 4];
             let inp = [x, y];
-            // SAFETY: as above.
+            // SAFETY: the buffers hold the words the entries read and write.
             unsafe { four::mxr_cellnoise2d_float_x4(args(&inp).as_ptr(), out.as_mut_ptr()) };
             check(
                 "cellnoise2d",

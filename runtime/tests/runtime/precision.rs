@@ -1,7 +1,6 @@
 //! The f64 instantiations agree with the reference-exact f32 ones within 1e-5
 //! (absolute) on a few hundred pseudo-random points.
 
-use mxjit_runtime::color::{hsvtorgb, rgbtohsv};
 use mxjit_runtime::flake::flake3d;
 use mxjit_runtime::nodes::*;
 use mxjit_runtime::noise::*;
@@ -116,17 +115,6 @@ fn f64_agrees_with_f32() {
         close("flake", &p3, &[f.rand, f.presence], &[g.rand, g.presence]);
         close("flake n", &p3, &f.flakenormal, &g.flakenormal);
 
-        let c = [r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.0, 1.0)];
-        close("hsvtorgb", &c, &hsvtorgb(c), &hsvtorgb(w3(c)));
-        close("rgbtohsv", &c, &rgbtohsv(c), &rgbtohsv(w3(c)));
-
-        let seed = (r.next_u64() % 1000) as i32 - 500;
-        close(
-            "randomcolor",
-            &p2,
-            &randomcolor_float(p2[0], 0.0, 1.0, 0.825, 1.0, 0.5, 1.0, seed),
-            &randomcolor_float(d2[0], 0.0, 1.0, 0.825, 1.0, 0.5, 1.0, seed),
-        );
         for ty in 0..4 {
             let u = UnifiedNoiseParams::<f32, 2> {
                 noise_type: ty,

@@ -84,12 +84,6 @@ fn check_all<T: Real>() {
                 };
                 finite("unifiednoise2d j", &p, &[unifiednoise2d(p, &u)]);
             }
-            finite("randomfloat", &p, &[randomfloat_float(x, T::ZERO, one, 3)]);
-            finite(
-                "randomcolor",
-                &p,
-                &randomcolor_float(x, T::ZERO, one, T::lit(0.8), one, half, one, 5),
-            );
             for &z in &vals {
                 let q = [x, y, z];
                 finite("perlin3", &q, &[perlin3(q)]);

@@ -2,7 +2,6 @@
 //! section b, reproduced exactly in `f32`, plus structural identities of the
 //! reference algorithms.
 
-use mxjit_runtime::color::{hsvtorgb, rgbtohsv};
 use mxjit_runtime::hash::*;
 use mxjit_runtime::nodes::*;
 use mxjit_runtime::noise::*;
@@ -260,44 +259,6 @@ fn worley_structure() {
     );
 }
 
-/// The reference bake `adjustment/hsvtorgb.mtlx` (rgbtohsv then hsvtorgb of
-/// (0.2, 0.2, 0.8)) returns the input exactly.
-#[test]
-fn hsv_reference_bake() {
-    let c = [0.2f32, 0.2, 0.8];
-    assert_eq!(hsvtorgb(rgbtohsv(c)), c);
-}
-
-#[test]
-fn hsv_roundtrip_and_cases() {
-    assert_eq!(hsvtorgb([0.3f32, 0.00005, 0.7]), [0.7, 0.7, 0.7]);
-    assert_eq!(hsvtorgb([0.0f32, 1.0, 1.0]), [1.0, 0.0, 0.0]);
-    assert_eq!(hsvtorgb([1.0f32 / 3.0, 1.0, 1.0])[1], 1.0);
-    assert_eq!(rgbtohsv([0.0f32, 0.0, 0.0]), [0.0, 0.0, 0.0]);
-    assert_eq!(rgbtohsv([1.0f32, 0.0, 0.0]), [0.0, 1.0, 1.0]);
-    // Magenta: h = (g - b)/delta / 6 = -1/6 -> 5/6.
-    let m = rgbtohsv([1.0f32, 0.0, 1.0]);
-    assert!((m[0] - 5.0 / 6.0).abs() < 1e-7 && m[1] == 1.0 && m[2] == 1.0);
-    // A hue of -1e-10 makes `6 (h - floor(h))` exactly 6.0 in f32. The reference takes
-    // that as the (v, p, q) sextant, magenta (1, 0.5, 1); it wraps to sextant 0 here, the
-    // colour of hue 0 (docs/semantics.md, fixed instabilities).
-    assert_eq!(hsvtorgb([-1e-10f32, 0.5, 1.0]), [1.0, 0.5, 0.5]);
-    assert_eq!(hsvtorgb([0.0f32, 0.5, 1.0]), [1.0, 0.5, 0.5]);
-    let mut seed = 7u64;
-    for _ in 0..500 {
-        let c = [0, 1, 2].map(|_| {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 40) as f32 / (1u64 << 24) as f32
-        });
-        let back = hsvtorgb(rgbtohsv(c));
-        for k in 0..3 {
-            assert!((back[k] - c[k]).abs() < 1e-5, "{c:?} -> {back:?}");
-        }
-    }
-}
-
 #[test]
 fn unifiednoise_matches_node_composition() {
     let p2 = [0.3f32, 0.7];
@@ -366,24 +327,5 @@ fn rotations() {
     assert!(
         r[0].abs() < 1e-12 && r[1].abs() < 1e-12 && (r[2] - 1.0).abs() < 1e-12,
         "{r:?}"
-    );
-}
-
-#[test]
-fn random_nodes() {
-    let r = randomfloat_float(0.25f32, 0.0, 1.0, 3);
-    assert_eq!(r, cell_float2([1024.0f32, 3.0]));
-    let r = randomfloat_integer(17, -2.0f32, 2.0, -4);
-    assert_eq!(r, -2.0 + cell_float2([17.0f32, -4.0]) * 4.0);
-    // Clamped to [min, max] even when the cell value is 1.0.
-    assert!(randomfloat_integer(5, 0.0f32, 0.5, 9) <= 0.5);
-    let c = randomcolor_float(0.5f32, 0.0, 1.0, 0.825, 1.0, 1.0, 1.0, 0);
-    let h = randomfloat_float(0.5f32, 0.0, 1.0, 414);
-    let s = 0.825 + randomfloat_float(0.5f32, 0.0, 1.0, 1523) * (1.0 - 0.825);
-    let v = 1.0 + randomfloat_float(0.5f32, 0.0, 1.0, 1814) * 0.0;
-    assert_eq!(c, hsvtorgb([h, s, v]));
-    assert_eq!(
-        randomcolor_integer(3, 0.0f32, 1.0, 0.0, 1.0, 0.0, 1.0, 11),
-        randomcolor_float(3.0f32, 0.0, 1.0, 0.0, 1.0, 0.0, 1.0, 11)
     );
 }

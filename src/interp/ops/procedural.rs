@@ -1,6 +1,6 @@
-//! The noise, random and flake nodes in the interpreter: the runtime crate's functions,
-//! which the JIT calls through their `abi.rs` entries (one source of semantics). The
-//! ramps, splits and shapes are [`crate::sem::procedural`]'s.
+//! The noise and flake nodes in the interpreter: the runtime crate's functions, which the
+//! JIT calls through their `abi.rs` entries (one source of semantics). The ramps, splits,
+//! shapes and random nodes are [`crate::sem::procedural`]'s.
 
 use mxjit_runtime::{flake, nodes, Real};
 
@@ -12,18 +12,6 @@ use crate::ops::Op;
 pub(super) fn eval<'g, R: Real>(op: Op, cx: &Cx<'_, 'g, R>) -> V<'g, R> {
     let a = Args(cx);
     match op {
-        Op::RandomFloat => V::scalar(match a.v(0) {
-            V::I(i) => nodes::randomfloat_integer(i, a.x(1, 0), a.x(2, 0), a.int(3)),
-            v => nodes::randomfloat_float(v.x(), a.x(1, 0), a.x(2, 0), a.int(3)),
-        }),
-        Op::RandomColor => {
-            let p = [1, 2, 3, 4, 5, 6].map(|i| a.x(i, 0));
-            let seed = a.int(7);
-            V::f(&match a.v(0) {
-                V::I(i) => nodes::randomcolor_integer(i, p[0], p[1], p[2], p[3], p[4], p[5], seed),
-                v => nodes::randomcolor_float(v.x(), p[0], p[1], p[2], p[3], p[4], p[5], seed),
-            })
-        }
         Op::Noise2d => {
             let (amp, pivot, p) = (|i| a.x(0, i), a.x(1, 0), a.v2(2));
             match cx.n() {
