@@ -612,6 +612,16 @@ impl crate::sem::Ops for ClifSem<'_, '_, '_> {
         if let Some(v) = self.fold2(a, b, |x, y| x / y) {
             return v;
         }
+        // A divisor of ±2^k is a multiplication by its reciprocal, which is exact: the
+        // exact quotient and the exact product are one number, rounded once (and a NaN is
+        // quieted as by the division).
+        if let Some(y) = known_f32(&self.cx.b, b) {
+            let r = 1.0 / y;
+            if y.is_normal() && (y.to_bits() & 0x007f_ffff) == 0 && r * y == 1.0 {
+                let c = self.c(f64::from(r));
+                return self.cx.b.ins().fmul(a, c);
+            }
+        }
         self.cx.b.ins().fdiv(a, b)
     }
     fn abs(&mut self, a: Value) -> Value {

@@ -237,10 +237,22 @@ trait Values {
     fn at(&self, i: usize) -> f32;
 }
 
+/// `v as f32 / 255.0` for every 8-bit `v`: one load per channel instead of a division
+/// (the same values; constant evaluation rounds as the machine does).
+static U8_UNIT: [f32; 256] = {
+    let mut t = [0f32; 256];
+    let mut v = 0;
+    while v < 256 {
+        t[v] = v as f32 / 255.0;
+        v += 1;
+    }
+    t
+};
+
 impl Values for [u8] {
     #[inline(always)]
     fn at(&self, i: usize) -> f32 {
-        self[i] as f32 / 255.0
+        U8_UNIT[self[i] as usize]
     }
 }
 
@@ -656,20 +668,29 @@ impl Texture {
         let mut den = T::lit(0.0);
         // The nearest fetch at (u / width, v / height), as llvmpipe computes it: the column
         // of each u once per lookup, the row once per v (the same calls as per texel).
+        // Each column's offset in a row (`x * channels`), and each row's (`y * width *
+        // channels`): the texel's index is their sum.
+        let ch = self.channels;
         let mut xs = [None; 65];
         for (x, u) in xs.iter_mut().zip(u0..=u1) {
-            *x = s.u.nearest(T::from_i32(u as i32) / wd, wd, wl);
+            *x =
+                s.u.nearest(T::from_i32(u as i32) / wd, wd, wl)
+                    .map(|x| x * ch);
         }
         for v in v0..=v1 {
             let vf = T::from_i32(v as i32) - tex_v;
             let mut dq = vf * b + dq_base;
             let mut q = (c * vf + b * uf) * vf + q_base;
             let y = s.v.nearest(T::from_i32(v as i32) / hd, hd, hl);
+            let row = y.map(|y| y * lvl.width * ch);
             for &x in &xs[..(u1 - u0 + 1) as usize] {
                 let qi = q.to_i32_sat();
                 if qi <= (WEIGHT_LUT_SIZE - 1) as i32 {
                     let wgt = T::lit(table[qi.max(0) as usize] as f64);
-                    let t = self.texel(lvl, data, x, y, &border);
+                    let t = match (x, row) {
+                        (Some(x), Some(row)) => self.texel_at(data, row + x),
+                        _ => border,
+                    };
                     for k in 0..4 {
                         acc[k] = acc[k] + t[k] * wgt;
                     }
@@ -693,6 +714,22 @@ impl Texture {
         acc.map(|x| x / den)
     }
 
+    /// The texel whose first value is at `data[i]`, as RGBA (alpha 1 and missing colour
+    /// channels 0).
+    #[inline(always)]
+    fn texel_at<T: Real, S: Values + ?Sized>(&self, data: &S, i: usize) -> [T; 4] {
+        let c = self.channels;
+        std::array::from_fn(|k| {
+            if k < c {
+                T::lit(data.at(i + k) as f64)
+            } else if k == 3 {
+                T::lit(1.0)
+            } else {
+                T::lit(0.0)
+            }
+        })
+    }
+
     #[inline(always)]
     fn texel<T: Real, S: Values + ?Sized>(
         &self,
@@ -703,19 +740,7 @@ impl Texture {
         border: &[T; 4],
     ) -> [T; 4] {
         match (x, y) {
-            (Some(x), Some(y)) => {
-                let c = self.channels;
-                let i = (y * lvl.width + x) * c;
-                std::array::from_fn(|k| {
-                    if k < c {
-                        T::lit(data.at(i + k) as f64)
-                    } else if k == 3 {
-                        T::lit(1.0)
-                    } else {
-                        T::lit(0.0)
-                    }
-                })
-            }
+            (Some(x), Some(y)) => self.texel_at(data, (y * lvl.width + x) * self.channels),
             _ => *border,
         }
     }
@@ -858,6 +883,14 @@ fn downsample(src: &Level, c: usize) -> Level {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_8_bit_table_holds_the_quotients() {
+        for v in 0..=255u8 {
+            let want = std::hint::black_box(v as f32) / std::hint::black_box(255.0f32);
+            assert_eq!(U8_UNIT[v as usize].to_bits(), want.to_bits(), "{v}");
+        }
+    }
 
     fn checker(n: usize) -> Texture {
         let mut t = vec![];
