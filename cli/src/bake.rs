@@ -29,9 +29,9 @@
 //! The reference writes an image for matrix outputs with no values in it (0, 0, 0, 1); mxjit
 //! writes the matrix.
 //!
-//! Pixels run in parallel on a rayon pool of [`BakeOptions::threads`] threads, a row at a
-//! time; the JIT's compiled material is shared by all threads, the interpreters are one per
-//! rayon task.
+//! Pixels run in parallel on a rayon pool of [`BakeOptions::threads`] threads, a band of
+//! rows at a time with the JIT (a row with the interpreters); the JIT's compiled material
+//! is shared by all threads, the interpreters are one per rayon task.
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
@@ -223,9 +223,12 @@ pub fn to_channels_run(ty: &Type, words: &[f32], stride: usize, out: &mut [f32])
 }
 
 /// The pixels of output `slot` of a compiled material at `width` x `height` ([`channels`]
-/// values each, rows top to bottom), shaded on the current rayon pool a row per task (in
-/// runs of 64 pixels through `CompiledMaterial::eval_batch`, four points per call), with quad or forward derivatives (the module docs). `progress` is
-/// called with 1 after each row.
+/// values each, rows top to bottom), shaded on the current rayon pool a band of [`BAND`]
+/// rows per task through `CompiledMaterial::eval_batch` (four points per call), with quad
+/// or forward derivatives (the module docs). A task keeps the contexts of [`BLOCK`]
+/// columns: set for a block's first row (`ShadingContext::set_bake_run`), then only their
+/// row's fields change (`ShadingContext::set_bake_row`), and of those only the ones the
+/// material reads. `progress` is called with the number of rows after each band.
 pub fn bake_compiled(
     cm: &CompiledMaterial,
     slot: usize,
@@ -237,46 +240,66 @@ pub fn bake_compiled(
     let s = &cm.outputs()[slot];
     let nch = channels(&s.ty).unwrap_or(4);
     let reads = cm.context_reads();
-    // A material of this one output, whose words are its channels (floats, booleans as 0
-    // or 1, vectors and colors), writes straight into the image.
-    let direct = cm.lanes() == nch
+    let direct = writes_directly(cm, slot);
+    let mut pixels = image_buffer(width * height * nch);
+    let row_len = (width * nch).max(1);
+    pixels
+        .par_chunks_mut(row_len * BAND)
+        .enumerate()
+        .for_each_init(
+            || {
+                // A block of contexts made once per task, updated in place per pixel.
+                let ctxs: Vec<ShadingContext> = (0..BLOCK.min(width))
+                    .map(|c| pixel_context(c, 0, width, height, quad))
+                    .collect();
+                (ctxs, vec![0.0f32; cm.lanes() * BLOCK.min(width)])
+            },
+            |(ctxs, buf), (band, lines)| {
+                let lanes = cm.lanes();
+                let rows = lines.len() / row_len;
+                for start in (0..width).step_by(BLOCK) {
+                    let end = (start + BLOCK).min(width);
+                    let ctxs = &mut ctxs[..end - start];
+                    for r in 0..rows {
+                        let row = band * BAND + r;
+                        // Only the fields the material reads change from pixel to pixel,
+                        // and from row to row only those of the row.
+                        if r == 0 {
+                            ShadingContext::set_bake_run(
+                                ctxs, start, row, width, height, quad, &reads,
+                            );
+                        } else {
+                            ShadingContext::set_bake_row(ctxs, row, height, quad, &reads);
+                        }
+                        let px = &mut lines[r * row_len + start * nch..r * row_len + end * nch];
+                        if direct {
+                            cm.eval_batch(ctxs, px);
+                            continue;
+                        }
+                        cm.eval_batch(ctxs, &mut buf[..(end - start) * lanes]);
+                        let words = buf.get(s.offset..).unwrap_or(&[]);
+                        to_channels_run(&s.ty, words, lanes, px);
+                    }
+                }
+                progress(rows);
+            },
+        );
+    pixels
+}
+
+/// Whether [`bake_compiled`] writes output `slot`'s results straight into the image: the
+/// material has this one output, whose words are its channels (floats, booleans as 0 or 1,
+/// vectors and colors).
+pub fn writes_directly(cm: &CompiledMaterial, slot: usize) -> bool {
+    let Some(s) = cm.outputs().get(slot) else {
+        return false;
+    };
+    channels(&s.ty) == Some(cm.lanes())
         && s.offset == 0
         && !matches!(
             s.ty,
             Type::Integer | Type::SurfaceShader | Type::Material | Type::Matrix33 | Type::Matrix44
-        );
-    let mut pixels = image_buffer(width * height * nch);
-    pixels
-        .par_chunks_mut(width * nch)
-        .enumerate()
-        .for_each_init(
-            || {
-                // A run of contexts made once per task, updated in place per pixel.
-                let ctxs: Vec<ShadingContext> = (0..RUN)
-                    .map(|c| pixel_context(c, 0, width, height, quad))
-                    .collect();
-                (ctxs, vec![0.0f32; cm.lanes() * RUN])
-            },
-            |(ctxs, buf), (row, line)| {
-                let lanes = cm.lanes();
-                for start in (0..width).step_by(RUN) {
-                    let end = (start + RUN).min(width);
-                    let ctxs = &mut ctxs[..end - start];
-                    // Only the fields the material reads change from pixel to pixel.
-                    ShadingContext::set_bake_run(ctxs, start, row, width, height, quad, &reads);
-                    let px = &mut line[start * nch..end * nch];
-                    if direct {
-                        cm.eval_batch(ctxs, px);
-                        continue;
-                    }
-                    cm.eval_batch(ctxs, &mut buf[..(end - start) * lanes]);
-                    let words = buf.get(s.offset..).unwrap_or(&[]);
-                    to_channels_run(&s.ty, words, lanes, px);
-                }
-                progress(1);
-            },
-        );
-    pixels
+        )
 }
 
 /// A zeroed buffer for an image of `len` floats. On Linux its 2 MiB-aligned interior is
@@ -317,8 +340,12 @@ pub fn image_buffer(len: usize) -> Vec<f32> {
     v
 }
 
-/// Pixels per `eval_batch` call of [`bake_compiled`].
-const RUN: usize = 64;
+/// Rows per task of [`bake_compiled`].
+const BAND: usize = 8;
+
+/// Pixels per `eval_batch` call of [`bake_compiled`]: the columns whose contexts a task
+/// keeps (100 KB of contexts).
+const BLOCK: usize = 256;
 
 /// The shading context of pixel (col, row) of a bake.
 fn pixel_context(col: usize, row: usize, w: usize, h: usize, quad: bool) -> ShadingContext {

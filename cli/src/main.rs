@@ -141,12 +141,13 @@ enum Cmd {
         /// Modes, comma-separated: interp64, interp32, jit-none, jit, jit-fast, jit-batch,
         /// jit-fast-batch (four points per call in f32x4 vectors), jit-soa (jit-batch on
         /// points kept as arrays, `eval_soa`), jit-trilinear (the
-        /// cheaper trilinear texture filter instead of the reference's EWA), rust (the
-        /// hand-written peers, for the graphs that have one).
+        /// cheaper trilinear texture filter instead of the reference's EWA), jit-bake (the
+        /// loop of `mxjit bake` on one thread, the points as a square image; graphs of one
+        /// output), rust (the hand-written peers, for the graphs that have one).
         #[arg(
             long,
             value_delimiter = ',',
-            default_value = "interp64,interp32,jit-none,jit,jit-fast,jit-batch,jit-fast-batch,jit-soa,jit-trilinear,rust"
+            default_value = "interp64,interp32,jit-none,jit,jit-fast,jit-batch,jit-fast-batch,jit-soa,jit-trilinear,jit-bake,rust"
         )]
         modes: Vec<String>,
         /// Shading points (the pixels of a square bake).
@@ -361,7 +362,7 @@ fn bench(
         match Mode::parse(m.trim()) {
             Some(m) => ms.push(m),
             None => {
-                eprintln!("error: --modes {m}: expected interp64, interp32, jit-none, jit, jit-fast, jit-batch, jit-fast-batch, jit-soa, jit-trilinear or rust");
+                eprintln!("error: --modes {m}: expected interp64, interp32, jit-none, jit, jit-fast, jit-batch, jit-fast-batch, jit-soa, jit-trilinear, jit-bake or rust");
                 return Ok(ExitCode::FAILURE);
             }
         }

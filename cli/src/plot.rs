@@ -21,6 +21,7 @@ fn color(m: Mode) -> RGBColor {
         Mode::JitFastBatch => RGBColor(227, 119, 194),
         Mode::JitSoa => RGBColor(140, 86, 75),
         Mode::JitTrilinear => RGBColor(188, 189, 34),
+        Mode::JitBake => RGBColor(0, 0, 128),
         Mode::Rust => RGBColor(148, 103, 189),
     }
 }

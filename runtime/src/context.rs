@@ -392,6 +392,58 @@ impl ShadingContext {
         }
     }
 
+    /// [`ShadingContext::set_bake_run`] for another row of the same pixels: on contexts
+    /// that `set_bake_run(ctxs, col, r, width, height, quad, reads)` set, this gives
+    /// exactly what `set_bake_run(ctxs, col, row, width, height, quad, reads)` would, by
+    /// writing only the fields that depend on the row (`v`, the positions' `y`, the
+    /// footprint's and the position derivatives' steps in `y`): a bake that keeps a
+    /// context per column writes a word or two per pixel and row instead of every field.
+    pub fn set_bake_row(
+        ctxs: &mut [ShadingContext],
+        row: usize,
+        height: usize,
+        quad: bool,
+        reads: &ContextReads,
+    ) {
+        let h = height.max(1) as f32;
+        let v = 1.0 - (row as f32 + 0.5) / h;
+        let py = 2.0 * v - 1.0;
+        let pos_object = reads.reads_field(Field::PositionObject);
+        let pos_world = reads.reads_field(Field::PositionWorld);
+        if pos_object || pos_world {
+            for c in ctxs.iter_mut() {
+                if pos_object {
+                    c.position_object[1] = py;
+                }
+                if pos_world {
+                    c.position_world[1] = py;
+                }
+            }
+        }
+        for i in 0..MAX_TEXCOORDS {
+            if reads.reads_field(Field::Texcoord(i)) {
+                for c in ctxs.iter_mut() {
+                    c.texcoord[i][1] = v;
+                }
+            }
+        }
+        // As in `set_bake_run_of`: the quad's partner is the pixel above for odd rows.
+        let sy = if quad && row % 2 == 1 { -1.0 } else { 1.0 };
+        if reads.reads_field(Field::Footprint) {
+            for c in ctxs.iter_mut() {
+                c.footprint[2] = 0.0 * sy;
+                c.footprint[3] = -1.0 / h * sy;
+            }
+        }
+        if reads.reads_field(Field::PositionDerivs) {
+            let dy = [0.0, -2.0 / h, 0.0].map(|x| x * sy);
+            for c in ctxs.iter_mut() {
+                c.position_derivs[1] = dy;
+                c.position_derivs[3] = dy;
+            }
+        }
+    }
+
     /// Sets every word of the fixed part that `reads` leaves out to `x`, and removes the
     /// named properties when `reads` has none: a context on which the material that reads
     /// `reads` gives the same results as on `self` (what tests check).
@@ -678,6 +730,50 @@ impl<'a> SoaPoints<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_bake_row_gives_the_bake_run_of_that_row() {
+        // Every combination of the fields read, both derivative modes, even and odd rows.
+        let fields = [
+            Field::PositionObject,
+            Field::PositionWorld,
+            Field::Texcoord(0),
+            Field::Texcoord(1),
+            Field::Footprint,
+            Field::PositionDerivs,
+        ];
+        for mask in 0..(1u32 << fields.len()) {
+            let mut reads = ContextReads::default();
+            for (k, f) in fields.iter().enumerate() {
+                if mask & (1 << k) != 0 {
+                    let at = f.offset().unwrap();
+                    for w in 0..f.words() {
+                        reads.insert(at + 4 * w);
+                    }
+                }
+            }
+            for quad in [false, true] {
+                for (col, width, height, r0, r1) in [
+                    (5usize, 70usize, 9usize, 0usize, 3usize),
+                    (64, 200, 1000, 7, 8),
+                    (0, 3, 1, 0, 0),
+                ] {
+                    let mut a = vec![ShadingContext::bake_pixel(1, 1, 2, 2); 70];
+                    let mut b = a.clone();
+                    ShadingContext::set_bake_run(&mut a, col, r0, width, height, quad, &reads);
+                    ShadingContext::set_bake_row(&mut a, r1, height, quad, &reads);
+                    ShadingContext::set_bake_run(&mut b, col, r1, width, height, quad, &reads);
+                    for (x, y) in a.iter().zip(&b) {
+                        assert_eq!(
+                            x.words().map(f32::to_bits),
+                            y.words().map(f32::to_bits),
+                            "reads {mask:b}, quad {quad}, rows {r0} -> {r1}"
+                        );
+                    }
+                }
+            }
+        }
+    }
 
     #[test]
     fn a_bake_run_gives_each_pixel_its_coordinates() {

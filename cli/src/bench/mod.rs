@@ -10,9 +10,12 @@
 //! each chunk through `CompiledMaterial::eval_batch`: four points per call in f32x4
 //! vectors), `jit-soa` (the same as `jit-batch` through `CompiledMaterial::eval_soa`: the
 //! chunk's points as arrays of the context words the material reads, made before the clock
-//! starts, and the results as arrays), `jit-trilinear` (`jit` with the store's cheaper trilinear texture filter
-//! instead of the reference-matching EWA: `StoreOptions::trilinear`), and `rust`, the
-//! hand-written Rust of [`peers`] for the graphs that have one.
+//! starts, and the results as arrays), `jit-trilinear` (`jit` with the store's cheaper
+//! trilinear texture filter instead of the reference-matching EWA:
+//! `StoreOptions::trilinear`), `jit-bake` (`mxjit bake`'s loop, `bake::bake_compiled`, on a
+//! pool of one thread over the points as a square image, its allocation included; graphs of
+//! one output that the bake writes straight into the image), and `rust`, the hand-written
+//! Rust of [`peers`] for the graphs that have one.
 //!
 //! # Points
 //!
@@ -78,13 +81,17 @@ pub enum Mode {
     JitSoa,
     /// The JIT at [`OptLevel::Speed`] with trilinear texture filtering.
     JitTrilinear,
+    /// The JIT at [`OptLevel::Speed`] through the bake's loop (`bake::bake_compiled`, what
+    /// `mxjit bake` runs) on a pool of one thread, the points as a square image (graphs of
+    /// one output that the bake writes straight into its image).
+    JitBake,
     /// The hand-written Rust of [`peers`] (graphs without one skip it).
     Rust,
 }
 
 impl Mode {
     /// Every mode, in the order of the report.
-    pub const ALL: [Mode; 10] = [
+    pub const ALL: [Mode; 11] = [
         Mode::Interp64,
         Mode::Interp32,
         Mode::JitNone,
@@ -94,6 +101,7 @@ impl Mode {
         Mode::JitFastBatch,
         Mode::JitSoa,
         Mode::JitTrilinear,
+        Mode::JitBake,
         Mode::Rust,
     ];
 
@@ -109,6 +117,7 @@ impl Mode {
             Mode::JitFastBatch => "jit-fast-batch",
             Mode::JitSoa => "jit-soa",
             Mode::JitTrilinear => "jit-trilinear",
+            Mode::JitBake => "jit-bake",
             Mode::Rust => "rust",
         }
     }
@@ -124,7 +133,9 @@ impl Mode {
     fn opt(self) -> Option<OptLevel> {
         match self {
             Mode::JitNone => Some(OptLevel::None),
-            Mode::Jit | Mode::JitBatch | Mode::JitSoa | Mode::JitTrilinear => Some(OptLevel::Speed),
+            Mode::Jit | Mode::JitBatch | Mode::JitSoa | Mode::JitTrilinear | Mode::JitBake => {
+                Some(OptLevel::Speed)
+            }
             Mode::JitFast | Mode::JitFastBatch => Some(OptLevel::Fast),
             _ => None,
         }
@@ -300,6 +311,8 @@ pub enum Evaluator<'g> {
     JitBatch(CompiledMaterial),
     /// The structure-of-arrays mode's compiled material (timed by `time_pass`).
     JitSoa(CompiledMaterial),
+    /// The bake mode's compiled material and its pool of one thread (timed by `time_pass`).
+    JitBake(CompiledMaterial, rayon::ThreadPool),
     /// A hand-written peer.
     Rust(fn(&ShadingContext, &mut [f32])),
 }
@@ -328,7 +341,8 @@ impl<'g> Evaluator<'g> {
             | Mode::JitBatch
             | Mode::JitFastBatch
             | Mode::JitSoa
-            | Mode::JitTrilinear => {
+            | Mode::JitTrilinear
+            | Mode::JitBake => {
                 let opt = mode.opt().unwrap_or(OptLevel::Speed);
                 let trilinear;
                 let store = if mode == Mode::JitTrilinear {
@@ -347,6 +361,15 @@ impl<'g> Evaluator<'g> {
                     Evaluator::JitBatch(cm)
                 } else if mode == Mode::JitSoa {
                     Evaluator::JitSoa(cm)
+                } else if mode == Mode::JitBake {
+                    if cm.outputs().len() != 1 || !crate::bake::writes_directly(&cm, 0) {
+                        return Ok(None);
+                    }
+                    let pool = rayon::ThreadPoolBuilder::new()
+                        .num_threads(1)
+                        .build()
+                        .map_err(|e| format!("no thread pool: {e}"))?;
+                    Evaluator::JitBake(cm, pool)
                 } else {
                     Evaluator::Jit(cm)
                 }
@@ -363,9 +386,10 @@ impl<'g> Evaluator<'g> {
         match self {
             Evaluator::Interp64(it, l) => write_words(&it.eval(ctx), l, out),
             Evaluator::Interp32(it, l) => write_words(&it.eval(ctx), l, out),
-            Evaluator::Jit(cm) | Evaluator::JitBatch(cm) | Evaluator::JitSoa(cm) => {
-                cm.eval_into(ctx, out)
-            }
+            Evaluator::Jit(cm)
+            | Evaluator::JitBatch(cm)
+            | Evaluator::JitSoa(cm)
+            | Evaluator::JitBake(cm, _) => cm.eval_into(ctx, out),
             Evaluator::Rust(f) => f(ctx, out),
         }
     }
@@ -393,6 +417,15 @@ impl<'g> Evaluator<'g> {
 /// for `jit-soa` so are the chunk's arrays, and the results are put back in point order after
 /// it stops.
 fn time_pass(n: usize, side: usize, lanes: usize, ev: &mut Evaluator, out: &mut [f32]) -> f64 {
+    if let Evaluator::JitBake(cm, pool) = ev {
+        // The whole square, as `mxjit bake --threads 1` bakes it (its image included).
+        let t = Instant::now();
+        let px = pool.install(|| crate::bake::bake_compiled(cm, 0, side, side, true, &|_| {}));
+        let ns = t.elapsed().as_nanos();
+        let m = px.len().min(out.len());
+        out[..m].copy_from_slice(&px[..m]);
+        return ns as f64 / n as f64;
+    }
     const CHUNK: usize = 1024;
     let mut ctxs: Vec<ShadingContext> = Vec::with_capacity(CHUNK);
     let mut ns = 0u128;

@@ -35,7 +35,14 @@ fn every_mode_on_the_trig_graph() {
     assert_eq!(r.points, 1024);
     assert_eq!(r.lanes, 4, "base_color and roughness");
     let modes: Vec<Mode> = r.modes.iter().map(|m| m.mode).collect();
-    assert_eq!(modes, Mode::ALL.to_vec(), "trig has a peer: every mode");
+    let want: Vec<Mode> = Mode::ALL
+        .into_iter()
+        .filter(|m| *m != Mode::JitBake)
+        .collect();
+    assert_eq!(
+        modes, want,
+        "trig has a peer: every mode but jit-bake, which bakes graphs of one output"
+    );
     for m in &r.modes {
         assert!(m.ns_per_sample > 0.0, "{:?}", m.mode);
         assert_eq!(m.err.nonfinite, 0, "{:?}", m.mode);
@@ -60,6 +67,25 @@ fn every_mode_on_the_trig_graph() {
     );
     assert!(fast.max_abs <= 1e-5, "jit-fast {:e}", fast.max_abs);
     assert!(fast.max_abs > 0.0);
+}
+
+#[test]
+fn the_bake_mode_gives_the_batch_modes_bits() {
+    // One color3 output: the bake writes the batch function's results into its image.
+    let path = Path::new(MANIFEST).join("benches/graphs/noise.mtlx");
+    let doc = Arc::new(load_file(&path, &LoadOptions::default()).unwrap());
+    let lib = Library::stdlib().for_document(&doc).unwrap();
+    let o = BenchOptions {
+        modes: vec![Mode::JitBatch, Mode::JitBake],
+        ..opts(1000)
+    };
+    let r = bench_document("noise", &doc, &lib, &store(), &o).unwrap();
+    // 1000 points are the pixels of a 32 x 32 image.
+    assert_eq!(r.points, 1024);
+    let e = |m: Mode| r.mode(m).unwrap().err.clone();
+    assert_eq!(e(Mode::JitBake), e(Mode::JitBatch));
+    assert_eq!(e(Mode::JitBake).compared, 1024 * 3);
+    assert!(r.mode(Mode::JitBake).unwrap().ns_per_sample > 0.0);
 }
 
 #[test]
