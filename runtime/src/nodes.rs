@@ -345,7 +345,9 @@ pub fn worleynoise3d_vector3_with<T: Real, L: Leaves<T>>(
 // --- pieces of the node graphs ---------------------------------------------
 
 /// `range` (`NG_range_float`) with `inlow = 0`, `inhigh = 1`, `gamma = 1`, as
-/// the unifiednoise/random graphs instantiate it.
+/// the unifiednoise graphs instantiate it (the random nodes, written in the compiler's
+/// `sem`, evaluate the range node's own formula, which gives these values for their inputs
+/// in `[0, 1]`).
 ///
 /// The graph is `remap(in, 0, 1 -> 0, 1)`, then `sign(x) * pow(|x|, 1/1)`, then
 /// `remap(x, 0, 1 -> outlow, outhigh)`, then `clamp(x, outlow, outhigh)` if

@@ -2715,8 +2715,9 @@ impl<'a, 'b> FunctionCx<'a, 'b> {
 
     /// In the batch function, the call of `op`'s four-point entry (`mxr_<node>_<variant>_x4`,
     /// [`mxjit_runtime::fast::x4`]; the noise nodes) where the runtime has one: the
-    /// arguments' vectors in the scalar entry's order go to [`FunctionCx::wide_call`]. `None` when not in the batch function
-    /// or when there is no such entry (the op then runs per point).
+    /// arguments' vectors in the scalar entry's order go to [`FunctionCx::wide_call`].
+    /// `None` when not in the batch function or when there is no such entry (the op then
+    /// runs per point).
     fn four_point_entry(
         &mut self,
         op: Op,
