@@ -14,7 +14,8 @@
 //! trilinear texture filter instead of the reference-matching EWA:
 //! `StoreOptions::trilinear`), `jit-bake` (`mxjit bake`'s loop, `bake::bake_compiled`, on a
 //! pool of one thread over the points as a square image, its allocation included; graphs of
-//! one output that the bake writes straight into the image), and `rust`, the hand-written
+//! one output that the bake writes straight into the image; on Linux the pool's thread and
+//! the bench thread are pinned to one CPU for its passes), and `rust`, the hand-written
 //! Rust of [`peers`] for the graphs that have one.
 //!
 //! # Points
@@ -418,10 +419,17 @@ impl<'g> Evaluator<'g> {
 /// it stops.
 fn time_pass(n: usize, side: usize, lanes: usize, ev: &mut Evaluator, out: &mut [f32]) -> f64 {
     if let Evaluator::JitBake(cm, pool) = ev {
-        // The whole square, as `mxjit bake --threads 1` bakes it (its image included).
+        // The whole square, as `mxjit bake --threads 1` bakes it (its image included), on
+        // the CPU the other modes run on: the pool's thread is pinned to the bench thread's
+        // CPU for the pass, and the bench thread with it (both restored after).
+        let pin = affinity::Pin::here();
         let t = Instant::now();
-        let px = pool.install(|| crate::bake::bake_compiled(cm, 0, side, side, true, &|_| {}));
+        let px = pool.install(|| {
+            let _worker = pin.as_ref().map(affinity::Pin::join);
+            crate::bake::bake_compiled(cm, 0, side, side, true, &|_| {})
+        });
         let ns = t.elapsed().as_nanos();
+        drop(pin);
         let m = px.len().min(out.len());
         out[..m].copy_from_slice(&px[..m]);
         return ns as f64 / n as f64;
@@ -461,6 +469,74 @@ fn time_pass(n: usize, side: usize, lanes: usize, ev: &mut Evaluator, out: &mut 
         ns += t.elapsed().as_nanos();
     }
     ns as f64 / n as f64
+}
+
+/// Pinning threads to one CPU for a pass of `jit-bake` (Linux; elsewhere nothing is
+/// pinned). On a VM whose CPUs run at different speeds, a pool thread on another CPU than
+/// the bench thread's would time the bake on another machine, in effect.
+mod affinity {
+    /// A thread pinned to one CPU, and its mask before; dropping it restores the mask.
+    pub struct Pin {
+        #[cfg(target_os = "linux")]
+        cpu: usize,
+        #[cfg(target_os = "linux")]
+        before: libc::cpu_set_t,
+    }
+
+    impl Pin {
+        /// Pins the calling thread to the CPU it runs on; `None` where that cannot be done.
+        pub fn here() -> Option<Pin> {
+            #[cfg(target_os = "linux")]
+            {
+                // SAFETY: sched_getcpu has no preconditions.
+                let cpu = usize::try_from(unsafe { libc::sched_getcpu() }).ok()?;
+                Pin::to(cpu)
+            }
+            #[cfg(not(target_os = "linux"))]
+            {
+                None
+            }
+        }
+
+        /// Pins the calling thread to the CPU of `self`.
+        pub fn join(&self) -> Option<Pin> {
+            #[cfg(target_os = "linux")]
+            {
+                Pin::to(self.cpu)
+            }
+            #[cfg(not(target_os = "linux"))]
+            {
+                None
+            }
+        }
+
+        #[cfg(target_os = "linux")]
+        fn to(cpu: usize) -> Option<Pin> {
+            let size = core::mem::size_of::<libc::cpu_set_t>();
+            // SAFETY: cpu_set_t is plain bits (all zeros is the empty set); the calls read
+            // and write the calling thread's mask (pid 0) through sets of `size` bytes.
+            unsafe {
+                let mut before: libc::cpu_set_t = core::mem::zeroed();
+                if libc::sched_getaffinity(0, size, &mut before) != 0 {
+                    return None;
+                }
+                let mut only: libc::cpu_set_t = core::mem::zeroed();
+                libc::CPU_SET(cpu, &mut only);
+                (libc::sched_setaffinity(0, size, &only) == 0).then_some(Pin { cpu, before })
+            }
+        }
+    }
+
+    impl Drop for Pin {
+        fn drop(&mut self) {
+            #[cfg(target_os = "linux")]
+            // SAFETY: as in `Pin::to`. (The callers drop a pin on the thread that made it,
+            // whose mask it restores.)
+            unsafe {
+                libc::sched_setaffinity(0, core::mem::size_of::<libc::cpu_set_t>(), &self.before);
+            }
+        }
+    }
 }
 
 /// The median of `xs` (0 for none).
