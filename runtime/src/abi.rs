@@ -590,6 +590,38 @@ entries! {
         unsafe fn mxr_noise2d_vector3_x4(args: *const f32, out: *mut f32) {
             unsafe { crate::fast::x4::noise2d_vector3(args, out) }
         }
+        /// `noise2d` vector2 of four points ([`crate::fast::x4::noise2d_vector2`]).
+        unsafe fn mxr_noise2d_vector2_x4(args: *const f32, out: *mut f32) {
+            unsafe { crate::fast::x4::noise2d_vector2(args, out) }
+        }
+        /// `noise2d` vector4 of four points ([`crate::fast::x4::noise2d_vector4`]).
+        unsafe fn mxr_noise2d_vector4_x4(args: *const f32, out: *mut f32) {
+            unsafe { crate::fast::x4::noise2d_vector4(args, out) }
+        }
+        /// `fractal2d` vector2 of four points ([`crate::fast::x4::fractal2d_vector2`]).
+        unsafe fn mxr_fractal2d_vector2_x4(args: *const f32, out: *mut f32) {
+            unsafe { crate::fast::x4::fractal2d_vector2(args, out) }
+        }
+        /// `fractal2d` vector4 of four points ([`crate::fast::x4::fractal2d_vector4`]).
+        unsafe fn mxr_fractal2d_vector4_x4(args: *const f32, out: *mut f32) {
+            unsafe { crate::fast::x4::fractal2d_vector4(args, out) }
+        }
+        /// `noise3d` vector2 of four points ([`crate::fast::x4::noise3d_vector2`]).
+        unsafe fn mxr_noise3d_vector2_x4(args: *const f32, out: *mut f32) {
+            unsafe { crate::fast::x4::noise3d_vector2(args, out) }
+        }
+        /// `noise3d` vector4 of four points ([`crate::fast::x4::noise3d_vector4`]).
+        unsafe fn mxr_noise3d_vector4_x4(args: *const f32, out: *mut f32) {
+            unsafe { crate::fast::x4::noise3d_vector4(args, out) }
+        }
+        /// `fractal3d` vector2 of four points ([`crate::fast::x4::fractal3d_vector2`]).
+        unsafe fn mxr_fractal3d_vector2_x4(args: *const f32, out: *mut f32) {
+            unsafe { crate::fast::x4::fractal3d_vector2(args, out) }
+        }
+        /// `fractal3d` vector4 of four points ([`crate::fast::x4::fractal3d_vector4`]).
+        unsafe fn mxr_fractal3d_vector4_x4(args: *const f32, out: *mut f32) {
+            unsafe { crate::fast::x4::fractal3d_vector4(args, out) }
+        }
         /// `fractal2d` float of four points ([`crate::fast::x4::fractal2d_float`]).
         unsafe fn mxr_fractal2d_float_x4(args: *const f32, out: *mut f32) {
             unsafe { crate::fast::x4::fractal2d_float(args, out) }

@@ -11,7 +11,9 @@ use crate::noise::{
     cell_float2, cell_float3, fbm2, fbm2_vec2, fbm2_vec3, fbm2_vec4, perlin2, perlin2_vec3,
     worley2, WORLEY_EUCLIDEAN,
 };
-use crate::noise::{fbm3_vec2_with, fbm3_vec3_with, fbm3_vec4_with, fbm3_with, Leaves, Scalar};
+use crate::noise::{
+    fbm3_vec2_with, fbm3_vec3_with, fbm3_vec4_with, fbm3_with, offset, Leaves, Scalar,
+};
 use crate::real::{glsl_clamp, Real};
 
 /// The offset of the `w` channel of the `noise2d` vector4 output.
@@ -62,7 +64,7 @@ pub fn noise2d_vector3<T: Real>(amplitude: [T; 3], pivot: T, texcoord: [T; 2]) -
 /// `noise2d` vector4: `(perlin2_vec3(p), perlin2(p + (19, 73))) * amplitude + pivot`.
 pub fn noise2d_vector4<T: Real>(amplitude: [T; 4], pivot: T, texcoord: [T; 2]) -> [T; 4] {
     let xyz = perlin2_vec3(texcoord);
-    let w = perlin2([0, 1].map(|i| texcoord[i] + T::lit(NOISE2D_W_OFFSET[i])));
+    let w = perlin2(offset(texcoord, NOISE2D_W_OFFSET));
     mad([xyz[0], xyz[1], xyz[2], w], amplitude, pivot)
 }
 
@@ -117,7 +119,7 @@ pub fn noise3d_vector4_with<T: Real, L: Leaves<T>>(
     position: [T; 3],
 ) -> [T; 4] {
     let xyz = L::perlin3_vec3(position);
-    let w = L::perlin3([0, 1, 2].map(|i| position[i] + T::lit(NOISE3D_W_OFFSET[i])));
+    let w = L::perlin3(offset(position, NOISE3D_W_OFFSET));
     mad([xyz[0], xyz[1], xyz[2], w], amplitude, pivot)
 }
 

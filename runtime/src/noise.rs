@@ -418,9 +418,16 @@ pub const FRACTAL2D_OFFSET: [f64; 2] = [19.0, 193.0];
 /// The offset of the second scalar channel of the 3D fractal vector outputs.
 pub const FRACTAL3D_OFFSET: [f64; 3] = [19.0, 193.0, 17.0];
 
+/// `p + o` per coordinate (`o` rounded to `T`): the shifted point of a vector noise's
+/// extra channel (the constants above and the nodes' `NOISE*_W_OFFSET`).
+#[inline(always)]
+pub fn offset<T: Real, const D: usize>(p: [T; D], o: [f64; D]) -> [T; D] {
+    core::array::from_fn(|i| p[i] + T::lit(o[i]))
+}
+
 /// `mx_fractal2d_noise_vec2`: `(fbm2(p), fbm2(p + (19, 193)))`.
 pub fn fbm2_vec2<T: Real>(p: [T; 2], octaves: i32, lacunarity: T, diminish: T) -> [T; 2] {
-    let q = [0, 1].map(|i| p[i] + T::lit(FRACTAL2D_OFFSET[i]));
+    let q = offset(p, FRACTAL2D_OFFSET);
     [
         fbm2(p, octaves, lacunarity, diminish),
         fbm2(q, octaves, lacunarity, diminish),
@@ -430,7 +437,7 @@ pub fn fbm2_vec2<T: Real>(p: [T; 2], octaves: i32, lacunarity: T, diminish: T) -
 /// `mx_fractal2d_noise_vec4`: `(fbm2_vec3(p), fbm2(p + (19, 193)))`.
 pub fn fbm2_vec4<T: Real>(p: [T; 2], octaves: i32, lacunarity: T, diminish: T) -> [T; 4] {
     let c = fbm2_vec3(p, octaves, lacunarity, diminish);
-    let q = [0, 1].map(|i| p[i] + T::lit(FRACTAL2D_OFFSET[i]));
+    let q = offset(p, FRACTAL2D_OFFSET);
     let f = fbm2(q, octaves, lacunarity, diminish);
     [c[0], c[1], c[2], f]
 }
@@ -447,7 +454,7 @@ pub fn fbm3_vec2_with<T: Real, L: Leaves<T>>(
     lacunarity: T,
     diminish: T,
 ) -> [T; 2] {
-    let q = [0, 1, 2].map(|i| p[i] + T::lit(FRACTAL3D_OFFSET[i]));
+    let q = offset(p, FRACTAL3D_OFFSET);
     [
         fbm3_with::<T, L>(p, octaves, lacunarity, diminish),
         fbm3_with::<T, L>(q, octaves, lacunarity, diminish),
@@ -467,7 +474,7 @@ pub fn fbm3_vec4_with<T: Real, L: Leaves<T>>(
     diminish: T,
 ) -> [T; 4] {
     let c = fbm3_vec3_with::<T, L>(p, octaves, lacunarity, diminish);
-    let q = [0, 1, 2].map(|i| p[i] + T::lit(FRACTAL3D_OFFSET[i]));
+    let q = offset(p, FRACTAL3D_OFFSET);
     let f = fbm3_with::<T, L>(q, octaves, lacunarity, diminish);
     [c[0], c[1], c[2], f]
 }

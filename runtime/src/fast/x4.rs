@@ -1,9 +1,9 @@
 //! Four-point node entries for the JIT's batch function: `noise2d`, `noise3d`, `fractal2d`
-//! and `fractal3d` in float and vector3, and `worleynoise3d` in float, vector2 and vector3,
-//! over four-point kernels; `worleynoise2d` (float, vector2, vector3) with the feature
-//! points of a shared cell computed once; `cellnoise2d` and `cellnoise3d` hashing the four
-//! cells in SSE2 vectors. Each evaluates four shading points
-//! per call, each lane the bits of the scalar node entry ([`crate::abi`]) at that point.
+//! and `fractal3d` in float, vector2, vector3 and vector4, and `worleynoise3d` in float,
+//! vector2 and vector3, over four-point kernels; `worleynoise2d` (float, vector2, vector3)
+//! with the feature points of a shared cell computed once; `cellnoise2d` and `cellnoise3d`
+//! hashing the four cells in SSE2 vectors. Each evaluates four shading points per call,
+//! each lane the bits of the scalar node entry ([`crate::abi`]) at that point.
 //!
 //! Layout (structure of arrays): word `w` of the scalar entry's parameter list is lanes
 //! `args[4w..4w + 4]` (integers as their bits), and result word `k` is written to
@@ -15,8 +15,8 @@ use super::perlin::{
     perlin2_x4, perlin3_vec3_x4, perlin3_x4, X4,
 };
 use super::worley::worley3_x4_f32;
-use crate::nodes::{mad, scale};
-use crate::noise::WORLEY_EUCLIDEAN;
+use crate::nodes::{mad, scale, NOISE2D_W_OFFSET, NOISE3D_W_OFFSET};
+use crate::noise::{offset, FRACTAL2D_OFFSET, FRACTAL3D_OFFSET, WORLEY_EUCLIDEAN};
 
 /// Word `w` of `args`.
 ///
@@ -113,6 +113,182 @@ pub unsafe fn fractal2d_vector3(args: *const f32, out: *mut f32) {
         let (octaves, lac, dim) = (int_word(args, 3), word(args, 4), word(args, 5));
         let n = fbm2_vec3_x4([word(args, 6), word(args, 7)], octaves, lac, dim);
         let v = core::array::from_fn(|l| scale(lane(&n, l), lane(&amp, l)));
+        put(out, channels(v));
+    }
+}
+
+/// The four points `p` shifted by `o` ([`crate::noise::offset`] per point).
+#[inline(always)]
+fn shifted<const D: usize>(p: [X4; D], o: [f64; D]) -> [X4; D] {
+    channels(core::array::from_fn(|l| offset(lane(&p, l), o)))
+}
+
+/// `noise2d` vector2 (`mxr_noise2d_vector2_f32`: amplitude (2), pivot, texcoord): the
+/// first two channels of the vector3 noise.
+///
+/// # Safety
+///
+/// `args` must hold 5 words and `out` room for 2.
+pub unsafe fn noise2d_vector2(args: *const f32, out: *mut f32) {
+    // SAFETY: the caller's contract.
+    unsafe {
+        let amp = [word(args, 0), word(args, 1)];
+        let pivot = word(args, 2);
+        let n = perlin2_vec3_x4([word(args, 3), word(args, 4)]);
+        let v = core::array::from_fn(|l| {
+            let c = lane(&n, l);
+            mad([c[0], c[1]], lane(&amp, l), pivot[l])
+        });
+        put(out, channels(v));
+    }
+}
+
+/// `noise2d` vector4 (`mxr_noise2d_vector4_f32`: amplitude (4), pivot, texcoord): the
+/// vector3 noise and the float noise at the shifted point ([`NOISE2D_W_OFFSET`]).
+///
+/// # Safety
+///
+/// `args` must hold 7 words and `out` room for 4.
+pub unsafe fn noise2d_vector4(args: *const f32, out: *mut f32) {
+    // SAFETY: the caller's contract.
+    unsafe {
+        let amp = [word(args, 0), word(args, 1), word(args, 2), word(args, 3)];
+        let pivot = word(args, 4);
+        let p = [word(args, 5), word(args, 6)];
+        let n = perlin2_vec3_x4(p);
+        let w = perlin2_x4(shifted(p, NOISE2D_W_OFFSET));
+        let v = core::array::from_fn(|l| {
+            let c = lane(&n, l);
+            mad([c[0], c[1], c[2], w[l]], lane(&amp, l), pivot[l])
+        });
+        put(out, channels(v));
+    }
+}
+
+/// `fractal2d` vector2 (`mxr_fractal2d_vector2_f32`: amplitude (2), octaves, lacunarity,
+/// diminish, texcoord): the float fbm and the float fbm at the shifted point
+/// ([`FRACTAL2D_OFFSET`]).
+///
+/// # Safety
+///
+/// `args` must hold 7 words and `out` room for 2.
+pub unsafe fn fractal2d_vector2(args: *const f32, out: *mut f32) {
+    // SAFETY: the caller's contract.
+    unsafe {
+        let amp = [word(args, 0), word(args, 1)];
+        let (octaves, lac, dim) = (int_word(args, 2), word(args, 3), word(args, 4));
+        let p = [word(args, 5), word(args, 6)];
+        let a = fbm2_x4(p, octaves, lac, dim);
+        let b = fbm2_x4(shifted(p, FRACTAL2D_OFFSET), octaves, lac, dim);
+        let v = core::array::from_fn(|l| scale([a[l], b[l]], lane(&amp, l)));
+        put(out, channels(v));
+    }
+}
+
+/// `fractal2d` vector4 (`mxr_fractal2d_vector4_f32`: amplitude (4), octaves, lacunarity,
+/// diminish, texcoord): the vector3 fbm and the float fbm at the shifted point
+/// ([`FRACTAL2D_OFFSET`]).
+///
+/// # Safety
+///
+/// `args` must hold 9 words and `out` room for 4.
+pub unsafe fn fractal2d_vector4(args: *const f32, out: *mut f32) {
+    // SAFETY: the caller's contract.
+    unsafe {
+        let amp = [word(args, 0), word(args, 1), word(args, 2), word(args, 3)];
+        let (octaves, lac, dim) = (int_word(args, 4), word(args, 5), word(args, 6));
+        let p = [word(args, 7), word(args, 8)];
+        let c = fbm2_vec3_x4(p, octaves, lac, dim);
+        let w = fbm2_x4(shifted(p, FRACTAL2D_OFFSET), octaves, lac, dim);
+        let v = core::array::from_fn(|l| {
+            let x = lane(&c, l);
+            scale([x[0], x[1], x[2], w[l]], lane(&amp, l))
+        });
+        put(out, channels(v));
+    }
+}
+
+/// `noise3d` vector2 (`mxr_noise3d_vector2_f32`: amplitude (2), pivot, position): the
+/// first two channels of the vector3 noise.
+///
+/// # Safety
+///
+/// `args` must hold 6 words and `out` room for 2.
+pub unsafe fn noise3d_vector2(args: *const f32, out: *mut f32) {
+    // SAFETY: the caller's contract.
+    unsafe {
+        let amp = [word(args, 0), word(args, 1)];
+        let pivot = word(args, 2);
+        let n = perlin3_vec3_x4([word(args, 3), word(args, 4), word(args, 5)]);
+        let v = core::array::from_fn(|l| {
+            let c = lane(&n, l);
+            mad([c[0], c[1]], lane(&amp, l), pivot[l])
+        });
+        put(out, channels(v));
+    }
+}
+
+/// `noise3d` vector4 (`mxr_noise3d_vector4_f32`: amplitude (4), pivot, position): the
+/// vector3 noise and the float noise at the shifted point ([`NOISE3D_W_OFFSET`]).
+///
+/// # Safety
+///
+/// `args` must hold 8 words and `out` room for 4.
+pub unsafe fn noise3d_vector4(args: *const f32, out: *mut f32) {
+    // SAFETY: the caller's contract.
+    unsafe {
+        let amp = [word(args, 0), word(args, 1), word(args, 2), word(args, 3)];
+        let pivot = word(args, 4);
+        let p = [word(args, 5), word(args, 6), word(args, 7)];
+        let n = perlin3_vec3_x4(p);
+        let w = perlin3_x4(shifted(p, NOISE3D_W_OFFSET));
+        let v = core::array::from_fn(|l| {
+            let c = lane(&n, l);
+            mad([c[0], c[1], c[2], w[l]], lane(&amp, l), pivot[l])
+        });
+        put(out, channels(v));
+    }
+}
+
+/// `fractal3d` vector2 (`mxr_fractal3d_vector2_f32`: amplitude (2), octaves, lacunarity,
+/// diminish, position): the float fbm and the float fbm at the shifted point
+/// ([`FRACTAL3D_OFFSET`]).
+///
+/// # Safety
+///
+/// `args` must hold 8 words and `out` room for 2.
+pub unsafe fn fractal3d_vector2(args: *const f32, out: *mut f32) {
+    // SAFETY: the caller's contract.
+    unsafe {
+        let amp = [word(args, 0), word(args, 1)];
+        let (octaves, lac, dim) = (int_word(args, 2), word(args, 3), word(args, 4));
+        let p = [word(args, 5), word(args, 6), word(args, 7)];
+        let a = fbm3_x4(p, octaves, lac, dim);
+        let b = fbm3_x4(shifted(p, FRACTAL3D_OFFSET), octaves, lac, dim);
+        let v = core::array::from_fn(|l| scale([a[l], b[l]], lane(&amp, l)));
+        put(out, channels(v));
+    }
+}
+
+/// `fractal3d` vector4 (`mxr_fractal3d_vector4_f32`: amplitude (4), octaves, lacunarity,
+/// diminish, position): the vector3 fbm and the float fbm at the shifted point
+/// ([`FRACTAL3D_OFFSET`]).
+///
+/// # Safety
+///
+/// `args` must hold 10 words and `out` room for 4.
+pub unsafe fn fractal3d_vector4(args: *const f32, out: *mut f32) {
+    // SAFETY: the caller's contract.
+    unsafe {
+        let amp = [word(args, 0), word(args, 1), word(args, 2), word(args, 3)];
+        let (octaves, lac, dim) = (int_word(args, 4), word(args, 5), word(args, 6));
+        let p = [word(args, 7), word(args, 8), word(args, 9)];
+        let c = fbm3_vec3_x4(p, octaves, lac, dim);
+        let w = fbm3_x4(shifted(p, FRACTAL3D_OFFSET), octaves, lac, dim);
+        let v = core::array::from_fn(|l| {
+            let x = lane(&c, l);
+            scale([x[0], x[1], x[2], w[l]], lane(&amp, l))
+        });
         put(out, channels(v));
     }
 }
@@ -533,6 +709,145 @@ mod tests {
                         )
                     };
                     r.to_vec()
+                },
+                &inp,
+            );
+        }
+    }
+
+    #[test]
+    fn vector2_and_vector4_entries_give_the_scalar_entries_bits() {
+        let mut rng = Rng(0x5eed_0004_0003_0005);
+        let amps = [1.0f32, 0.5, -2.0, 0.0, 1e30, f32::NAN];
+        let lacs = [2.0f32, 2.1, 0.5, -1.0, 0.0, 1e6, f32::NAN, f32::INFINITY];
+        let dims = [0.5f32, 0.55, 1.0, 0.0, -0.5, 2.0, f32::NAN];
+        let octs = [0i32, 1, 3, 6, -2, 40];
+        for n in 0..10_000 {
+            let [x, y, z] = positions(&mut rng, n % 4);
+            let a: [X4; 4] = core::array::from_fn(|_| param(&mut rng, &amps));
+            let pivot = param(&mut rng, &[0.5, 0.0, -1.0, f32::INFINITY]);
+            let oct: [i32; 4] = if rng.next().is_multiple_of(4) {
+                core::array::from_fn(|_| octs[(rng.next() >> 33) as usize % octs.len()])
+            } else {
+                [octs[(rng.next() >> 33) as usize % octs.len()]; 4]
+            };
+            let (lac, dim) = (param(&mut rng, &lacs), param(&mut rng, &dims));
+            let mut out = [0f32; 16];
+            // The scalar entry's results at point `l` (`k` values through its out pointer).
+            let one_point = |k: usize, f: &dyn Fn(*mut f32)| {
+                let mut r = vec![0f32; k];
+                f(r.as_mut_ptr());
+                r
+            };
+            // SAFETY (every call below): the buffers hold the words the entries read and
+            // write.
+            let inp = [a[0], a[1], pivot, x, y];
+            unsafe { four::mxr_noise2d_vector2_x4(args(&inp).as_ptr(), out.as_mut_ptr()) };
+            check(
+                "noise2d vector2",
+                &out,
+                |l| {
+                    one_point(2, &|o| unsafe {
+                        one::mxr_noise2d_vector2(a[0][l], a[1][l], pivot[l], x[l], y[l], o)
+                    })
+                },
+                &inp,
+            );
+            let inp = [a[0], a[1], a[2], a[3], pivot, x, y];
+            unsafe { four::mxr_noise2d_vector4_x4(args(&inp).as_ptr(), out.as_mut_ptr()) };
+            check(
+                "noise2d vector4",
+                &out,
+                |l| {
+                    one_point(4, &|o| unsafe {
+                        one::mxr_noise2d_vector4(
+                            a[0][l], a[1][l], a[2][l], a[3][l], pivot[l], x[l], y[l], o,
+                        )
+                    })
+                },
+                &inp,
+            );
+            let inp = [a[0], a[1], pivot, x, y, z];
+            unsafe { four::mxr_noise3d_vector2_x4(args(&inp).as_ptr(), out.as_mut_ptr()) };
+            check(
+                "noise3d vector2",
+                &out,
+                |l| {
+                    one_point(2, &|o| unsafe {
+                        one::mxr_noise3d_vector2(a[0][l], a[1][l], pivot[l], x[l], y[l], z[l], o)
+                    })
+                },
+                &inp,
+            );
+            let inp = [a[0], a[1], a[2], a[3], pivot, x, y, z];
+            unsafe { four::mxr_noise3d_vector4_x4(args(&inp).as_ptr(), out.as_mut_ptr()) };
+            check(
+                "noise3d vector4",
+                &out,
+                |l| {
+                    one_point(4, &|o| unsafe {
+                        one::mxr_noise3d_vector4(
+                            a[0][l], a[1][l], a[2][l], a[3][l], pivot[l], x[l], y[l], z[l], o,
+                        )
+                    })
+                },
+                &inp,
+            );
+            let inp = [a[0], a[1], bits(oct), lac, dim, x, y];
+            unsafe { four::mxr_fractal2d_vector2_x4(args(&inp).as_ptr(), out.as_mut_ptr()) };
+            check(
+                "fractal2d vector2",
+                &out,
+                |l| {
+                    one_point(2, &|o| unsafe {
+                        one::mxr_fractal2d_vector2(
+                            a[0][l], a[1][l], oct[l], lac[l], dim[l], x[l], y[l], o,
+                        )
+                    })
+                },
+                &inp,
+            );
+            let inp = [a[0], a[1], a[2], a[3], bits(oct), lac, dim, x, y];
+            unsafe { four::mxr_fractal2d_vector4_x4(args(&inp).as_ptr(), out.as_mut_ptr()) };
+            check(
+                "fractal2d vector4",
+                &out,
+                |l| {
+                    one_point(4, &|o| unsafe {
+                        one::mxr_fractal2d_vector4(
+                            a[0][l], a[1][l], a[2][l], a[3][l], oct[l], lac[l], dim[l], x[l], y[l],
+                            o,
+                        )
+                    })
+                },
+                &inp,
+            );
+            let inp = [a[0], a[1], bits(oct), lac, dim, x, y, z];
+            unsafe { four::mxr_fractal3d_vector2_x4(args(&inp).as_ptr(), out.as_mut_ptr()) };
+            check(
+                "fractal3d vector2",
+                &out,
+                |l| {
+                    one_point(2, &|o| unsafe {
+                        one::mxr_fractal3d_vector2(
+                            a[0][l], a[1][l], oct[l], lac[l], dim[l], x[l], y[l], z[l], o,
+                        )
+                    })
+                },
+                &inp,
+            );
+            let inp = [a[0], a[1], a[2], a[3], bits(oct), lac, dim, x, y, z];
+            unsafe { four::mxr_fractal3d_vector4_x4(args(&inp).as_ptr(), out.as_mut_ptr()) };
+            check(
+                "fractal3d vector4",
+                &out,
+                |l| {
+                    one_point(4, &|o| unsafe {
+                        one::mxr_fractal3d_vector4(
+                            a[0][l], a[1][l], a[2][l], a[3][l], oct[l], lac[l], dim[l], x[l], y[l],
+                            z[l], o,
+                        )
+                    })
                 },
                 &inp,
             );
