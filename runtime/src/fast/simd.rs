@@ -86,17 +86,22 @@ pub(crate) mod sse {
         }
     }
 
-    /// [`crate::hash::bits_to_01`] in f32 per lane: `f32(h) / 2^32`, with `f32(h)` the
-    /// nearest f32 to the unsigned `h` (its two 16-bit halves are exact in f32, and their
-    /// sum is rounded once).
+    /// `bits_to_01::<f32>(h)` per lane: `(h as f32) / 4294967296.0`.
+    ///
+    /// `h as f32` rounds the full 32-bit value to nearest even. The two 16-bit halves
+    /// convert exactly, `hi * 65536` is exact (16 significant bits), and the one rounding is
+    /// the final addition of the exact parts, whose exact sum is `h`: so the sum is
+    /// `h as f32`. `f32::from_u32(0xffff_ffff)` is `2^32`, and dividing by a power of two
+    /// is exact unless the quotient is subnormal; it is 0 or at least `2^-32`, so the
+    /// division equals the exact multiplication by `2^-32`.
     #[inline(always)]
     pub(crate) fn bits_to_01(h: __m128i) -> __m128 {
         // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
         unsafe {
             let hi = _mm_cvtepi32_ps(_mm_srli_epi32::<16>(h));
             let lo = _mm_cvtepi32_ps(_mm_and_si128(h, _mm_set1_epi32(0xffff)));
-            let f = _mm_add_ps(_mm_mul_ps(hi, _mm_set1_ps(65_536.0)), lo);
-            _mm_div_ps(f, _mm_set1_ps(4_294_967_296.0))
+            let f = _mm_add_ps(_mm_mul_ps(hi, _mm_set1_ps(65536.0)), lo);
+            _mm_mul_ps(f, _mm_set1_ps(1.0 / 4_294_967_296.0))
         }
     }
 

@@ -67,7 +67,7 @@ mod sse {
     use crate::noise::{WORLEY_CHEBYSHEV, WORLEY_EUCLIDEAN, WORLEY_MANHATTAN, WORLEY_STYLE_SOLID};
 
     pub(super) use crate::fast::perlin::floorfrac_f32;
-    use crate::fast::simd::sse::{bjfinal_rest, rotl, rotl16};
+    use crate::fast::simd::sse::{bits_to_01, bjfinal_rest, rotl, rotl16};
 
     /// The neighbour offsets `(x, y, z)` of the 27 cells in the scalar scan order (x outer,
     /// z inner), four per batch (`[batch][axis][lane]`); the 28th entry pads the last batch
@@ -153,25 +153,6 @@ mod sse {
             let t = _mm_cvttps_epi32(f);
             let over = _mm_castps_si128(_mm_cmpge_ps(f, _mm_set1_ps(2_147_483_648.0)));
             _mm_xor_si128(t, over)
-        }
-    }
-
-    /// `bits_to_01::<f32>(h)` per lane: `(h as f32) / 4294967296.0`.
-    ///
-    /// `h as f32` rounds the full 32-bit value to nearest even. The two 16-bit halves
-    /// convert exactly, `hi * 65536` is exact (16 significant bits), and the one rounding is
-    /// the final addition of the exact parts, whose exact sum is `h`: so the sum is
-    /// `h as f32`. `f32::from_u32(0xffff_ffff)` is `2^32`, and dividing by a power of two
-    /// is exact unless the quotient is subnormal; it is 0 or at least `2^-32`, so the
-    /// division equals the exact multiplication by `2^-32`.
-    #[inline(always)]
-    fn bits_to_01(h: __m128i) -> __m128 {
-        // SAFETY: SSE2 is part of the x86_64 baseline; these intrinsics touch no memory.
-        unsafe {
-            let hi = _mm_cvtepi32_ps(_mm_srli_epi32::<16>(h));
-            let lo = _mm_cvtepi32_ps(_mm_and_si128(h, _mm_set1_epi32(0xffff)));
-            let f = _mm_add_ps(_mm_mul_ps(hi, _mm_set1_ps(65536.0)), lo);
-            _mm_mul_ps(f, _mm_set1_ps(1.0 / 4_294_967_296.0))
         }
     }
 

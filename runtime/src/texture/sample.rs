@@ -687,10 +687,7 @@ impl Texture {
                 let qi = q.to_i32_sat();
                 if qi <= (WEIGHT_LUT_SIZE - 1) as i32 {
                     let wgt = T::lit(table[qi.max(0) as usize] as f64);
-                    let t = match (x, row) {
-                        (Some(x), Some(row)) => self.texel_at(data, row + x),
-                        _ => border,
-                    };
+                    let t = self.texel_at(data, x.zip(row).map(|(x, row)| row + x), &border);
                     for k in 0..4 {
                         acc[k] = acc[k] + t[k] * wgt;
                     }
@@ -715,9 +712,17 @@ impl Texture {
     }
 
     /// The texel whose first value is at `data[i]`, as RGBA (alpha 1 and missing colour
-    /// channels 0).
+    /// channels 0); `border` where there is none (`i` is `None`: outside the image).
     #[inline(always)]
-    fn texel_at<T: Real, S: Values + ?Sized>(&self, data: &S, i: usize) -> [T; 4] {
+    fn texel_at<T: Real, S: Values + ?Sized>(
+        &self,
+        data: &S,
+        i: Option<usize>,
+        border: &[T; 4],
+    ) -> [T; 4] {
+        let Some(i) = i else {
+            return *border;
+        };
         let c = self.channels;
         std::array::from_fn(|k| {
             if k < c {
@@ -730,6 +735,7 @@ impl Texture {
         })
     }
 
+    /// The texel at column `x` and row `y` of `lvl` ([`Texture::texel_at`]).
     #[inline(always)]
     fn texel<T: Real, S: Values + ?Sized>(
         &self,
@@ -739,10 +745,8 @@ impl Texture {
         y: Option<usize>,
         border: &[T; 4],
     ) -> [T; 4] {
-        match (x, y) {
-            (Some(x), Some(y)) => self.texel_at(data, (y * lvl.width + x) * self.channels),
-            _ => *border,
-        }
+        let i = x.zip(y).map(|(x, y)| (y * lvl.width + x) * self.channels);
+        self.texel_at(data, i, border)
     }
 
     #[inline(always)]
